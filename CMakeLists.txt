@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(conetrace VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CONETRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CONETRACE_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Kernels rely on IEEE semantics (no -ffast-math): the extremes tests would catch it.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CONETRACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR REQUIRED)
+# Debian installs its config at /usr/share/cmake directly, outside the default search.
+find_package(OpenColorIO REQUIRED HINTS /usr/share/cmake)
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+if(CONETRACE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+include(cmake/debian_target_fixes.cmake)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(accel)
+add_subdirectory(shading)
+add_subdirectory(tools)
+add_subdirectory(tests)

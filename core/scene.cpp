@@ -1,0 +1,71 @@
+#include "core/scene.h"
+
+#include <cmath>
+
+namespace ct {
+
+uint32_t Scene::material_of(uint32_t prim) const {
+  switch (kind(prim)) {
+    case PrimKind::sphere: return spheres[local_index(prim)].material;
+    case PrimKind::polygon: return polygons[local_index(prim)].material;
+    case PrimKind::plane: return planes[local_index(prim)].material;
+  }
+  return 0;
+}
+
+const SourceLoc& Scene::loc_of(uint32_t prim) const {
+  static const SourceLoc unknown;
+  const uint32_t i = local_index(prim);
+  switch (kind(prim)) {
+    case PrimKind::sphere: return i < sphere_locs.size() ? sphere_locs[i] : unknown;
+    case PrimKind::polygon: return i < polygon_locs.size() ? polygon_locs[i] : unknown;
+    case PrimKind::plane: return i < plane_locs.size() ? plane_locs[i] : unknown;
+  }
+  return unknown;
+}
+
+// Newell's method: robust for non-convex polygons and for nearly collinear leading
+// vertices, unlike the cross product of the first two edges.
+static Vec3 newell_normal(const Vec3* v, uint32_t n) {
+  Vec3 s;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Vec3& a = v[i];
+    const Vec3& b = v[(i + 1) % n];
+    s.x += (a.y - b.y) * (a.z + b.z);
+    s.y += (a.z - b.z) * (a.x + b.x);
+    s.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return s;
+}
+
+void Scene::finalize() {
+  for (Polygon& p : polygons) {
+    const Vec3* v = polygon_vertices(p);
+    // Newell's sums are translation-sensitive in floating point: centre them first.
+    Box3 box;
+    for (uint32_t i = 0; i < p.count; ++i) box.extend(v[i]);
+    const Vec3 c = box.center();
+    std::vector<Vec3> local(p.count);
+    for (uint32_t i = 0; i < p.count; ++i) local[i] = v[i] - c;
+    const Vec3 n = newell_normal(local.data(), p.count);
+    const double len = length(n);
+    p.normal = len > 0 ? n / len : Vec3{0, 0, 1};  // degenerate: coverage comes out 0
+    p.bound_center = c;
+    double r2 = 0;
+    for (uint32_t i = 0; i < p.count; ++i) r2 = std::fmax(r2, length_squared(v[i] - c));
+    p.bound_radius = std::sqrt(r2);
+  }
+}
+
+Box3 Scene::finite_bounds() const {
+  Box3 b;
+  for (const Sphere& s : spheres) {
+    b.extend(s.center - Vec3{s.radius, s.radius, s.radius});
+    b.extend(s.center + Vec3{s.radius, s.radius, s.radius});
+  }
+  for (const Polygon& p : polygons)
+    for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
+  return b;
+}
+
+}  // namespace ct

@@ -1,0 +1,123 @@
+// The scene model every loader fills and every stage reads: camera, materials, lights and
+// three primitive families (spheres, polygons, infinite planes). Primitive ids are one
+// index space: [0, S) spheres, [S, S+P) polygons, [S+P, S+P+L) planes.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/source_loc.h"
+#include "core/vec3.h"
+
+namespace ct {
+
+// How `fov_deg` is measured. NFF's angle spans the centres of the outer pixel rows and
+// columns, so pixel width = 2 tan(fov/2) / (res - 1); the usual convention spans the
+// image edges, pixel width = 2 tan(fov/2) / res. Both apply to the larger image dimension.
+enum class FovConvention { pixel_centers, image_edges };
+
+struct Camera {
+  Vec3 from{0, 0, 0};
+  Vec3 at{0, 0, -1};
+  Vec3 up{0, 1, 0};
+  double fov_deg = 45;
+  FovConvention fov_convention = FovConvention::image_edges;
+  int width = 512;
+  int height = 512;
+  double hither = 0;  // cones start this far from the eye along their axis
+  SourceLoc loc;
+};
+
+struct Material {
+  std::string name;
+  Vec3 color{1, 1, 1};
+  double kd = 1, ks = 0, shine = 1;
+  double transmittance = 0, ior = 1;  // read and kept; transmission is a later issue
+  SourceLoc loc;
+};
+
+struct Light {
+  Vec3 position;
+  Vec3 color{1, 1, 1};  // already scaled to the intensity the shader uses
+  double radius = 0;    // 0 = point light (hard shadows); spherical lights come later
+  bool casts_shadows = true;
+  SourceLoc loc;
+};
+
+struct Sphere {
+  Vec3 center;
+  double radius = 1;            // always > 0
+  bool inside_visible = false;  // NFF's negative radius: only the inside is seen
+  uint32_t material = 0;
+};
+
+// A planar polygon (triangles included) over the scene's vertex pool.
+struct Polygon {
+  uint32_t first = 0;  // index of the first vertex in Scene::vertices
+  uint32_t count = 0;  // >= 3
+  uint32_t material = 0;
+  bool has_vertex_normals = false;  // NFF "pp": Scene::normals[first .. first+count)
+  Vec3 normal;                      // unit geometric normal (Newell), set by finalize()
+  Vec3 bound_center;                // bounding sphere, set by finalize()
+  double bound_radius = 0;
+};
+
+struct Plane {
+  Vec3 point;
+  Vec3 normal;  // unit
+  uint32_t material = 0;
+};
+
+enum class PrimKind : uint8_t { sphere, polygon, plane };
+
+struct Scene {
+  std::string path;
+  Camera camera;
+  Vec3 background{0, 0, 0};
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  std::vector<Sphere> spheres;
+  std::vector<Polygon> polygons;
+  std::vector<Plane> planes;
+  std::vector<Vec3> vertices;
+  std::vector<Vec3> normals;  // parallel to `vertices` (zero where a polygon has none)
+  // Where each primitive was defined (same order as the arrays above).
+  std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
+  int tessellated_cylinders = 0;  // NFF "c" entities turned into polygons
+  std::vector<std::string> warnings;  // printed by the CLI after loading
+
+  uint32_t prim_count() const {
+    return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size());
+  }
+  PrimKind kind(uint32_t prim) const {
+    if (prim < spheres.size()) return PrimKind::sphere;
+    if (prim < spheres.size() + polygons.size()) return PrimKind::polygon;
+    return PrimKind::plane;
+  }
+  // Index within its own family.
+  uint32_t local_index(uint32_t prim) const {
+    if (prim < spheres.size()) return prim;
+    if (prim < spheres.size() + polygons.size()) return prim - static_cast<uint32_t>(spheres.size());
+    return prim - static_cast<uint32_t>(spheres.size() + polygons.size());
+  }
+  uint32_t material_of(uint32_t prim) const;
+  const SourceLoc& loc_of(uint32_t prim) const;
+  const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
+
+  // Computes polygon normals and bounding spheres. Loaders call it once at the end.
+  void finalize();
+  // Bounds of everything finite (planes excluded).
+  Box3 finite_bounds() const;
+};
+
+struct SceneLoadOptions {
+  int cylinder_segments = 16;  // facets around an NFF cylinder or cone
+  std::map<std::string, std::string> defines;  // -D key=value
+};
+
+// Loads .json, .nff, .obj, .ply or .off by extension. Throws SceneError (file:line:col).
+Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
+
+}  // namespace ct

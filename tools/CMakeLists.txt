@@ -1,0 +1,5 @@
+add_executable(conetrace conetrace/main.cpp)
+target_link_libraries(conetrace PRIVATE ct_shading CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(CONETRACE_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks measure; they never run as tests.
