@@ -14,6 +14,8 @@ option(CONETRACE_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Kernels rely on IEEE semantics (no -ffast-math): the extremes tests would catch it.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+add_compile_options(-Wno-restrict)
 if(CONETRACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

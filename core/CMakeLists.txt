@@ -9,14 +9,22 @@ add_library(ct_coverage STATIC
   coverage_plane.cpp
   coverage_polygon.cpp
   coverage_approx.cpp
-  coverage_mask.cpp)
+  coverage_mask.cpp
+  coverage_cap.cpp
+  coverage_disk.cpp
+  coverage_polygon_clip.cpp)
 target_link_libraries(ct_coverage PUBLIC ct_base)
 
 add_library(ct_scene_io STATIC
   json_reader.cpp
   scene_json.cpp
+  scene_json_shapes.cpp
   scene_nff.cpp
+  scene_io_text.cpp
+  polygon_util.cpp
   mesh_io_cgal.cpp
+  mesh_scan.cpp
+  mesh_scene.cpp
   tessellate.cpp
   scene_load.cpp)
 target_link_libraries(ct_scene_io PUBLIC ct_base PRIVATE CGAL::CGAL)
@@ -24,8 +32,10 @@ target_link_libraries(ct_scene_io PUBLIC ct_base PRIVATE CGAL::CGAL)
 add_library(ct_core STATIC
   camera.cpp
   cone_hit.cpp
+  ray_intersect.cpp
   film.cpp
   image_io_oiio.cpp
-  stats.cpp)
+  stats.cpp
+  progress.cpp)
 target_link_libraries(ct_core PUBLIC ct_base ct_coverage ct_scene_io
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE OpenImageIO::OpenImageIO)

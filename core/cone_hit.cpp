@@ -1,1 +1,138 @@
-// placeholder: filled in by the module's owner
+#include "core/cone_hit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/ray_intersect.h"
+
+namespace ct {
+
+const char* cone_kind_name(ConeKind k) {
+  switch (k) {
+    case ConeKind::primary: return "primary";
+    case ConeKind::shadow: return "shadow";
+    case ConeKind::reflection: return "reflection";
+    case ConeKind::refraction: return "refraction";
+    case ConeKind::block: return "block";
+    case ConeKind::count: break;
+  }
+  return "?";
+}
+
+bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
+  const uint32_t i = scene.local_index(prim);
+  switch (scene.kind(prim)) {
+    case PrimKind::sphere: {
+      const Sphere& s = scene.spheres[i];
+      return inout_sphere(cone, s.center, s.radius);
+    }
+    case PrimKind::polygon: {
+      const Polygon& p = scene.polygons[i];
+      return inout_polygon(cone, p.bound_center, p.bound_radius,
+                           scene.vertices[p.first], p.normal);
+    }
+    case PrimKind::plane: {
+      const Plane& p = scene.planes[i];
+      return inout_plane(cone, p.point, p.normal);
+    }
+  }
+  return false;
+}
+
+namespace {
+
+Vec3 centroid_direction(const ConeFrame& cone, const Coverage& c) {
+  const Vec3 local{c.cx * cone.tan_a, c.cy * cone.tan_a, 1.0};
+  return normalize(cone.frame.to_world(local));
+}
+
+// The representative point: where the ray from the apex through the covered part's
+// centroid meets the primitive. For a sphere the centroid ray can graze past the outline
+// (the centroid is a planar estimate), so fall back to the point of the outline nearest
+// to that ray, never a horizon point.
+bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t prim,
+                          const Vec3& dir, ConeHit* hit) {
+  Ray ray{cone.apex, dir, 0.0, INFINITY};
+  RayHit rh;
+  if (intersect_primitive(scene, prim, ray, &rh)) {
+    hit->point = rh.point;
+    hit->normal = rh.normal;
+    hit->depth = rh.t;
+    return true;
+  }
+  switch (scene.kind(prim)) {
+    case PrimKind::sphere: {
+      const Sphere& s = scene.spheres[scene.local_index(prim)];
+      const Vec3 oc = s.center - cone.apex;
+      const double t = std::max(dot(oc, dir), 0.0);
+      const Vec3 off = cone.apex + dir * t - s.center;
+      const double len = length(off);
+      const Vec3 n = len > 0 ? off / len : -dir;
+      hit->point = s.center + n * s.radius;
+      hit->normal = dot(n, dir) > 0 ? -n : n;
+      hit->depth = length(hit->point - cone.apex);
+      return true;
+    }
+    case PrimKind::polygon:
+    case PrimKind::plane: {
+      // Non-convex polygons: the centroid ray can miss the polygon itself but still meets
+      // its plane, which is where the covered part lies.
+      const uint32_t i = scene.local_index(prim);
+      const bool poly = scene.kind(prim) == PrimKind::polygon;
+      const Vec3 n = poly ? scene.polygons[i].normal : scene.planes[i].normal;
+      const Vec3 p0 = poly ? scene.vertices[scene.polygons[i].first] : scene.planes[i].point;
+      const double denom = dot(n, dir);
+      if (denom == 0) return false;
+      const double t = dot(n, p0 - cone.apex) / denom;
+      if (!(t > 0)) return false;
+      hit->point = cone.apex + dir * t;
+      Vec3 sn = poly ? polygon_shading_normal(scene, scene.polygons[i], hit->point) : n;
+      if (dot(sn, dir) > 0) sn = -sn;
+      hit->normal = sn;
+      hit->depth = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim,
+                   CoverageMethod method, ConeHit* hit, ConeCounters& counters) {
+  ++counters.coverage_evals;
+  const uint32_t i = scene.local_index(prim);
+  Coverage c;
+  switch (scene.kind(prim)) {
+    case PrimKind::sphere: {
+      const Sphere& s = scene.spheres[i];
+      c = coverage_sphere(cone, s.center, s.radius, method, true);
+      break;
+    }
+    case PrimKind::polygon: {
+      const Polygon& p = scene.polygons[i];
+      c = coverage_polygon(cone, scene.polygon_vertices(p), static_cast<int>(p.count), method, true);
+      break;
+    }
+    case PrimKind::plane: {
+      const Plane& p = scene.planes[i];
+      c = coverage_plane(cone, p.point, p.normal, method, true);
+      break;
+    }
+  }
+  // Below 1e-12 of the cone a "hit" is rounding noise of the kernels (a polygon edge-on
+  // outside the cone sums its sectors to ~1e-17, not to 0) and invisible in a float image.
+  if (!(c.fraction > kMinHitCoverage)) return false;
+  if (!representative_point(scene, cone, prim, centroid_direction(cone, c), hit)) return false;
+  // Depth range: measured along the axis from the apex, as z_near / z_far are.
+  const double z = dot(hit->point - cone.apex, cone.frame.w);
+  if (z < cone.z_near || z > cone.z_far) return false;
+  hit->prim = prim;
+  hit->coverage = std::min(c.fraction, 1.0);
+  hit->mask = c.fraction >= 1.0 ? kFullMask : c.mask;
+  hit->footprint = hit->depth * cone.tan_a;
+  ++counters.hits;
+  return true;
+}
+
+}  // namespace ct

@@ -28,6 +28,19 @@ using CoverageMask = uint64_t;
 constexpr int kMaskSamples = 64;
 constexpr CoverageMask kFullMask = ~CoverageMask(0);
 
+// A position in the cone's cross-section, in normalized tangent-plane coordinates (the cone
+// is the unit disk; see the top of this file).
+struct TangentPoint {
+  double x = 0, y = 0;
+};
+
+// Where mask sample i (0 <= i < kMaskSamples) lies for this cone: azimuth i * golden angle,
+// polar angle theta_i with 1 - cos(theta_i) = ((i + 0.5) / 64) (1 - cos a), so each sample
+// owns an equal solid angle. Spreads below 1e-4 rad use the planar positions
+// r = sqrt((i + 0.5) / 64), which differ from the true ones by O(a^2) (< 1e-8 relative).
+// These are exactly the positions the masks test.
+TangentPoint coverage_mask_sample(const ConeFrame& cone, int i);
+
 struct Coverage {
   double fraction = 0;    // in [0, 1]
   double cx = 0, cy = 0;  // centroid of the covered part (normalized tangent coordinates)

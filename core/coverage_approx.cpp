@@ -1,1 +1,203 @@
-// placeholder: filled in by the module's owner
+// The approx method: the paper's planar polynomial approximations.
+//
+// Everything is reduced to the unit disk and half-planes, as in Amanatides 1984:
+//  - circle / half-plane: fraction of a disk on the near side of a chord at signed distance
+//    x (in radii) from its centre. The exact fraction behaves like (1 + x)^(3/2) at the ends,
+//    which no polynomial in x follows: the best degree-7 odd one (f(+-1) exact, zero end
+//    slopes) is off by 0.0030, and a big disk's thin segment, scaled by its radius^2 in
+//    circle / circle, turns that into errors of ~0.02. So the polynomial is in
+//    s = sqrt(u), u = (1 + x) / 2: f = s^3 (c0 + c1 s^2 + c2 s^4) on u <= 1/2 and 1 - f(1 - u)
+//    above (odd around 1/2), minimax with f(1/2) = 1/2: max error 2.5e-5, relative error
+//    <= 0.15% (so thin segments stay right when scaled). One square root per evaluation;
+//  - circle / circle (spheres): the lens split by its radical line into a segment of each
+//    disk, each by the polynomial. The paper's plane for it, the cross-section through CP
+//    (cone circle T tan a against the outline R at distance SEP), measured 1e-3 / 0.13 /
+//    0.33 / 0.93 worst errors for spreads < 1e-3 / < 0.1 / < 0.5 / <= 1.4 (spheres near the
+//    apex: the outline in that plane is not R) and has no answer for centres behind the apex.
+//    We use the equal-area (Lambert azimuthal) plane instead: the cone's cap maps to a disk of
+//    exactly its area, the silhouette to a near-disk modelled by the disk over its exact
+//    extent on the symmetry line. All from the view's sines and cosines: no trigonometry;
+//  - plane: circle / half-plane with x = h / a, h the horizon's angular distance (the best
+//    of the tan, sin and angle ratios we measured: 0.04 at a = 1.4 against 0.21 for tan);
+//  - convex polygon: 1 - sum over edges of the disk's part beyond each edge line (the
+//    paper's per-edge estimate, exact in planar measure while no two of those parts overlap,
+//    i.e. while no vertex lies inside the disk). A polygon with every vertex inside the disk
+//    is measured by its shoelace area instead; otherwise the shoelace area bounds the result.
+// Areas are planar (in the cross-section or the tangent plane), not solid angles: the error
+// grows with the spread (see the tests for the measured bounds).
+#include <cmath>
+
+#include "core/coverage_detail.h"
+
+namespace ct::coverage_detail {
+namespace {
+
+// f(u) = u^(3/2) (c0 + c1 u + c2 u^2) on [0, 1/2] (minimax with f(1/2) = 1/2).
+constexpr double kHalfplaneCoef[3] = {1.6950863449028375, -0.48565234287471776, -0.15218644436953443};
+
+}  // namespace
+
+double approx_halfplane_fraction(double u) {
+  u = std::fmin(1.0, std::fmax(0.0, u));
+  const bool upper = u > 0.5;
+  const double v = upper ? 1.0 - u : u;
+  const double* c = kHalfplaneCoef;
+  const double p = v * std::sqrt(v) * (c[0] + v * (c[1] + v * c[2]));
+  return upper ? 1.0 - p : p;
+}
+
+double approx_lens_fraction(double dist, double r2, double gap) {
+  if (gap >= 1.0) return 0.0;           // disjoint
+  if (gap <= -1.0) return 1.0;          // unit disk inside the other
+  if (dist + r2 <= 1.0) return r2 * r2;  // the other inside the unit disk
+  // Radical line at x_r from the unit disk's centre: (dist^2 + 1 - r2^2) / (2 dist) with
+  // dist^2 - r2^2 = gap (dist + r2), exact when r2 >> 1.
+  const double x_r = (gap * (dist + r2) + 1.0) / (2.0 * dist);
+  // The other disk's part reaches x_r - gap = (1 - gap^2) / (2 dist) past its near edge.
+  const double height2 = (1.0 - gap) * (1.0 + gap) / (2.0 * dist);
+  const double f = approx_halfplane_fraction(0.5 * (1.0 - x_r)) +
+                   r2 * r2 * approx_halfplane_fraction(0.5 * height2 / r2);
+  return std::fmin(std::fmin(1.0, r2 * r2), std::fmax(0.0, f));
+}
+
+namespace {
+
+// 2 sin(x/2) from sin x and cos x, without cancellation on either side of pi/2.
+double chord_of(double sin_x, double cos_x) {
+  if (cos_x > 0) return sin_x * std::sqrt(2.0 / (1.0 + cos_x));
+  return std::copysign(std::sqrt(2.0 * (1.0 - cos_x)), sin_x);
+}
+
+}  // namespace
+
+Coverage sphere_approx(const ConeFrame& cone, const SphereView& s) {
+  // Equal-area (Lambert azimuthal) plane: polar angle theta -> radius 2 sin(theta / 2). The
+  // cap maps to a disk of exactly its area; the silhouette's image is modelled as the disk
+  // spanning its exact extent on the symmetry line, [2 sin(g/2), 2 sin((gamma + beta)/2)].
+  Coverage out;
+  const double R = s.radius, L = s.tangent, z = s.z, rho = s.rho, d2 = s.d * s.d;
+  const double ra = std::sqrt(2.0 * cone.versin_a);
+  const double lo = chord_of(s.sin_gap, s.cos_gap) / ra;
+  const double hi = chord_of((rho * L + z * R) / d2, (z * L - rho * R) / d2) / ra;
+  // Past the antipode of the axis (gamma + beta > pi) the image is no longer a disk: its far
+  // edge is the projection's rim.
+  const double far = (rho * L + z * R < 0) ? 2.0 / ra : hi;
+  out.fraction = approx_lens_fraction(0.5 * (lo + far), 0.5 * (far - lo), lo);
+  if (out.fraction > 0 && out.fraction < 1 && rho > 0) {
+    // Midpoint of the exact covered interval on the symmetry line (tangent coordinates):
+    // inside the covered part, which is convex and symmetric about that line.
+    const double T = cone.tan_a;
+    const double t_lo = s.sin_gap / (s.cos_gap * T);
+    const double cos_far = z * L - rho * R;
+    const double t_hi = cos_far > 0 ? (rho * L + z * R) / (cos_far * T) : INFINITY;
+    const double c = std::fmin(1.0, 0.5 * (std::fmax(t_lo, -1.0) + std::fmin(t_hi, 1.0)));
+    out.cx = c * s.x / rho, out.cy = c * s.y / rho;
+  }
+  return out;
+}
+
+Coverage plane_approx(const ConeFrame& cone, const PlaneView& v) {
+  Coverage out;
+  if (!(v.mxy > 0)) {
+    out.fraction = v.mz > 0 ? 1.0 : 0.0;
+    return out;
+  }
+  const double x = v.h / cone.half_angle;  // the horizon's angular distance, in spreads
+  if (x >= 1.0) {
+    out.fraction = 1.0;
+    return out;
+  }
+  if (x <= -1.0) return out;
+  out.fraction = approx_halfplane_fraction(0.5 * (1.0 + x));
+  // Planar centroid of the covered segment {p.e >= -xt} in tangent coordinates: the moment
+  // exact, the area the polynomial's; kept inside the segment, where the true centroid is.
+  const double xt = v.mz / (v.mxy * cone.tan_a);  // tan(h) / tan(a)
+  const double s2 = (1.0 - xt) * (1.0 + xt);
+  double c = (2.0 / 3.0) * s2 * std::sqrt(std::fmax(s2, 0.0)) / (kPi * out.fraction);
+  if (!(c > -xt && c < 1.0)) c = 0.5 * (1.0 - xt);
+  out.cx = c * v.mx / v.mxy, out.cy = c * v.my / v.mxy;
+  return out;
+}
+
+bool projected_is_convex(const ProjectedPolygon& poly) {
+  // Turns of one sign and edge directions whose x components change sign at most twice
+  // (which rules out star polygons that turn consistently but wind twice).
+  const int n = poly.size();
+  int turn_sign = 0, flips = 0, prev_sx = 0, first_sx = 0;
+  for (int i = 0; i < n; ++i) {
+    const TangentPoint& a = poly[i];
+    const TangentPoint& b = poly[(i + 1) % n];
+    const TangentPoint& c = poly[(i + 2) % n];
+    const double ex = b.x - a.x, ey = b.y - a.y, fx = c.x - b.x, fy = c.y - b.y;
+    const double cr = ex * fy - ey * fx;
+    const int s = (cr > 0) - (cr < 0);
+    if (s != 0) {
+      if (turn_sign != 0 && s != turn_sign) return false;
+      turn_sign = s;
+    }
+    const int sx = (ex > 0) - (ex < 0);
+    if (sx != 0) {
+      if (prev_sx != 0 && sx != prev_sx) ++flips;
+      if (first_sx == 0) first_sx = sx;
+      prev_sx = sx;
+    }
+  }
+  if (prev_sx != 0 && first_sx != 0 && prev_sx != first_sx) ++flips;
+  return flips <= 2;
+}
+
+Coverage polygon_approx(const ConeFrame& cone, const ProjectedPolygon& poly) {
+  Coverage out;
+  const int n = poly.size();
+  const double area2 = projected_area2(poly);
+  if (area2 == 0) return out;
+  const double sigma = area2 > 0 ? 1.0 : -1.0;
+  const double shoelace_fraction = std::fabs(area2) / (2.0 * kPi);
+  bool all_inside = true;
+  for (int i = 0; i < n && all_inside; ++i) all_inside = poly[i].x * poly[i].x + poly[i].y * poly[i].y <= 1.0;
+  if (all_inside) {
+    // Polygon centroid by the shoelace moments.
+    double mx = 0, my = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+      const double cr = poly[j].x * poly[i].y - poly[j].y * poly[i].x;
+      mx += cr * (poly[j].x + poly[i].x), my += cr * (poly[j].y + poly[i].y);
+    }
+    out.fraction = std::fmin(1.0, shoelace_fraction);
+    out.cx = mx / (3.0 * area2), out.cy = my / (3.0 * area2);
+    return out;
+  }
+  double outside = 0, mx = 0, my = 0;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const TangentPoint p = poly[j], q = poly[i];
+    const double dx = q.x - p.x, dy = q.y - p.y;
+    const double len = std::sqrt(dx * dx + dy * dy);
+    if (!(len > 0)) continue;
+    // Distance of the centre from the edge's line, > 0 inside; p x d rather than p x q,
+    // which cancels for the short edges that clipping leaves.
+    const double x_e = sigma * (p.x * dy - p.y * dx) / len;
+    if (x_e <= -1.0) return out;                               // the disk is beyond this edge
+    if (x_e >= 1.0) continue;
+    outside += approx_halfplane_fraction(0.5 * (1.0 - x_e));
+    // The segment beyond the edge: moment (2/3)(1 - x_e^2)^(3/2) along the outward normal.
+    const double m = (2.0 / 3.0) * std::pow((1.0 - x_e) * (1.0 + x_e), 1.5) / len * sigma;
+    mx -= m * dy, my += m * dx;
+  }
+  out.fraction = std::fmax(0.0, std::fmin(std::fmin(1.0, shoelace_fraction), 1.0 - outside));
+  if (out.fraction <= 0 || out.fraction >= 1) return out;
+  // The per-edge model's centroid, when it lies in the covered part (it is exact while the
+  // subtracted segments do not overlap); otherwise the exact planar moments.
+  TangentPoint c{mx / (kPi * out.fraction), my / (kPi * out.fraction)};
+  bool inside = c.x * c.x + c.y * c.y < 1.0;
+  for (int i = 0, j = n - 1; i < n && inside; j = i++) {
+    const TangentPoint p = poly[j], q = poly[i];
+    inside = sigma * ((q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x)) > 0;
+  }
+  if (!inside) {
+    const FanSum fan = polygon_disk_fan(cone, poly);
+    if (fan.area != 0) c = {fan.mx / fan.area, fan.my / fan.area};
+  }
+  out.cx = c.x, out.cy = c.y;
+  return out;
+}
+
+}  // namespace ct::coverage_detail

@@ -1,1 +1,157 @@
-// placeholder: filled in by the module's owner
+// Cone vs sphere: the quick in/out test, the exact coverage (overlap of the cone's cap and
+// the sphere's silhouette cap, in solid angle), the shading point and the mask test.
+//
+// Numerics. Everything is derived from the centre in frame coordinates (x, y, z), rho =
+// |(x, y)|, d = |c| and the tangent length L = sqrt((d - R)(d + R)); no angle is formed as a
+// difference of large angles:
+//  - the gap g = gamma - beta (axis to silhouette) from sin g = (rho - R)(rho + R) /
+//    (rho L + z R) (z > 0; for z <= 0 the direct (rho L - z R) / d^2 has no cancellation) and
+//    cos g = (z L + rho R) / d^2: at a = 1e-9 the lens depends on g to 1e-9 relative;
+//  - the chord between the two boundary circles at distance h1 from the axis,
+//    tan h1 = ((L - z) + z versin_a) / (cos_a rho), i.e. (cos beta - cos a cos gamma) /
+//    (cos a sin gamma) with cos beta - cos gamma = (L - z)/d written as
+//    (rho - R)(rho + R) / ((L + z) d) when z > 0;
+//  - each cap's part beyond that chord from cap_segment_from_chord (quadrature where the
+//    closed form would cancel).
+#include <cmath>
+
+#include "core/coverage_detail.h"
+
+namespace ct {
+
+using namespace coverage_detail;
+
+namespace coverage_detail {
+
+SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius, bool with_angles) {
+  SphereView s;
+  const Vec3 c = cone.frame.to_local(center - cone.apex);
+  s.x = c.x, s.y = c.y, s.z = c.z, s.radius = radius;
+  s.rho = std::sqrt(c.x * c.x + c.y * c.y);
+  s.d = std::sqrt(s.rho * s.rho + c.z * c.z);
+  if (s.d <= radius) {
+    s.apex_inside = true;
+    return s;
+  }
+  const double R = radius, rho = s.rho, z = c.z, d2 = s.d * s.d;
+  const bool rho_ge_r = rho >= R;
+  // L^2 = d^2 - R^2 = (rho - R)(rho + R) + z^2: two positive terms when rho >= R (a big
+  // sphere grazing the axis: d - R would cancel); otherwise only d ~ R cancels, which is the
+  // input's own uncertainty (the apex within rounding of the surface).
+  s.tangent = std::sqrt(rho_ge_r ? (s.rho - R) * (s.rho + R) + c.z * c.z : (s.d - R) * (s.d + R));
+  const double L = s.tangent;
+  s.sin_gap = z > 0 ? (rho - R) * (rho + R) / (rho * L + z * R) : (rho * L - z * R) / d2;
+  s.cos_gap = (z * L + rho * R) / d2;
+  if (with_angles) {
+    s.beta = std::atan2(R, L);
+    s.gamma = std::atan2(rho, z);
+    s.gap = std::atan2(s.sin_gap, s.cos_gap);
+  }
+  return s;
+}
+
+double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s) {
+  const double a = cone.half_angle;
+  if (s.gap >= a) return 0.0;                  // silhouette entirely outside the cone
+  if (s.gap <= -a) return 1.0;                 // cone inside the silhouette
+  const double R = s.radius, d = s.d, L = s.tangent, z = s.z, rho = s.rho;
+  if (s.gamma + s.beta <= a) {                 // silhouette inside the cone
+    const double versin_b = R * R / (d * (d + L));  // 1 - L/d without cancellation
+    return std::fmin(1.0, versin_b / cone.versin_a);
+  }
+  // Lens. Chord at h1 from the axis (towards the centre): sin h1, cos h1 from tan h1.
+  const double l_minus_z = z > 0 ? (rho - R) * (rho + R) / (L + z) : L - z;
+  const double num = l_minus_z + z * cone.versin_a;
+  const double den = cone.cos_a * rho;
+  const double hyp = std::sqrt(num * num + den * den);
+  if (!(hyp > 0)) return 0.0;
+  const double sh1 = num / hyp, ch1 = den / hyp;
+  // sin(a - h1) sin(a + h1) = (sin a cos h1)^2 - (cos a sin h1)^2 = sin^2(l) cos^2(h1):
+  // rounding can push it below 0 at tangency, where the lens degenerates continuously.
+  const double p = cone.sin_a * ch1, q = cone.cos_a * sh1;
+  const double y1 = std::sqrt(std::fmax((p - q) * (p + q), 0.0));
+  // The chord seen from the sphere's centre: h2 = gamma - h1.
+  const double sg = rho / d, cg = z / d;
+  const double sh2 = sg * ch1 - cg * sh1, ch2 = cg * ch1 + sg * sh1;
+  const double y2 = ch1 > 0 ? std::fmax(y1 * ch2 / ch1, 0.0) : 0.0;
+  const double x2 = (L / d) * sh2;
+  const double t_a = tan2_half_from_versin(cone.versin_a);
+  const double t_b = R * R / ((d + L) * (d + L));  // tan^2(beta/2) = (d - L)/(d + L)
+  const double area = cap_segment_from_chord(t_a, y1, q) + cap_segment_from_chord(t_b, y2, x2);
+  return std::fmin(1.0, std::fmax(0.0, area / cone.cap_area));
+}
+
+bool sphere_contains(const ConeFrame& cone, const SphereView& s, TangentPoint p) {
+  // D = (T p, 1) meets the sphere iff D.c >= |D| L. Written as
+  //   T p.(x, y) + (z - L) - L (|D| - 1) >= 0
+  // with z - L = (R - rho)(R + rho) / (z + L) for z > 0 and |D| - 1 = u / (sqrt(1 + u) + 1):
+  // each term is accurate on the scale of the cone, so thin cones classify correctly.
+  const double T = cone.tan_a;
+  const double z_minus_l =
+      s.z > 0 ? (s.radius - s.rho) * (s.radius + s.rho) / (s.z + s.tangent) : s.z - s.tangent;
+  const double u = T * T * (p.x * p.x + p.y * p.y);
+  const double norm_minus_1 = u / (std::sqrt(1.0 + u) + 1.0);
+  return T * (p.x * s.x + p.y * s.y) + z_minus_l - s.tangent * norm_minus_1 >= 0;
+}
+
+TangentPoint sphere_centroid(const ConeFrame& cone, const SphereView& s) {
+  if (!(s.rho > 0)) return {};
+  // The covered part is symmetric about the line through the axis and the centre, and
+  // convex; on that line it is exactly [max(lo, -1), min(hi, 1)] with lo = tan(g) / T and
+  // hi = tan(gamma + beta) / T (or +inf past the horizon). The silhouette is modelled as the
+  // disk spanning [lo, hi] (exact for thin cones), its planar lens centroid clamped there.
+  const double T = cone.tan_a, R = s.radius, L = s.tangent, z = s.z, rho = s.rho;
+  const double lo = s.sin_gap / (s.cos_gap * T);
+  const double cos_far = z * L - rho * R;  // cos(gamma + beta) d^2
+  const double hi = cos_far > 0 ? (rho * L + z * R) / (cos_far * T) : INFINITY;
+  const double lo_c = std::fmax(lo, -1.0), hi_c = std::fmin(hi, 1.0);
+  double c = unit_disk_lens_centroid(lo, hi);
+  if (!(c > lo_c && c < hi_c)) c = 0.5 * (lo_c + hi_c);
+  return {c * s.x / rho, c * s.y / rho};
+}
+
+}  // namespace coverage_detail
+
+bool inout_sphere(const ConeFrame& cone, const Vec3& center, double radius) {
+  // The paper's test: miss when SEP > T tan A + R / cos A. It is exact for the infinite
+  // double cone, hence conservative for ours; a sphere entirely behind the apex plane is seen
+  // by no direction of the cone (a < pi/2). The slack covers the kernels' rounding.
+  const Vec3 c = center - cone.apex;
+  const double t = dot(c, cone.frame.w);
+  const double sep = length(c - cone.frame.w * t);
+  const double reach = t * cone.tan_a + radius * cone.inv_cos_a;
+  const double slack = 1e-12 * (sep + std::fabs(t) * cone.tan_a + radius * cone.inv_cos_a);
+  if (sep > reach + slack) return false;
+  return !(t < -radius * (1.0 + 1e-12));
+}
+
+Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius,
+                         CoverageMethod method, bool want_mask) {
+  const bool approx = method == CoverageMethod::approx;
+  const SphereView s = view_sphere(cone, center, radius, !approx);
+  Coverage out;
+  if (s.apex_inside) {
+    out.fraction = 1.0;
+    out.mask = want_mask ? kFullMask : 0;
+    return out;
+  }
+  if (!(cone.tan_a > 0)) {  // a ray: is the axis inside the silhouette?
+    out.fraction = s.sin_gap < 0 ? 1.0 : 0.0;
+    out.mask = want_mask && out.fraction > 0 ? kFullMask : 0;
+    return out;
+  }
+  if (approx) {
+    out = sphere_approx(cone, s);
+  } else {
+    out.fraction = sphere_fraction_exact(cone, s);
+    if (out.fraction > 0 && out.fraction < 1) {
+      const TangentPoint c = sphere_centroid(cone, s);
+      out.cx = c.x, out.cy = c.y;
+    }
+  }
+  if (want_mask)
+    out.mask = mask_for(cone, out.fraction, [&](TangentPoint p) { return sphere_contains(cone, s, p); });
+  return out;
+}
+
+}  // namespace ct

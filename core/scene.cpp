@@ -39,13 +39,14 @@ static Vec3 newell_normal(const Vec3* v, uint32_t n) {
 }
 
 void Scene::finalize() {
+  std::vector<Vec3> local;
   for (Polygon& p : polygons) {
     const Vec3* v = polygon_vertices(p);
     // Newell's sums are translation-sensitive in floating point: centre them first.
     Box3 box;
     for (uint32_t i = 0; i < p.count; ++i) box.extend(v[i]);
     const Vec3 c = box.center();
-    std::vector<Vec3> local(p.count);
+    local.resize(p.count);
     for (uint32_t i = 0; i < p.count; ++i) local[i] = v[i] - c;
     const Vec3 n = newell_normal(local.data(), p.count);
     const double len = length(n);

@@ -21,7 +21,7 @@ enum class FovConvention { pixel_centers, image_edges };
 struct Camera {
   Vec3 from{0, 0, 0};
   Vec3 at{0, 0, -1};
-  Vec3 up{0, 1, 0};
+  Vec3 up{0, 0, 1};  // z up, as in every SPD scene and the JSON format's default
   double fov_deg = 45;
   FovConvention fov_convention = FovConvention::image_edges;
   int width = 512;
@@ -85,7 +85,7 @@ struct Scene {
   std::vector<Vec3> normals;  // parallel to `vertices` (zero where a polygon has none)
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
-  int tessellated_cylinders = 0;  // NFF "c" entities turned into polygons
+  int tessellated_cylinders = 0;  // cylinders and cones (NFF "c", JSON) turned into polygons
   std::vector<std::string> warnings;  // printed by the CLI after loading
 
   uint32_t prim_count() const {

@@ -1,1 +1,52 @@
-// placeholder: filled in by the module's owner
+// load_scene(): picks the reader by the file's extension (case-insensitive) and checks the
+// options every reader relies on. Also the default view for scenes without a camera.
+#include <cmath>
+#include <numbers>
+
+#include "core/scene_loaders.h"
+
+namespace ct {
+
+Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
+  const std::string ext = io::extension_lower(path);
+  const SourceLoc where{std::make_shared<const std::string>(path), 0, 0};
+  if (ext != "json" && ext != "nff" && ext != "obj" && ext != "ply" && ext != "off")
+    io::fail(where, (ext.empty() ? std::string("the file name has no extension")
+                                 : "unknown scene file extension '." + ext + "'") +
+                        "; expected one of .json, .nff, .obj, .ply, .off (any case)");
+  if (options.cylinder_segments < 3 || options.cylinder_segments > 4096)
+    io::fail(where, "cylinder_segments must be 3..4096, got " +
+                        std::to_string(options.cylinder_segments));
+  if (ext == "obj" || ext == "ply" || ext == "off") return load_mesh_scene(path, options);
+  const io::TextFile file = io::read_text_file(path);
+  if (ext == "nff") return load_nff_scene(file, options);
+  return load_json_scene(file, options);
+}
+
+// Looks at the bounding box from the direction (1, -2, 1) (right, front and above in a
+// z-up world: a three-quarter view that shows three faces of a box), z up, 45 degrees,
+// from far enough that the bounding sphere fits the view; one light at the eye, so that
+// everything visible is lit.
+void frame_default_view(Scene& scene) {
+  const Box3 b = scene.finite_bounds();
+  Vec3 center{0, 0, 0};
+  double radius = 1;
+  if (!b.empty()) {
+    center = b.center();
+    radius = std::fmax(0.5 * length(b.extent()), 1e-6 * std::fmax(1.0, length(center)));
+  }
+  Camera& c = scene.camera;
+  c.fov_deg = 45;
+  c.fov_convention = FovConvention::image_edges;
+  c.up = {0, 0, 1};
+  c.at = center;
+  const double distance = 1.1 * radius / std::sin(c.fov_deg * std::numbers::pi / 360);
+  c.from = center + normalize(Vec3{1, -2, 1}) * distance;
+  c.width = c.height = 512;
+  c.hither = 0;
+  Light l;
+  l.position = c.from;
+  scene.lights.push_back(l);
+}
+
+}  // namespace ct

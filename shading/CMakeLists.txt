@@ -1,3 +1,13 @@
 # shading/: compositing, materials, lights, integrators, colour.
-add_library(ct_shading STATIC composite.cpp phong.cpp integrator.cpp integrator_cone.cpp integrator_ray.cpp color_ocio.cpp)
+add_library(ct_shading STATIC
+  composite.cpp
+  phong.cpp
+  integrator.cpp
+  integrator_cone.cpp
+  integrator_ray.cpp
+  color_ocio.cpp)
 target_link_libraries(ct_shading PUBLIC ct_accel ct_core TBB::tbb PRIVATE OpenColorIO::OpenColorIO)
+target_compile_definitions(ct_shading PRIVATE CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The shipped OCIO config goes beside the binaries: build/share/conetrace/ocio/.
+configure_file(ocio/config.ocio ${CMAKE_BINARY_DIR}/share/conetrace/ocio/config.ocio COPYONLY)

@@ -1,1 +1,104 @@
-// placeholder
+#include "shading/composite.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace ct {
+
+const char* composite_name(CompositeMethod m) { return m == CompositeMethod::mask ? "mask" : "scalar"; }
+
+namespace {
+
+// Depth order, ties broken by primitive id so that the order never depends on the order
+// in which an accelerator delivered the candidates.
+bool closer(const ConeHit& a, const ConeHit& b) {
+  return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
+}
+
+// Same plane (normals parallel, offsets equal to a relative tolerance) and same material.
+bool coplanar_same_material(const Scene& scene, uint32_t a, uint32_t b) {
+  if (scene.kind(a) != PrimKind::polygon || scene.kind(b) != PrimKind::polygon) return false;
+  const Polygon& pa = scene.polygons[scene.local_index(a)];
+  const Polygon& pb = scene.polygons[scene.local_index(b)];
+  if (pa.material != pb.material) return false;
+  if (std::fabs(dot(pa.normal, pb.normal)) < 1.0 - 1e-9) return false;
+  const double offset = dot(pa.normal, scene.vertices[pb.first] - scene.vertices[pa.first]);
+  const double scale = std::max(pa.bound_radius, pb.bound_radius);
+  return std::fabs(offset) <= 1e-9 * scale;
+}
+
+}  // namespace
+
+void HitList::insert(const ConeHit& hit) {
+  if (size_ == capacity_) {
+    if (!closer(hit, hits_[size_ - 1])) return;
+    --size_;  // drop the farthest
+  }
+  int i = size_++;
+  while (i > 0 && closer(hit, hits_[i - 1])) {
+    hits_[i] = hits_[i - 1];
+    --i;
+  }
+  hits_[i] = hit;
+}
+
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out, uint64_t* merges) {
+  std::sort(all.begin(), all.end(), closer);
+  out->clear();
+  // Merge in depth order into the nearest hit of each flat surface. A sample point on a
+  // shared edge may land in both masks, so a couple of common bits are allowed.
+  size_t kept = 0;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const ConeHit& h = all[i];
+    bool merged = false;
+    for (size_t j = 0; j < kept && !merged; ++j) {
+      ConeHit& k = all[j];
+      if (std::popcount(k.mask & h.mask) > 2 || !coplanar_same_material(scene, k.prim, h.prim)) continue;
+      const double w = k.coverage + h.coverage;
+      k.point = (k.point * k.coverage + h.point * h.coverage) / w;
+      k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
+      k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
+      k.footprint = std::max(k.footprint, h.footprint);
+      k.coverage = std::min(w, 1.0);
+      k.mask |= h.mask;
+      merged = true;
+      if (merges) ++*merges;
+    }
+    if (!merged) all[kept++] = h;
+  }
+  all.resize(kept);
+  // A merged hit's depth moves within its surface: restore the order before truncating.
+  std::sort(all.begin(), all.end(), closer);
+  for (const ConeHit& h : all) {
+    if (out->size() == out->capacity()) break;
+    out->insert(h);
+  }
+}
+
+double composite_weights(const HitList& hits, CompositeMethod method, double* weights) {
+  double alpha = 0;
+  CoverageMask covered = 0;
+  for (int i = 0; i < hits.size(); ++i) {
+    const ConeHit& h = hits[i];
+    double v;
+    if (method == CompositeMethod::scalar) {
+      v = h.coverage * (1.0 - alpha);
+    } else {
+      const int own = std::popcount(h.mask);
+      if (own > 0) {
+        v = h.coverage * std::popcount(h.mask & ~covered) / own;
+      } else {
+        // Smaller than the sample spacing: assume it is as hidden as the cone on average.
+        v = h.coverage * (1.0 - std::popcount(covered) / double(kMaskSamples));
+      }
+      covered |= h.mask;
+    }
+    v = std::clamp(v, 0.0, 1.0 - alpha);
+    weights[i] = v;
+    alpha += v;
+  }
+  return std::min(alpha, 1.0);
+}
+
+}  // namespace ct

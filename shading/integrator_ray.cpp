@@ -1,1 +1,82 @@
-// placeholder
+// Ray mode: N rays spread over each primary cone's cap (N = 1: the centre ray), each
+// shaded at its exact hit point and averaged. The baseline for speed and, at high N, the
+// reference for what cones compute: sample directions are uniform in solid angle over the
+// same cap the coverage kernels measure.
+#include <cmath>
+#include <cstdint>
+
+#include "shading/integrator.h"
+#include "shading/phong.h"
+#include "shading/shadow_rays.h"
+
+namespace ct {
+
+namespace {
+
+// A per-pixel rotation of the sample spiral (deterministic: a hash of the pixel), so
+// neighbouring pixels do not share one sampling pattern's structured error.
+double pixel_rotation(int x, int y) {
+  uint64_t h = static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<uint64_t>(y) + 0x632BE59BD9B4E019ull);
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  h ^= h >> 33;
+  return (h >> 11) * (1.0 / 9007199254740992.0) * 2.0 * M_PI;
+}
+
+class RayRenderer final : public PixelRenderer {
+ public:
+  RayRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
+      : scene_(scene), accel_(accel), camera_(camera), o_(o) {}
+
+  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override {
+    const Cone cone = camera_.primary_cone(x, y);
+    const ConeFrame frame = ConeFrame::from(cone);
+    const int n = std::max(1, o_.spp);
+    const double golden = M_PI * (3.0 - std::sqrt(5.0));
+    const double rot = pixel_rotation(x, y);
+    PixelResult px;
+    int hits = 0;
+    double depth_sum = 0;
+    for (int k = 0; k < n; ++k) {
+      Vec3 dir = cone.dir;
+      if (n > 1) {
+        // Sunflower spiral, equal solid angle per sample: 1 - cos(theta) = u (1 - cos a).
+        const double u = (k + 0.5) / n;
+        const double vers = u * frame.versin_a;  // 1 - cos(theta)
+        const double sin_t = std::sqrt(vers * (2.0 - vers));
+        const double phi = rot + k * golden;
+        dir = normalize(frame.frame.to_world({sin_t * std::cos(phi), sin_t * std::sin(phi), 1.0 - vers}));
+      }
+      Ray ray{cone.origin, dir, cone.t_min * dot(cone.dir, camera_.forward()) / dot(dir, camera_.forward()), INFINITY};
+      RayHit hit;
+      ++counters.primary_rays;
+      if (!accel_.ray_closest(ray, &hit, &counters.ray_tests)) continue;
+      ++counters.ray_hits;
+      ++hits;
+      depth_sum += hit.t;
+      const Material& m = scene_.materials[scene_.material_of(hit.prim)];
+      const ShadowRays shadows(accel_, hit.prim, o_.shadows, counters);
+      px.rgb += shade_phong(scene_, m, hit.point, hit.normal, -dir, m.shine, shadows);
+    }
+    px.alpha = static_cast<double>(hits) / n;
+    px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);
+    px.depth = hits ? depth_sum / hits : 0;
+    if (trace) trace->cone = cone;
+    return px;
+  }
+
+ private:
+  const Scene& scene_;
+  const Accel& accel_;
+  const CameraModel& camera_;
+  RenderOptions o_;
+};
+
+}  // namespace
+
+std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel& accel,
+                                                 const CameraModel& camera, const RenderOptions& o) {
+  return std::make_unique<RayRenderer>(scene, accel, camera, o);
+}
+
+}  // namespace ct

@@ -8,3 +8,8 @@ function(ct_test name)
 endfunction()
 
 add_subdirectory(unit)
+
+# CLI tests: the binary end to end under pytest.
+add_test(NAME cli
+  COMMAND python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli --conetrace $<TARGET_FILE:conetrace>)
+set_tests_properties(cli PROPERTIES TIMEOUT 1800)

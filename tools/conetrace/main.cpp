@@ -1,1 +1,49 @@
-int main() { return 0; }
+// conetrace: the command line. `conetrace render SCENE ...` renders one image with one
+// cone per pixel (or N rays per pixel), `conetrace compare A B` measures image errors.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/source_loc.h"
+#include "tools/conetrace/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "conetrace: ray tracing with cones (Amanatides 1984). One cone per pixel gives "
+      "anti-aliasing from exact fractional coverage; ray mode is the baseline."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("conetrace ") + CONETRACE_VERSION);
+  ct::cli::RenderArgs render;
+  ct::cli::CompareArgs compare;
+  ct::cli::add_render_command(app, render);
+  ct::cli::add_compare_command(app, compare);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // every bad input exits 2
+  }
+  try {
+    if (app.got_subcommand("render")) return ct::cli::run_render(render, argv[0]);
+    if (app.got_subcommand("compare")) return ct::cli::run_compare(compare);
+  } catch (const ct::SceneError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const ct::cli::UsageError& e) {
+    std::fprintf(stderr, "conetrace: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "conetrace: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

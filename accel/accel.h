@@ -1,0 +1,77 @@
+// The accelerator interface: which primitives must a cone test, and what does a ray hit.
+// Every strategy is conservative (never drops a primitive the cone touches); brute force
+// is the oracle the others are tested against.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/cone.h"
+#include "core/cone_hit.h"
+#include "core/ray_intersect.h"
+#include "core/scene.h"
+
+namespace ct {
+
+enum class AccelKind { brute, embree_box, embree_fatray, automatic };
+const char* accel_name(AccelKind k);
+
+// Receives candidate primitive ids. Cheap to call: a function pointer and a context.
+class CandidateSink {
+ public:
+  template <class F>
+    requires(!std::is_same_v<std::remove_cv_t<F>, CandidateSink>)
+  explicit CandidateSink(F& f)
+      : ctx_(&f), fn_([](void* c, uint32_t prim) { (*static_cast<F*>(c))(prim); }) {}
+  void operator()(uint32_t prim) const { fn_(ctx_, prim); }
+
+ private:
+  void* ctx_;
+  void (*fn_)(void*, uint32_t);
+};
+
+struct BuildInfo {
+  double build_s = 0;
+  uint64_t memory_bytes = 0;  // accelerator memory, as reported by the library
+  std::string description;
+};
+
+// What the accelerator may know about the cones it will be asked about (all primary cones
+// share the eye and one spread: fat rays exploit it), and how it may trace rays.
+struct CullingHints {
+  Vec3 eye;
+  double primary_tan_spread = 0;
+  // Rays through Embree's float triangles for convex polygons: ~1.3x faster rays (SPD,
+  // BENCHMARKS.md), but near an edge an answer can differ from brute force's double test.
+  bool float_triangles = false;
+};
+
+class Accel {
+ public:
+  virtual ~Accel() = default;
+  virtual AccelKind kind() const = 0;
+  const BuildInfo& build_info() const { return build_; }
+
+  // Calls `sink` once for every primitive that may touch the cone within its depth range.
+  virtual void cone_candidates(const ConeFrame& cone, ConeKind kind,
+                               const CandidateSink& sink) const = 0;
+  // Closest hit along the ray; counts the primitives it tested in *tests when known.
+  virtual bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const = 0;
+  // Any hit in (t_min, t_max), ignoring `self` where it cannot block (see occludes()).
+  virtual bool ray_occluded(const Ray& ray, uint32_t self, uint64_t* tests) const = 0;
+
+ protected:
+  BuildInfo build_;
+};
+
+std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene);
+std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
+// What `automatic` resolves to for this scene.
+AccelKind choose_accel(const Scene& scene);
+// Builds the requested accelerator (`automatic` picks by scene statistics).
+std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
+
+}  // namespace ct

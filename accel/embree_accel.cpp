@@ -1,0 +1,68 @@
+// The Embree-backed accelerators behind --accel:
+//  embree-box     every cone through the cone BVH (rtcBuildBVH + our cone traversal);
+//  embree-fatray  primary cones through fat rays, every other cone kind through the cone BVH;
+// both trace rays (ray mode, hard shadows) through the Embree ray scene. Infinite planes
+// are outside every BVH and handed to every cone.
+#include <memory>
+
+#include "accel/accel.h"
+#include "accel/cone_bvh.h"
+#include "accel/embree_device.h"
+#include "accel/embree_fatray.h"
+#include "accel/embree_ray_scene.h"
+#include "core/stats.h"
+
+namespace ct {
+
+namespace {
+
+class EmbreeAccel final : public Accel {
+ public:
+  EmbreeAccel(AccelKind kind, const Scene& scene, const CullingHints& hints) : kind_(kind), scene_(scene) {
+    EmbreeDevice& device = EmbreeDevice::instance();
+    const int64_t before = device.bytes_in_use();
+    const Stopwatch clock;
+    box_ = std::make_unique<ConeBVH>(scene);
+    if (kind == AccelKind::embree_fatray)
+      fat_ = std::make_unique<FatRayCuller>(scene, hints.eye, hints.primary_tan_spread);
+    rays_ = std::make_unique<EmbreeRayScene>(scene, hints.float_triangles);
+    build_.build_s = clock.seconds();
+    const int64_t embree_bytes = device.bytes_in_use() - before;
+    build_.memory_bytes = static_cast<uint64_t>(std::max<int64_t>(embree_bytes, 0)) + box_->memory_bytes();
+    build_.description = std::string(accel_name(kind)) + " (Embree " + device.version() + "): cone BVH " +
+                         std::to_string(box_->node_count()) + " nodes" +
+                         (fat_ ? ", fat-ray scene" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
+                         " float triangles + " + std::to_string(rays_->user_count()) + " exact primitives";
+    first_plane_ = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
+  }
+
+  AccelKind kind() const override { return kind_; }
+
+  void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink) const override {
+    if (fat_ && kind == ConeKind::primary && fat_->serves(cone)) {
+      fat_->candidates(cone, sink);
+    } else {
+      box_->traverse(cone, sink);
+    }
+    for (uint32_t p = first_plane_; p < scene_.prim_count(); ++p) sink(p);
+  }
+
+  bool ray_closest(const Ray& ray, RayHit* hit, uint64_t*) const override { return rays_->closest(ray, hit); }
+  bool ray_occluded(const Ray& ray, uint32_t self, uint64_t*) const override { return rays_->occluded(ray, self); }
+
+ private:
+  AccelKind kind_;
+  const Scene& scene_;
+  std::unique_ptr<ConeBVH> box_;
+  std::unique_ptr<FatRayCuller> fat_;
+  std::unique_ptr<EmbreeRayScene> rays_;
+  uint32_t first_plane_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
+  return std::make_unique<EmbreeAccel>(kind, scene, hints);
+}
+
+}  // namespace ct

@@ -1,0 +1,56 @@
+// Shared text helpers of the scene loaders (NFF, JSON, mesh scanners): reading a file once
+// with the OS's reason on failure, strict number parsing, quoting bad tokens briefly, and
+// the lists of valid names that error messages end with. Internal to ct_scene_io.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/source_loc.h"
+
+namespace ct::io {
+
+// A whole file in memory; `path` is shared by every SourceLoc made from it.
+struct TextFile {
+  std::shared_ptr<const std::string> path;
+  std::string data;
+};
+
+// Reads the file in one go. Throws SceneError naming the path and the OS's reason.
+TextFile read_text_file(const std::string& path);
+
+// Throws a SceneError with one diagnostic.
+[[noreturn]] void fail(const SourceLoc& loc, std::string message, std::string source_line = {});
+
+enum class NumberStatus { ok, not_a_number, non_finite, out_of_range };
+
+// Parses the whole token as a double (std::from_chars; a leading '+' is accepted).
+// "nan", "inf" and overflowing literals such as 1e999 are reported, never returned;
+// literals that underflow become 0 or a subnormal, as in C.
+NumberStatus parse_double(std::string_view token, double& out);
+// Parses the whole token as a decimal integer.
+NumberStatus parse_int64(std::string_view token, long long& out);
+// "got 'abc'" phrasing for a bad number, e.g. "is not finite" for nan.
+std::string describe_bad_number(std::string_view token, NumberStatus status);
+
+// The token quoted for a message: at most ~40 characters, control and non-ASCII bytes
+// shown as \xNN so binary garbage cannot flood a terminal.
+std::string quote(std::string_view token);
+
+// The text of the line that contains `offset` (without its newline), at most 200 bytes.
+std::string line_at(std::string_view data, std::size_t offset);
+// Same, for a 1-based line number (scans from the start: error paths only).
+std::string line_number_text(std::string_view data, int line);
+
+// "a, b, c" for an error that lists the valid names.
+std::string join_names(const std::vector<std::string>& names);
+// The closest name by edit distance when it is close enough to be a likely typo, else "".
+std::string closest_name(std::string_view name, const std::vector<std::string>& names);
+
+// Lower-cased extension without the dot ("OBJ" -> "obj"), "" if none.
+std::string extension_lower(const std::string& path);
+
+}  // namespace ct::io

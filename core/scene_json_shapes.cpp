@@ -1,0 +1,195 @@
+// JSON scene reader, part 2: the "shapes" array (sphere, plane, polygon, cylinder, cone,
+// mesh). Each shape's problems are recorded and the next shape is read, so one run
+// reports every bad shape (up to the sink's limit).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/mesh_io_cgal.h"
+#include "core/polygon_util.h"
+#include "core/scene_json_reader.h"
+#include "core/tessellate.h"
+
+namespace ct::scene_json {
+
+using json::Kind;
+using json::Value;
+
+static const std::vector<std::string> kShapeTypes = {"sphere", "plane",    "polygon",
+                                                     "cylinder", "cone", "mesh"};
+constexpr size_t kMaxPolygonVertices = 1'000'000;
+
+void Reader::read_shapes(const Value& v) {
+  if (!v.is(Kind::array)) fail(v.loc, "expected an array for shapes, got " + json::to_text(v));
+  for (size_t i = 0; i < v.items.size(); ++i) {
+    const std::string what = "shapes[" + std::to_string(i) + "]";
+    try {
+      read_shape(v.items[i], what);
+    } catch (const FieldError& e) {
+      sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
+    }
+  }
+}
+
+void Reader::read_shape(const Value& v, const std::string& index) {
+  require_object(v, index);
+  const Value& type_v = require_key(v, "type", index);
+  if (!type_v.is(Kind::string) ||
+      std::find(kShapeTypes.begin(), kShapeTypes.end(), type_v.string) == kShapeTypes.end()) {
+    const std::string guess =
+        type_v.is(Kind::string) ? io::closest_name(type_v.string, kShapeTypes) : "";
+    fail(type_v.loc, "unknown shape type " + json::to_text(type_v) + " in " + index +
+                         (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                         "; valid types: " + io::join_names(kShapeTypes));
+  }
+  const std::string& type = type_v.string;
+  const std::string what = type + " " + index;
+  Scene& s = scene_;
+
+  if (type == "sphere") {
+    check_keys(v, {"type", "center", "radius", "material", "inside_visible"}, what);
+    Sphere sp;
+    sp.center = vec3_key(v, "center", type);
+    sp.radius = number_key(v, "radius", type);
+    if (!(sp.radius > 0))
+      fail(v.find("radius")->loc,
+           "the sphere radius must be > 0, got " + json::to_text(*resolve(*v.find("radius")).value) +
+               " (for the inside only, set \"inside_visible\": true)");
+    sp.inside_visible = boolean_key(v, "inside_visible", type, false);
+    sp.material = material_key(v, what);
+    s.spheres.push_back(sp);
+    s.sphere_locs.push_back(v.loc);
+  } else if (type == "plane") {
+    check_keys(v, {"type", "point", "normal", "material"}, what);
+    Plane p;
+    p.point = vec3_key(v, "point", type);
+    const Vec3 n = vec3_key(v, "normal", type);
+    const double len = length(n);
+    if (!(len > 0) || !std::isfinite(len))
+      fail(v.find("normal")->loc, "the plane normal is zero (or overflows): it has no direction");
+    p.normal = n / len;
+    p.material = material_key(v, what);
+    s.planes.push_back(p);
+    s.plane_locs.push_back(v.loc);
+  } else if (type == "polygon") {
+    check_keys(v, {"type", "vertices", "material"}, what);
+    const Value& vs_key = require_key(v, "vertices", what);
+    const Resolved r = resolve(vs_key);
+    const Value& vs = *r.value;
+    if (!vs.is(Kind::array))
+      fail(vs_key.loc, "expected an array of [x, y, z] vertices for the polygon, got " +
+                           json::to_text(vs) + r.via);
+    if (vs.items.size() < 3)
+      fail(vs_key.loc, "a polygon needs at least 3 vertices, got " +
+                           std::to_string(vs.items.size()));
+    if (vs.items.size() > kMaxPolygonVertices)
+      fail(vs_key.loc, "the polygon's " + std::to_string(vs.items.size()) +
+                           " vertices are absurd (the limit is 1000000)");
+    std::vector<Vec3> pts;
+    pts.reserve(vs.items.size());
+    static const std::string kVertex = "polygon vertex";
+    for (size_t k = 0; k < vs.items.size(); ++k) {
+      const Value& item = vs.items[k];
+      // The message names the vertex only when there is one to give (hot path).
+      const bool plain = item.is(Kind::array) && item.items.size() == 3 &&
+                         item.items[0].is(Kind::number) && item.items[1].is(Kind::number) &&
+                         item.items[2].is(Kind::number);
+      pts.push_back(plain ? vec3(item, kVertex)
+                          : vec3(item, "polygon vertices[" + std::to_string(k) + "]"));
+    }
+    const uint32_t material = material_key(v, what);
+    if (polygon_is_degenerate(pts.data(), pts.size())) {
+      s.warnings.push_back(v.loc.str() + ": dropped a degenerate polygon (" + index +
+                           ", zero area)");
+      return;
+    }
+    const double off = polygon_relative_nonplanarity(pts.data(), pts.size());
+    if (off > kMeshPlanarTolerance)
+      fail(vs_key.loc, "the polygon is not planar (a vertex lies " + std::to_string(off) +
+                           " of its size off the mean plane; the tolerance is 1e-6): split it "
+                           "into planar polygons or triangles");
+    Polygon p;
+    p.first = static_cast<uint32_t>(s.vertices.size());
+    p.count = static_cast<uint32_t>(pts.size());
+    p.material = material;
+    s.vertices.insert(s.vertices.end(), pts.begin(), pts.end());
+    if (!s.normals.empty()) s.normals.resize(s.vertices.size());
+    s.polygons.push_back(p);
+    s.polygon_locs.push_back(v.loc);
+  } else if (type == "cylinder" || type == "cone") {
+    ConeSpec c;
+    if (type == "cylinder") {
+      check_keys(v, {"type", "base", "apex", "radius", "material"}, what);
+      c.base = vec3_key(v, "base", type);
+      c.apex = vec3_key(v, "apex", type);
+      c.base_radius = c.apex_radius = number_key(v, "radius", type);
+      if (!(c.base_radius > 0)) fail(v.find("radius")->loc, "the cylinder radius must be > 0");
+    } else {
+      check_keys(v, {"type", "base", "base_radius", "apex", "apex_radius", "material"}, what);
+      c.base = vec3_key(v, "base", type);
+      c.base_radius = number_key(v, "base_radius", type);
+      c.apex = vec3_key(v, "apex", type);
+      c.apex_radius = number_key(v, "apex_radius", type);
+      if (c.base_radius < 0 || c.apex_radius < 0)
+        fail(v.loc, "the cone radii must be >= 0");
+      if (c.base_radius == 0 && c.apex_radius == 0)
+        fail(v.loc, "the cone radii are both zero");
+    }
+    const std::string problem = cone_problem(c);
+    if (!problem.empty()) fail(v.loc, "the " + type + ": " + problem);
+    append_tessellated_cone(s, c, options_.cylinder_segments, material_key(v, what), v.loc);
+  } else {
+    read_mesh(v, what);
+  }
+}
+
+void Reader::read_mesh(const Value& v, const std::string& what) {
+  check_keys(v, {"type", "file", "material", "transform"}, what);
+  const std::string rel = string_key(v, "file", "mesh");
+  const Value& file_v = *v.find("file");
+  const std::string ext = io::extension_lower(rel);
+  if (ext != "obj" && ext != "ply" && ext != "off")
+    fail(file_v.loc, "the mesh file " + io::quote(rel) +
+                         " must end in .obj, .ply or .off (any case)");
+  namespace fs = std::filesystem;
+  const fs::path p(rel);
+  const std::string path =
+      p.is_absolute() ? rel : (fs::path(*file_.path).parent_path() / p).lexically_normal().string();
+  MeshTransform t;
+  if (const Value* tv = v.find("transform")) {
+    const std::string tw = "mesh transform";
+    require_object(*tv, tw);
+    check_keys(*tv, {"scale", "rotate", "translate"}, "the " + tw);
+    if (const Value* sc = tv->find("scale")) {
+      const Resolved r = resolve(*sc);
+      if (r.value->is(Kind::number)) {
+        const double k = r.value->number;
+        t.scale = {k, k, k};
+      } else {
+        t.scale = vec3(*sc, tw + " scale");
+      }
+      if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0)
+        fail(sc->loc, "the mesh transform scale has a zero factor: the mesh would be flat");
+    }
+    if (const Value* rv = tv->find("rotate")) {
+      require_object(*rv, tw + " rotate");
+      check_keys(*rv, {"axis", "deg"}, "the " + tw + " rotate");
+      t.rotate_axis = vec3_key(*rv, "axis", tw + " rotate");
+      if (!(length(t.rotate_axis) > 0))
+        fail(rv->find("axis")->loc, "the mesh rotation axis is zero");
+      t.rotate_deg = number_key(*rv, "deg", tw + " rotate");
+    }
+    t.translate = vec3_key(*tv, "translate", tw, Vec3{0, 0, 0});
+  }
+  const uint32_t material = material_key(v, what);
+  try {
+    append_mesh(scene_, path, t, material, v.loc);
+  } catch (const SceneError& e) {
+    // The mesh file's own diagnostics, each pointing back at the scene entry.
+    for (const Diagnostic& d : e.diagnostics())
+      sink_.error(d.loc, d.message + " (the mesh of " + what + " at " + v.loc.str() + ")",
+                  d.source_line);
+  }
+}
+
+}  // namespace ct::scene_json

@@ -1,0 +1,20 @@
+// The per-format loaders behind load_scene() (scene_load.cpp dispatches by extension).
+// Internal to ct_scene_io: everything else calls load_scene().
+#pragma once
+
+#include <string>
+
+#include "core/scene.h"
+#include "core/scene_io_text.h"
+
+namespace ct {
+
+Scene load_nff_scene(const io::TextFile& file, const SceneLoadOptions& options);
+Scene load_json_scene(const io::TextFile& file, const SceneLoadOptions& options);
+// A mesh given directly (.obj/.ply/.off): default camera, light and material.
+Scene load_mesh_scene(const std::string& path, const SceneLoadOptions& options);
+
+// Camera and light for a scene that has none: see FORMAT.md, "Meshes given directly".
+void frame_default_view(Scene& scene);
+
+}  // namespace ct

@@ -1,0 +1,22 @@
+// Timing and memory readings for the stats summary and JSON.
+#pragma once
+
+#include <chrono>
+
+namespace ct {
+
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Peak resident set size of this process so far, in MiB (getrusage).
+double peak_rss_mib();
+
+}  // namespace ct

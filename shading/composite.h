@@ -1,0 +1,50 @@
+// The hit list (the K closest hits of one cone) and its front-to-back compositing.
+//
+// The paper composites by scalar coverage: each hit contributes its coverage times what
+// is left uncovered. That is right for overlapping surfaces but leaks at abutting ones:
+// two triangles sharing an edge each cover half and leave a quarter of background. With
+// masks, each hit contributes its analytic coverage times the fraction of its own sample
+// points that no nearer hit has covered: exact for one primitive alone, crack-free for
+// abutting ones, and a 64-sample estimate only where surfaces truly overlap.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/cone_hit.h"
+#include "core/scene.h"
+
+namespace ct {
+
+enum class CompositeMethod { mask, scalar };
+const char* composite_name(CompositeMethod m);
+
+constexpr int kMaxHitList = 64;
+
+class HitList {
+ public:
+  explicit HitList(int capacity) : capacity_(capacity) {}
+  void clear() { size_ = 0; }
+  // Keeps the `capacity` closest hits by depth (ties by primitive id, for determinism).
+  void insert(const ConeHit& hit);
+  int size() const { return size_; }
+  int capacity() const { return capacity_; }
+  const ConeHit& operator[](int i) const { return hits_[i]; }
+
+ private:
+  int capacity_;
+  int size_ = 0;
+  std::array<ConeHit, kMaxHitList> hits_;
+};
+
+// Builds a cone's hit list from all its hits, independent of the order they arrived in:
+// sorts them by depth, merges coplanar polygons of one material whose masks are disjoint
+// (abutting pieces of one flat surface: their coverages add exactly, so a tessellated disk
+// comes out solid however many triangles meet inside one cone), then keeps the closest.
+// `merges` counts the merged hits.
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out, uint64_t* merges);
+
+// Visible weight of each hit, front to back; returns their sum, the pixel's alpha, in [0, 1].
+double composite_weights(const HitList& hits, CompositeMethod method, double* weights);
+
+}  // namespace ct

@@ -1,0 +1,90 @@
+// Integrators: cone mode (one cone per pixel, the paper) and ray mode (N rays over the
+// same footprint: the baseline and the reference). Tiles render in parallel with TBB;
+// every pixel depends only on its own coordinates, so images are bit-identical for any
+// thread count.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <vector>
+
+#include "accel/accel.h"
+#include "core/camera.h"
+#include "core/coverage.h"
+#include "core/film.h"
+#include "core/progress.h"
+#include "shading/composite.h"
+
+namespace ct {
+
+enum class RenderMode { cone, ray };
+
+struct RenderOptions {
+  RenderMode mode = RenderMode::cone;
+  CoverageMethod coverage = CoverageMethod::exact;
+  CompositeMethod composite = CompositeMethod::mask;
+  Footprint footprint = Footprint::paper;
+  int hitlist = 8;         // K closest hits kept per cone
+  int spp = 1;             // rays per pixel in ray mode (1: the centre ray)
+  int threads = 0;         // 0: every core
+  int width = 0;           // 0: the scene's resolution
+  int height = 0;
+  bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
+  bool shadows = true;
+  int tile_size = 16;
+};
+
+struct RenderCounters {
+  ConeCounters cones[static_cast<int>(ConeKind::count)];
+  uint64_t primary_rays = 0, shadow_rays = 0, ray_tests = 0, ray_hits = 0;
+  uint64_t hitlist_overflows = 0;  // cones with more hits than K (the farthest dropped)
+  uint64_t merged_hits = 0;        // coplanar abutting hits merged into one
+  RenderCounters& operator+=(const RenderCounters& o);
+  ConeCounters total() const;
+  ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
+  const ConeCounters& of(ConeKind k) const { return cones[static_cast<int>(k)]; }
+};
+
+struct RenderResult {
+  Film film;
+  RenderCounters counters;
+  double render_s = 0;
+};
+
+// What one pixel produced (and, for --pixel, how).
+struct PixelResult {
+  Vec3 rgb;
+  double alpha = 0;
+  double depth = 0;
+  ConeCounters primary;  // this pixel's primary cone work, for the count AOVs
+};
+
+struct PixelTrace {
+  Cone cone;
+  std::vector<ConeHit> hits;     // the hit list, front to back
+  std::vector<double> weights;   // visible weight of each
+  std::vector<Vec3> colors;      // shaded colour of each
+  uint64_t hits_total = 0;       // hits before truncation to K
+};
+
+class PixelRenderer {
+ public:
+  virtual ~PixelRenderer() = default;
+  virtual PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const = 0;
+};
+
+std::unique_ptr<PixelRenderer> make_cone_renderer(const Scene& scene, const Accel& accel,
+                                                  const CameraModel& camera, const RenderOptions& o);
+std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel& accel,
+                                                 const CameraModel& camera, const RenderOptions& o);
+
+CameraModel make_camera(const Scene& scene, const RenderOptions& o);
+
+// Renders the whole image. `progress` may be null.
+RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress);
+
+// Renders one pixel and describes how (the CLI's --pixel x,y).
+void trace_pixel(const Scene& scene, const Accel& accel, const RenderOptions& o, int x, int y,
+                 std::ostream& out);
+
+}  // namespace ct

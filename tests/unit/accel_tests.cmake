@@ -1,0 +1,4 @@
+ct_test(test_accel
+  test_accel_equality.cpp
+  test_accel_conservative.cpp
+  test_spd_invariants.cpp)

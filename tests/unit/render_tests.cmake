@@ -1,0 +1,3 @@
+ct_test(test_render
+  test_render_alpha.cpp
+  test_render_determinism.cpp)

@@ -1,0 +1,16 @@
+# Scene loaders: NFF, JSON (reader and scenes), meshes, tessellation. Data: tests/data,
+# scenes/examples, ../shared/spd.
+ct_test(test_scene_io
+  test_scene_nff.cpp
+  test_scene_json.cpp
+  test_scene_mesh.cpp
+  test_scene_tessellate.cpp
+  test_json_reader.cpp)
+
+# The JSON Schema against the same scenes (skipped when python3 lacks jsonschema).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME check_scene_schema
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py)
+  set_tests_properties(check_scene_schema PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,96 @@
+// Every Embree strategy against brute force: the same hits for every pixel cone (culling
+// only removes primitives that cannot be hit; the exact tests are shared) and the same
+// image to 1e-6, on every SPD scene at a small resolution and on random scenes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "accel/accel.h"
+#include "scene_builders.h"
+#include "shading/integrator.h"
+
+namespace ct {
+namespace {
+
+std::vector<uint32_t> hits_of(const Scene& s, const Accel& a, const ConeFrame& f) {
+  std::vector<uint32_t> hits;
+  ConeCounters cc;
+  auto visit = [&](uint32_t prim) {
+    ConeHit h;
+    if (test_candidate(s, f, prim, CoverageMethod::exact, &h, cc)) hits.push_back(prim);
+  };
+  a.cone_candidates(f, ConeKind::primary, CandidateSink(visit));
+  std::sort(hits.begin(), hits.end());
+  return hits;
+}
+
+void expect_same_as_brute(const Scene& scene, int res, const char* name) {
+  RenderOptions o;
+  o.width = o.height = res;
+  const CameraModel cam = make_camera(scene, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  const std::unique_ptr<Accel> brute = make_brute_force_accel(scene);
+  const RenderResult ref = render(scene, *brute, o, nullptr);
+  for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
+    const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);
+    int differing_pixels = 0;
+    for (int y = 0; y < res; ++y)
+      for (int x = 0; x < res; ++x) {
+        const ConeFrame f = ConeFrame::from(cam.primary_cone(x, y));
+        differing_pixels += hits_of(scene, *brute, f) != hits_of(scene, *accel, f);
+      }
+    EXPECT_EQ(differing_pixels, 0) << name << " " << accel_name(k);
+    const RenderResult img = render(scene, *accel, o, nullptr);
+    double max_diff = 0;
+    int worst_x = 0, worst_y = 0;
+    for (int y = 0; y < res; ++y)
+      for (int x = 0; x < res; ++x)
+        for (int c = 0; c < 4; ++c) {
+          const double d = std::fabs(ref.film.pixel(x, y)[c] - img.film.pixel(x, y)[c]);
+          if (d > max_diff) max_diff = d, worst_x = x, worst_y = y;
+        }
+    EXPECT_LE(max_diff, 1e-6) << name << " " << accel_name(k) << " at pixel " << worst_x << "," << worst_y;
+    const ConeCounters a = img.counters.of(ConeKind::primary), b = ref.counters.of(ConeKind::primary);
+    EXPECT_EQ(a.hits, b.hits) << name << " " << accel_name(k);
+    EXPECT_LE(a.candidates, b.candidates) << name << " " << accel_name(k);
+  }
+}
+
+class SpdScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SpdScenes, EmbreeStrategiesMatchBruteForce) {
+  const std::string path = std::string(CT_SHARED_DIR) + "/spd/" + GetParam() + ".nff";
+  const Scene scene = load_scene(path);
+  expect_same_as_brute(scene, 20, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(All, SpdScenes,
+                         ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree",
+                                           "balls-1", "balls-2"));
+
+TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    Scene s = test::empty_scene(24, 8, 40);
+    const int n = 40 + trial * 30;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 c{2.5 * u(rng), 2.5 * u(rng), 2.5 * u(rng)};
+      // Sub-pixel to screen-filling sizes.
+      const double size = std::exp(-6 + 7 * (u(rng) + 1) / 2);
+      if (i % 3 == 0) test::add_sphere(s, c, size);
+      else
+        test::add_polygon(s, {c, c + Vec3{size * u(rng), size * u(rng), size * u(rng)},
+                              c + Vec3{size * u(rng), size * u(rng), size * u(rng)}});
+    }
+    if (trial % 2) test::add_plane(s, {0, 0, -3}, {0.1, 0.2, 1});
+    s.finalize();
+    expect_same_as_brute(s, 24, "random");
+  }
+}
+
+}  // namespace
+}  // namespace ct

@@ -1,0 +1,55 @@
+// The CLI's commands: option declarations (CLI11) and what each command runs.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "shading/integrator.h"
+
+namespace ct::cli {
+
+// Bad command-line input found after parsing (exit code 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RenderArgs {
+  std::string scene;
+  std::vector<std::string> outputs;
+  std::string stats_path;
+  std::string res;
+  std::string accel = "auto";
+  std::string mode = "cone";
+  std::string coverage = "exact";
+  std::string composite = "mask";
+  std::string footprint = "paper";
+  std::string pixel;
+  std::vector<std::string> defines;
+  int threads = 0;
+  int hitlist = 8;
+  int spp = 1;
+  int cylinder_segments = 16;
+  bool no_shadows = false;
+  bool no_phong_clamp = false;
+  std::string ray_precision = "exact";
+  bool quiet = false;
+  CLI::Option* spp_option = nullptr;
+};
+
+struct CompareArgs {
+  std::string a, b;
+  std::string channels = "RGBA";
+  std::string json_path;
+};
+
+void add_render_command(CLI::App& app, RenderArgs& args);
+void add_compare_command(CLI::App& app, CompareArgs& args);
+int run_render(const RenderArgs& args, const char* argv0);
+int run_compare(const CompareArgs& args);
+
+}  // namespace ct::cli

@@ -1,0 +1,209 @@
+// `conetrace render`: load, build the accelerator, render, write EXR/PNG and stats.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/image_io.h"
+#include "core/scene.h"
+#include "core/stats.h"
+#include "shading/color.h"
+#include "tools/conetrace/commands.h"
+#include "tools/conetrace/stats_report.h"
+
+namespace ct::cli {
+
+namespace {
+
+constexpr int kMaxDimension = 16384;
+constexpr long long kMaxPixels = 1LL << 26;  // 8192 x 8192
+
+const std::map<std::string, AccelKind> kAccels = {{"brute", AccelKind::brute},
+                                                  {"embree-box", AccelKind::embree_box},
+                                                  {"embree-fatray", AccelKind::embree_fatray},
+                                                  {"auto", AccelKind::automatic}};
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+void parse_resolution(const std::string& s, int* w, int* h) {
+  const size_t x = s.find_first_of("xX");
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    size_t a = 0, b = 0;
+    const long long ww = std::stoll(s.substr(0, x), &a);
+    const long long hh = std::stoll(s.substr(x + 1), &b);
+    if (a != x || b != s.size() - x - 1) throw std::invalid_argument("junk");
+    if (ww < 1 || hh < 1 || ww > kMaxDimension || hh > kMaxDimension)
+      throw UsageError("--res " + s + ": each dimension must be 1.." + std::to_string(kMaxDimension));
+    if (ww * hh > kMaxPixels)
+      throw UsageError("--res " + s + ": at most " + std::to_string(kMaxPixels) + " pixels");
+    *w = static_cast<int>(ww);
+    *h = static_cast<int>(hh);
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw UsageError("--res " + s + ": expected WIDTHxHEIGHT, e.g. 1024x768");
+  }
+}
+
+void parse_pixel(const std::string& s, int* x, int* y) {
+  const size_t c = s.find(',');
+  try {
+    if (c == std::string::npos) throw std::invalid_argument("no comma");
+    size_t a = 0, b = 0;
+    *x = std::stoi(s.substr(0, c), &a);
+    *y = std::stoi(s.substr(c + 1), &b);
+    if (a != c || b != s.size() - c - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw UsageError("--pixel " + s + ": expected X,Y, e.g. 256,128");
+  }
+}
+
+// Output paths are checked before any work: a typo must not cost a long render.
+void check_output_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".exr" && ext != ".png")
+    throw UsageError("-o " + path + ": the output must end in .exr or .png");
+  const std::filesystem::path dir = std::filesystem::path(path).has_parent_path()
+                                        ? std::filesystem::path(path).parent_path()
+                                        : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UsageError("-o " + path + ": directory '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError("-o " + path + ": directory '" + dir.string() + "' is not writable");
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, RenderArgs& a) {
+  CLI::App* r = app.add_subcommand("render", "Render a scene (.json, .nff, .obj, .ply, .off)");
+  r->add_option("scene", a.scene, "Scene file")->required();
+  r->add_option("-o,--output", a.outputs,
+                "Output image(s): .exr (linear RGBA + AOVs) and/or .png (OCIO display transform); "
+                "repeat for both. Default: SCENE_STEM.exr in the current directory");
+  r->add_option("--stats", a.stats_path, "Write counters, timings and settings as JSON");
+  r->add_option("--res", a.res, "Resolution WIDTHxHEIGHT (default: the scene's)");
+  r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, 1024));
+  r->add_option("--coverage", a.coverage, "Coverage kernels: exact (closed forms) or approx (the paper's polynomials)")
+      ->check(CLI::IsMember({"exact", "approx"}));
+  r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
+  r->add_option("--accel", a.accel, "Culling: brute (every cone tests every primitive), embree-box, embree-fatray, auto")
+      ->check(CLI::IsMember({"brute", "embree-box", "embree-fatray", "auto"}));
+  r->add_option("--mode", a.mode, "cone: one cone per pixel; ray: --spp rays over each pixel's cone")
+      ->check(CLI::IsMember({"cone", "ray"}));
+  a.spp_option = r->add_option("--spp", a.spp, "Rays per pixel in ray mode (1: the centre ray)")
+                     ->check(CLI::Range(1, 1 << 16));
+  r->add_option("--footprint", a.footprint,
+                "Primary cone radius at the screen: paper (one pixel width), equal-area, half-pixel")
+      ->check(CLI::IsMember({"paper", "equal-area", "half-pixel"}));
+  r->add_option("--composite", a.composite,
+                "Hit-list compositing: mask (per-hit coverage masks, no cracks) or scalar (the paper's)")
+      ->check(CLI::IsMember({"mask", "scalar"}));
+  r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
+  r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
+  r->add_option("--cylinder-segments", a.cylinder_segments, "Facets around tessellated NFF cylinders and cones")
+      ->check(CLI::Range(3, 4096));
+  r->add_option("--ray-precision", a.ray_precision,
+                "Embree rays: exact (every primitive tested in double, equal to brute force) or float "
+                "(convex polygons as Embree's float triangles, faster)")
+      ->check(CLI::IsMember({"exact", "float"}));
+  r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
+  r->add_flag("--no-phong-clamp", a.no_phong_clamp,
+              "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
+  r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
+}
+
+int run_render(const RenderArgs& a, const char* argv0) {
+  RenderOptions o;
+  o.mode = a.mode == "ray" ? RenderMode::ray : RenderMode::cone;
+  o.coverage = a.coverage == "approx" ? CoverageMethod::approx : CoverageMethod::exact;
+  o.composite = a.composite == "scalar" ? CompositeMethod::scalar : CompositeMethod::mask;
+  o.footprint = a.footprint == "equal-area"   ? Footprint::equal_area
+                : a.footprint == "half-pixel" ? Footprint::half_pixel
+                                              : Footprint::paper;
+  o.hitlist = a.hitlist;
+  o.spp = a.spp;
+  o.threads = a.threads;
+  o.shadows = !a.no_shadows;
+  o.phong_clamp = !a.no_phong_clamp;
+  if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
+  if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
+    throw UsageError("--spp applies to --mode ray only");
+
+  std::vector<std::string> outputs = a.outputs;
+  const bool pixel_mode = !a.pixel.empty();
+  if (outputs.empty() && !pixel_mode) outputs.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
+  for (const std::string& out : outputs) check_output_path(out);
+  if (!a.stats_path.empty()) check_output_path_json(a.stats_path);
+
+  SceneLoadOptions lo;
+  lo.cylinder_segments = a.cylinder_segments;
+  for (const std::string& d : a.defines) {
+    const size_t eq = d.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("-D " + d + ": expected name=value");
+    lo.defines[d.substr(0, eq)] = d.substr(eq + 1);
+  }
+
+  RunReport report;
+  report.scene_path = a.scene;
+  report.options = o;
+  report.accel_requested = a.accel;
+  const bool verbose = !a.quiet;
+
+  Stopwatch load_clock;
+  const Scene scene = load_scene(a.scene, lo);
+  report.load_s = load_clock.seconds();
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
+  const CameraModel camera = make_camera(scene, o);
+  if (static_cast<long long>(camera.width()) * camera.height() > kMaxPixels)
+    throw UsageError("the scene's resolution " + std::to_string(camera.width()) + "x" +
+                     std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) + " pixels");
+
+  Stopwatch build_clock;
+  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == "float"};
+  const std::unique_ptr<Accel> accel = make_accel(kAccels.at(a.accel), scene, hints);
+  report.build_s = build_clock.seconds();
+  report.accel = accel.get();
+
+  if (pixel_mode) {
+    int x, y;
+    parse_pixel(a.pixel, &x, &y);
+    if (x < 0 || y < 0 || x >= camera.width() || y >= camera.height())
+      throw UsageError("--pixel " + a.pixel + " lies outside the " + std::to_string(camera.width()) + "x" +
+                       std::to_string(camera.height()) + " image");
+    trace_pixel(scene, *accel, o, x, y, std::cout);
+    return 0;
+  }
+
+  Progress progress("render", static_cast<uint64_t>(camera.width()) * camera.height(),
+                    verbose && Progress::stderr_is_terminal());
+  RenderResult result = render(scene, *accel, o, &progress);
+  progress.finish();
+  report.render_s = result.render_s;
+
+  Stopwatch write_clock;
+  for (const std::string& out : outputs) {
+    if (lower_extension(out) == ".exr") {
+      write_exr(out, result.film);
+    } else {
+      const DisplayEncoding enc = encode_for_display(result.film, shipped_ocio_config(argv0));
+      write_png_rgb8(out, result.film.width(), result.film.height(), enc.rgb8);
+      report.ocio = enc.config + " (display " + enc.display + ", view " + enc.view + ")";
+    }
+    report.outputs.push_back(out);
+  }
+  report.write_s = write_clock.seconds();
+  report.peak_rss_mib = peak_rss_mib();
+  if (!a.stats_path.empty()) write_stats_json(a.stats_path, report, scene, result);
+  if (verbose) print_summary(std::cout, report, scene, result);
+  return 0;
+}
+
+}  // namespace ct::cli

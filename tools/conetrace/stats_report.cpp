@@ -1,0 +1,138 @@
+#include "tools/conetrace/stats_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include <nlohmann/json.hpp>
+#include <tbb/info.h>
+
+#include "core/image_io.h"
+#include "tools/conetrace/commands.h"
+
+namespace ct::cli {
+
+namespace {
+
+nlohmann::json counters_json(const ConeCounters& c) {
+  return {{"cones", c.cones},
+          {"candidates", c.candidates},
+          {"inout_tests", c.inout_tests},
+          {"coverage_evals", c.coverage_evals},
+          {"hits", c.hits}};
+}
+
+double per(uint64_t a, uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+int threads_used(const RenderOptions& o) {
+  return o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+}
+
+}  // namespace
+
+void check_output_path_json(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UsageError("--stats " + path + ": directory '" + dir.string() + "' does not exist");
+}
+
+void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
+  const RenderOptions& o = r.options;
+  const RenderCounters& rc = result.counters;
+  const ConeCounters total = rc.total();
+  nlohmann::json j;
+  j["conetrace_version"] = CONETRACE_VERSION;
+  j["scene"] = {{"path", r.scene_path},
+                {"spheres", scene.spheres.size()},
+                {"polygons", scene.polygons.size()},
+                {"planes", scene.planes.size()},
+                {"lights", scene.lights.size()},
+                {"tessellated_cylinders", scene.tessellated_cylinders}};
+  j["settings"] = {{"mode", o.mode == RenderMode::cone ? "cone" : "ray"},
+                   {"coverage", o.coverage == CoverageMethod::exact ? "exact" : "approx"},
+                   {"composite", composite_name(o.composite)},
+                   {"footprint", footprint_name(o.footprint)},
+                   {"hitlist", o.hitlist},
+                   {"spp", o.spp},
+                   {"threads", threads_used(o)},
+                   {"accel", r.accel ? accel_name(r.accel->kind()) : "?"},
+                   {"accel_requested", r.accel_requested},
+                   {"shadows", o.shadows},
+                   {"phong_clamp", o.phong_clamp}};
+  j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
+  if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
+  nlohmann::json c = counters_json(total);
+  nlohmann::json by_kind = nlohmann::json::object();
+  for (int k = 0; k < static_cast<int>(ConeKind::count); ++k)
+    if (rc.cones[k].cones > 0) by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k]);
+  c["by_kind"] = by_kind;
+  c["rays"] = {{"primary", rc.primary_rays}, {"shadow", rc.shadow_rays}, {"tests", rc.ray_tests}, {"hits", rc.ray_hits}};
+  c["hitlist_overflows"] = rc.hitlist_overflows;
+  c["merged_hits"] = rc.merged_hits;
+  const ConeCounters& p = rc.of(ConeKind::primary);
+  c["per_primary_cone"] = {{"candidates", per(p.candidates, p.cones)},
+                           {"inout_tests", per(p.inout_tests, p.cones)},
+                           {"coverage_evals", per(p.coverage_evals, p.cones)},
+                           {"hits", per(p.hits, p.cones)}};
+  j["counters"] = c;
+  j["time"] = {{"load_s", r.load_s},
+               {"build_s", r.build_s},
+               {"render_s", r.render_s},
+               {"write_s", r.write_s},
+               {"total_s", r.load_s + r.build_s + r.render_s + r.write_s}};
+  if (r.accel) {
+    const BuildInfo& b = r.accel->build_info();
+    j["accel"] = {{"kind", accel_name(r.accel->kind())}, {"description", b.description},
+                  {"build_s", b.build_s}, {"memory_bytes", b.memory_bytes}};
+  }
+  j["memory"] = {{"peak_rss_mib", r.peak_rss_mib}};
+  const double cones = static_cast<double>(total.cones);
+  j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
+                     {"rays_per_s", r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays) / r.render_s : 0.0}};
+  const std::string text = j.dump(2) + "\n";
+  write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  });
+}
+
+void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result) {
+  const RenderOptions& o = r.options;
+  const RenderCounters& rc = result.counters;
+  const ConeCounters& p = rc.of(ConeKind::primary);
+  const auto old_flags = out.flags();
+  out << std::fixed << std::setprecision(3);
+  out << "scene    " << r.scene_path << ": " << scene.spheres.size() << " spheres, " << scene.polygons.size()
+      << " polygons, " << scene.planes.size() << " planes, " << scene.lights.size() << " lights\n";
+  out << "image    " << result.film.width() << "x" << result.film.height() << ", "
+      << (o.mode == RenderMode::cone ? "cone mode" : "ray mode, " + std::to_string(o.spp) + " spp") << ", "
+      << (o.coverage == CoverageMethod::exact ? "exact" : "approx") << " coverage, K=" << o.hitlist << ", "
+      << threads_used(o) << " threads, accel " << (r.accel ? accel_name(r.accel->kind()) : "?") << "\n";
+  out << "time     load " << r.load_s << " s, build " << r.build_s << " s, render " << r.render_s << " s, write "
+      << r.write_s << " s\n";
+  if (o.mode == RenderMode::cone) {
+    out << std::setprecision(2);
+    out << "cones    " << p.cones << " primary (" << (r.render_s > 0 ? p.cones / r.render_s / 1e6 : 0)
+        << " M/s); per cone: " << per(p.candidates, p.cones) << " candidates, " << per(p.inout_tests, p.cones)
+        << " in/out tests, " << per(p.coverage_evals, p.cones) << " coverage evals, " << per(p.hits, p.cones)
+        << " hits\n";
+    if (rc.hitlist_overflows)
+      out << "hitlist  " << rc.hitlist_overflows << " cones had more than K=" << o.hitlist
+          << " hits (the farthest were dropped; raise --hitlist)\n";
+  } else {
+    out << std::setprecision(2);
+    out << "rays     " << rc.primary_rays << " primary (" << (r.render_s > 0 ? rc.primary_rays / r.render_s / 1e6 : 0)
+        << " M/s), " << rc.ray_hits << " hit\n";
+  }
+  out << "shadows  " << rc.shadow_rays << " shadow rays\n";
+  out << std::setprecision(1) << "memory   peak " << r.peak_rss_mib << " MiB\n";
+  for (const std::string& f : r.outputs) out << "wrote    " << f << "\n";
+  out.flags(old_flags);
+}
+
+}  // namespace ct::cli

@@ -1,0 +1,50 @@
+# Shared by tools/demo and tools/test: install what is missing (Debian 12), then configure
+# and build into $BUILD_DIR (default build/, Release). Sourced, not run.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
+BUILD_TYPE="${BUILD_TYPE:-Release}"
+CMAKE_EXTRA_ARGS="${CMAKE_EXTRA_ARGS:-}"
+
+DEBIAN_PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libembree-dev libopenimageio-dev libopenexr-dev libopencolorio-dev libcgal-dev libtbb-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  python3 python3-pip
+)
+
+say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+install_missing_packages() {
+  local missing=() p
+  for p in "${DEBIAN_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]} == 0)); then return 0; fi
+  say "installing ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+install_python_test_packages() {
+  # The CLI and schema tests run under pytest with jsonschema.
+  if ! python3 -c "import pytest, jsonschema" 2>/dev/null; then
+    say "installing pytest and jsonschema (pip)"
+    python3 -m pip install -q pytest jsonschema 2>/dev/null ||
+      python3 -m pip install -q --break-system-packages pytest jsonschema
+  fi
+}
+
+configure_and_build() {
+  say "configuring $BUILD_TYPE build in $BUILD_DIR"
+  # shellcheck disable=SC2086
+  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" $CMAKE_EXTRA_ARGS >/dev/null
+  say "building"
+  cmake --build "$BUILD_DIR" -j "$(nproc)"
+}
