@@ -7,5 +7,6 @@ add_library(ct_accel STATIC
   embree_ray_scene.cpp
   embree_fatray.cpp
   embree_accel.cpp
-  cone_bvh.cpp)
+  cone_bvh.cpp
+  warnock.cpp)
 target_link_libraries(ct_accel PUBLIC ct_core TBB::tbb PRIVATE embree)

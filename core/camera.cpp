@@ -78,4 +78,12 @@ Cone CameraModel::block_cone(int x0, int y0, int x1, int y1) const {
   return c;
 }
 
+double CameraModel::min_hither_distance(int x0, int y0, int x1, int y1) const {
+  // t_min = hither / cos(angle to the view direction): smallest at the pixel nearest the
+  // image centre.
+  const double cx = std::clamp(0.5 * (width_ - 1), double(x0), double(x1 - 1));
+  const double cy = std::clamp(0.5 * (height_ - 1), double(y0), double(y1 - 1));
+  return hither_ / dot(direction(cx, cy), forward_);
+}
+
 }  // namespace ct

@@ -33,6 +33,8 @@ class CameraModel {
   // A cone from the eye through the pixel rectangle [x0, x1) x [y0, y1) that encloses the
   // primary cones of all its pixels (Warnock blocks).
   Cone block_cone(int x0, int y0, int x1, int y1) const;
+  // The smallest t_min (hither distance along the axis) of the block's pixel cones.
+  double min_hither_distance(int x0, int y0, int x1, int y1) const;
 
  private:
   int width_, height_;

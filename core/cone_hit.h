@@ -12,6 +12,9 @@ namespace ct {
 
 // Coverage at or below this is not a hit (see cone_coverage).
 constexpr double kMinHitCoverage = 1e-12;
+// Coverage at or above this covers the whole cone: nothing behind an opaque primitive
+// that covers this much (with a full mask) can contribute to the pixel.
+constexpr double kFullCoverage = 1.0 - 1e-9;
 
 struct ConeHit {
   double depth = 0;       // distance from the apex to the representative point

@@ -19,12 +19,16 @@
 //    extent on the symmetry line. All from the view's sines and cosines: no trigonometry;
 //  - plane: circle / half-plane with x = h / a, h the horizon's angular distance (the best
 //    of the tan, sin and angle ratios we measured: 0.04 at a = 1.4 against 0.21 for tan);
-//  - convex polygon: 1 - sum over edges of the disk's part beyond each edge line (the
-//    paper's per-edge estimate, exact in planar measure while no two of those parts overlap,
-//    i.e. while no vertex lies inside the disk). A polygon with every vertex inside the disk
-//    is measured by its shoelace area instead; otherwise the shoelace area bounds the result.
-// Areas are planar (in the cross-section or the tangent plane), not solid angles: the error
-// grows with the spread (see the tests for the measured bounds).
+//  - polygons: the paper measures the distance from the disk's centre to each edge and
+//    applies the circle / half-plane estimate. For a convex polygon of which at most one
+//    edge line crosses the disk (a cone at a big triangle's edge: the common case) that is
+//    exact and costs one polynomial. With two or more crossing lines, 1 - sum of the
+//    segments beyond them double-counts where those segments overlap (a vertex inside the
+//    disk, or the centre outside the polygon): we measured errors up to 0.47. Those cases,
+//    and non-convex polygons, use the planar fan of split_edges_by_unit_circle with
+//    cross products for the triangles and a polynomial atan2 for the sectors.
+// Areas are planar (in the equal-area plane, or for polygons the tangent plane), not solid
+// angles: the error grows with the spread (the tests assert the measured bounds per band).
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -96,27 +100,79 @@ Coverage sphere_approx(const ConeFrame& cone, const SphereView& s) {
   return out;
 }
 
-Coverage plane_approx(const ConeFrame& cone, const PlaneView& v) {
+namespace {
+
+// Half-plane {p.e >= -xt} in tangent coordinates (e unit, pointing into the covered side),
+// whose horizon lies x = h / a spreads from the axis.
+Coverage halfplane_approx(double x, double xt, double ex, double ey) {
   Coverage out;
-  if (!(v.mxy > 0)) {
-    out.fraction = v.mz > 0 ? 1.0 : 0.0;
-    return out;
-  }
-  const double x = v.h / cone.half_angle;  // the horizon's angular distance, in spreads
   if (x >= 1.0) {
     out.fraction = 1.0;
     return out;
   }
   if (x <= -1.0) return out;
   out.fraction = approx_halfplane_fraction(0.5 * (1.0 + x));
-  // Planar centroid of the covered segment {p.e >= -xt} in tangent coordinates: the moment
-  // exact, the area the polynomial's; kept inside the segment, where the true centroid is.
-  const double xt = v.mz / (v.mxy * cone.tan_a);  // tan(h) / tan(a)
+  // Planar centroid of the covered segment: the moment exact, the area the polynomial's;
+  // kept inside the segment, where the true centroid is.
   const double s2 = (1.0 - xt) * (1.0 + xt);
   double c = (2.0 / 3.0) * s2 * std::sqrt(std::fmax(s2, 0.0)) / (kPi * out.fraction);
   if (!(c > -xt && c < 1.0)) c = 0.5 * (1.0 - xt);
-  out.cx = c * v.mx / v.mxy, out.cy = c * v.my / v.mxy;
+  out.cx = c * ex, out.cy = c * ey;
   return out;
+}
+
+// atan(t) = t P(t^2) on [0, 1], P(1) = pi/4 (minimax, max error 1.9e-6).
+constexpr double kAtanCoef[6] = {0.9999800182686132,  -0.3326474662021339,  0.19358035091228415,
+                                 -0.11635513065928052, 0.052442209316406946, -0.011601818238441641};
+
+// Planar fan pieces: triangles by their cross product, sectors by differences of azimuths
+// from the polynomial atan2. Each point's azimuth is computed the same way wherever it
+// appears, so around a polygon that stays outside the disk the sweeps cancel exactly and
+// the polynomial's error never shows up as a phantom coverage.
+struct PlanarFan {
+  double area = 0, mx = 0, my = 0, noise = 0;
+  void sector(TangentPoint u, TangentPoint v) {
+    double angle = approx_atan2(v.y, v.x) - approx_atan2(u.y, u.x);
+    if (angle > kPi) angle -= kTwoPi;
+    if (angle < -kPi) angle += kTwoPi;
+    const double iu = 1.0 / std::sqrt(u.x * u.x + u.y * u.y);
+    const double iv = 1.0 / std::sqrt(v.x * v.x + v.y * v.y);
+    area += 0.5 * angle;
+    noise += std::fabs(angle);
+    mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
+    my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
+  }
+  void triangle(TangentPoint p, TangentPoint q) {
+    const double cr = p.x * q.y - p.y * q.x;
+    area += 0.5 * cr;
+    noise += std::fabs(cr);
+    mx += cr * (p.x + q.x) * (1.0 / 6.0);
+    my += cr * (p.y + q.y) * (1.0 / 6.0);
+  }
+};
+
+}  // namespace
+
+double approx_atan2(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double hi = std::fmax(ax, ay), lo = std::fmin(ax, ay);
+  if (!(hi > 0)) return 0.0;
+  const double t = lo / hi, t2 = t * t;
+  const double* c = kAtanCoef;
+  double r = t * (c[0] + t2 * (c[1] + t2 * (c[2] + t2 * (c[3] + t2 * (c[4] + t2 * c[5])))));
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0) r = kPi - r;
+  return std::copysign(r, y);
+}
+
+Coverage plane_approx(const ConeFrame& cone, const PlaneView& v) {
+  if (!(v.mxy > 0)) {
+    Coverage out;
+    out.fraction = v.mz > 0 ? 1.0 : 0.0;
+    return out;
+  }
+  return halfplane_approx(v.h / cone.half_angle, v.mz / (v.mxy * cone.tan_a), v.mx / v.mxy,
+                          v.my / v.mxy);
 }
 
 bool projected_is_convex(const ProjectedPolygon& poly) {
@@ -149,52 +205,47 @@ bool projected_is_convex(const ProjectedPolygon& poly) {
 Coverage polygon_approx(const ConeFrame& cone, const ProjectedPolygon& poly) {
   Coverage out;
   const int n = poly.size();
-  const double area2 = projected_area2(poly);
-  if (area2 == 0) return out;
-  const double sigma = area2 > 0 ? 1.0 : -1.0;
-  const double shoelace_fraction = std::fabs(area2) / (2.0 * kPi);
-  bool all_inside = true;
-  for (int i = 0; i < n && all_inside; ++i) all_inside = poly[i].x * poly[i].x + poly[i].y * poly[i].y <= 1.0;
-  if (all_inside) {
-    // Polygon centroid by the shoelace moments.
-    double mx = 0, my = 0;
-    for (int i = 0, j = n - 1; i < n; j = i++) {
-      const double cr = poly[j].x * poly[i].y - poly[j].y * poly[i].x;
-      mx += cr * (poly[j].x + poly[i].x), my += cr * (poly[j].y + poly[i].y);
+  if (projected_is_convex(poly)) {
+    // The paper's per-edge view: the disk's distance to each edge's line. When at most one
+    // line crosses the disk, the convex polygon is, within the disk, that half-plane (or
+    // everything, or nothing): one polynomial evaluation.
+    const double area2 = projected_area2(poly);
+    if (area2 == 0) return out;
+    const double sigma = area2 > 0 ? 1.0 : -1.0;
+    int crossing = 0;
+    double x_cross = 0, nx = 0, ny = 0;
+    for (int i = 0, j = n - 1; i < n && crossing < 2; j = i++) {
+      const TangentPoint p = poly[j], q = poly[i];
+      const double dx = q.x - p.x, dy = q.y - p.y;
+      const double len = std::sqrt(dx * dx + dy * dy);
+      if (!(len > 0)) continue;
+      // Distance of the centre from the edge's line, > 0 inside (p x d rather than p x q,
+      // which cancels for the short edges that clipping leaves).
+      const double x_e = sigma * (p.x * dy - p.y * dx) / len;
+      if (x_e <= -1.0) return out;  // the disk lies beyond this edge
+      if (x_e < 1.0) ++crossing, x_cross = x_e, nx = -sigma * dy / len, ny = sigma * dx / len;
     }
-    out.fraction = std::fmin(1.0, shoelace_fraction);
-    out.cx = mx / (3.0 * area2), out.cy = my / (3.0 * area2);
-    return out;
+    if (crossing == 0) {
+      out.fraction = 1.0;
+      return out;
+    }
+    if (crossing == 1)  // horizon at atan(x T) from the axis, as for planes
+      return halfplane_approx(std::atan(x_cross * cone.tan_a) / cone.half_angle, x_cross, nx, ny);
   }
-  double outside = 0, mx = 0, my = 0;
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const TangentPoint p = poly[j], q = poly[i];
-    const double dx = q.x - p.x, dy = q.y - p.y;
-    const double len = std::sqrt(dx * dx + dy * dy);
-    if (!(len > 0)) continue;
-    // Distance of the centre from the edge's line, > 0 inside; p x d rather than p x q,
-    // which cancels for the short edges that clipping leaves.
-    const double x_e = sigma * (p.x * dy - p.y * dx) / len;
-    if (x_e <= -1.0) return out;                               // the disk is beyond this edge
-    if (x_e >= 1.0) continue;
-    outside += approx_halfplane_fraction(0.5 * (1.0 - x_e));
-    // The segment beyond the edge: moment (2/3)(1 - x_e^2)^(3/2) along the outward normal.
-    const double m = (2.0 / 3.0) * std::pow((1.0 - x_e) * (1.0 + x_e), 1.5) / len * sigma;
-    mx -= m * dy, my += m * dx;
-  }
-  out.fraction = std::fmax(0.0, std::fmin(std::fmin(1.0, shoelace_fraction), 1.0 - outside));
-  if (out.fraction <= 0 || out.fraction >= 1) return out;
-  // The per-edge model's centroid, when it lies in the covered part (it is exact while the
-  // subtracted segments do not overlap); otherwise the exact planar moments.
-  TangentPoint c{mx / (kPi * out.fraction), my / (kPi * out.fraction)};
-  bool inside = c.x * c.x + c.y * c.y < 1.0;
-  for (int i = 0, j = n - 1; i < n && inside; j = i++) {
-    const TangentPoint p = poly[j], q = poly[i];
-    inside = sigma * ((q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x)) > 0;
-  }
-  if (!inside) {
-    const FanSum fan = polygon_disk_fan(cone, poly);
-    if (fan.area != 0) c = {fan.mx / fan.area, fan.my / fan.area};
+  // Two or more edges cross the disk: their segments beyond the edges may overlap, which
+  // the paper's 1 - sum of segments double-counts (measured: errors up to 0.47 with a
+  // vertex inside the disk or the centre outside the polygon). Use the planar fan instead.
+  PlanarFan fan;
+  split_edges_by_unit_circle(poly, fan);
+  if (std::fabs(fan.area) <= 32 * 2.2e-16 * fan.noise) return out;
+  out.fraction = std::fmin(1.0, std::fabs(fan.area) / kPi);
+  if (out.fraction >= 1) return out;
+  TangentPoint c{fan.mx / fan.area, fan.my / fan.area};
+  // For slivers the polynomial's 1e-6 rad can move the centroid out of the covered part:
+  // then take the exact planar moments.
+  if (!(c.x * c.x + c.y * c.y < 1.0 && polygon_contains(poly, c))) {
+    const FanSum exact = polygon_disk_fan(cone, poly);
+    if (exact.area != 0) c = {exact.mx / exact.area, exact.my / exact.area};
   }
   out.cx = c.x, out.cy = c.y;
   return out;

@@ -7,6 +7,8 @@
 // radius rho (versin = 2t / (1 + t), cap solid angle = 4 pi t / (1 + t)).
 #pragma once
 
+#include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/coverage.h"
@@ -118,6 +120,41 @@ class ProjectedPolygon {
 };
 void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, ProjectedPolygon& out);
 
+// Splits each edge (p, q) of the projected polygon where it crosses the unit circle and
+// hands the pieces to `acc`: acc.triangle(P, Q) for a piece inside the disk (the triangle
+// O P Q lies in the disk), acc.sector(P, Q) for a piece outside (triangle O P Q ∩ disk is
+// the sector between the azimuths of P and Q). Signed sums of the pieces over all edges give
+// polygon ∩ disk for any simple polygon, either winding. Crossings come from the robust
+// quadratic pair (-B -+ sqrt(disc)) / A = C / (-B +- sqrt(disc)).
+template <class Accumulator>
+void split_edges_by_unit_circle(const ProjectedPolygon& poly, Accumulator& acc) {
+  const int n = poly.size();
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const TangentPoint p = poly[j], q = poly[i];
+    const double dx = q.x - p.x, dy = q.y - p.y;
+    const double A = dx * dx + dy * dy;
+    if (!(A > 0)) continue;
+    // |p + s d|^2 = 1: A s^2 + 2 B s + C = 0.
+    const double B = p.x * dx + p.y * dy;
+    const double C = std::fma(p.x, p.x, std::fma(p.y, p.y, -1.0));
+    const double disc = B * B - A * C;
+    double lo = 1, hi = 1;  // the inside part [lo, hi] of the edge, empty by default
+    if (disc > 0) {
+      const double sq = std::sqrt(disc);
+      const double qq = B >= 0 ? -(B + sq) : sq - B;
+      double r1 = qq / A, r2 = C / qq;
+      if (r1 > r2) std::swap(r1, r2);
+      lo = std::fmin(1.0, std::fmax(0.0, r1));
+      hi = std::fmin(1.0, std::fmax(0.0, r2));
+    }
+    const TangentPoint p1{p.x + lo * dx, p.y + lo * dy};
+    const TangentPoint p2{p.x + hi * dx, p.y + hi * dy};
+    if (lo > 0) acc.sector(p, lo < 1 ? p1 : q);
+    if (hi > lo) acc.triangle(lo > 0 ? p1 : p, hi < 1 ? p2 : q);
+    if (hi < 1) acc.sector(hi > 0 ? p2 : p, q);
+  }
+}
+
 // Fan decomposition over the edges of the projected polygon: signed solid angle / versin_a of
 // polygon ∩ cap (|value| / 2 pi is the fraction), plus the planar area and first moments of
 // polygon ∩ unit disk (for the centroid). `noise` bounds the rounding of `solid`.
@@ -150,9 +187,10 @@ double approx_lens_fraction(double dist, double r2, double gap);
 
 Coverage sphere_approx(const ConeFrame& cone, const SphereView& s);
 Coverage plane_approx(const ConeFrame& cone, const PlaneView& p);
-// Convex projected polygons only (the caller sends non-convex ones to the exact kernel).
 Coverage polygon_approx(const ConeFrame& cone, const ProjectedPolygon& poly);
 bool projected_is_convex(const ProjectedPolygon& poly);
+// atan2 by an odd degree-11 polynomial on the octant (max error 1.9e-6 rad).
+double approx_atan2(double y, double x);
 
 // ---- Masks (coverage_mask.cpp) ----------------------------------------------------------
 

@@ -47,6 +47,7 @@ double unit_disk_lens_centroid(double lo, double hi) {
     return seg.area > 0 ? seg.moment / seg.area : 0.5 * (lo + 1.0);
   }
   const double r2 = 0.5 * (hi - lo), c2 = 0.5 * (hi + lo);
+  if (c2 < 0) return -unit_disk_lens_centroid(-hi, -lo);  // below, the other disk is on +e
   if (lo >= -1.0 && hi <= 1.0) return c2;  // the second disk lies inside the unit disk
   if (lo <= -1.0 && hi >= 1.0) return 0.0;  // the unit disk lies inside the second disk
   // Radical line x_r = (c2^2 + 1 - r2^2) / (2 c2), with c2^2 - r2^2 = lo hi: no cancellation

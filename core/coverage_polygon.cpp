@@ -56,32 +56,7 @@ struct FanAccumulator {
 
 FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly) {
   FanAccumulator acc{cone.tan_a * cone.tan_a, 1.0 / cone.versin_a, {}};
-  const int n = poly.size();
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const TangentPoint p = poly[j], q = poly[i];
-    const double dx = q.x - p.x, dy = q.y - p.y;
-    const double A = dx * dx + dy * dy;
-    if (!(A > 0)) continue;
-    // |p + s d|^2 = 1: A s^2 + 2 B s + C = 0, roots by the cancellation-free pair
-    // (-B -+ sqrt(disc)) / A = C / (-B +- sqrt(disc)).
-    const double B = p.x * dx + p.y * dy;
-    const double C = std::fma(p.x, p.x, std::fma(p.y, p.y, -1.0));
-    const double disc = B * B - A * C;
-    double lo = 1, hi = 1;  // the inside part [lo, hi] of the edge, empty by default
-    if (disc > 0) {
-      const double sq = std::sqrt(disc);
-      const double qq = B >= 0 ? -(B + sq) : sq - B;
-      double r1 = qq / A, r2 = C / qq;
-      if (r1 > r2) std::swap(r1, r2);
-      lo = std::fmin(1.0, std::fmax(0.0, r1));
-      hi = std::fmin(1.0, std::fmax(0.0, r2));
-    }
-    const TangentPoint p1{p.x + lo * dx, p.y + lo * dy};
-    const TangentPoint p2{p.x + hi * dx, p.y + hi * dy};
-    if (lo > 0) acc.sector(p, lo < 1 ? p1 : q);
-    if (hi > lo) acc.triangle(lo > 0 ? p1 : p, hi < 1 ? p2 : q);
-    if (hi < 1) acc.sector(hi > 0 ? p2 : p, q);
-  }
+  split_edges_by_unit_circle(poly, acc);
   return acc.sum;
 }
 
@@ -141,7 +116,7 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
   ProjectedPolygon poly;
   project_polygon(cone, vertices, n, poly);
   if (poly.size() < 3) return out;
-  if (method == CoverageMethod::approx && projected_is_convex(poly)) {
+  if (method == CoverageMethod::approx) {
     out = polygon_approx(cone, poly);
   } else {
     const FanSum fan = polygon_disk_fan(cone, poly);

@@ -5,6 +5,7 @@ add_library(ct_shading STATIC
   integrator.cpp
   integrator_cone.cpp
   integrator_ray.cpp
+  integrator_warnock.cpp
   color_ocio.cpp)
 target_link_libraries(ct_shading PUBLIC ct_accel ct_core TBB::tbb PRIVATE OpenColorIO::OpenColorIO)
 target_compile_definitions(ct_shading PRIVATE CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

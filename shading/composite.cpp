@@ -70,6 +70,17 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out,
   all.resize(kept);
   // A merged hit's depth moves within its surface: restore the order before truncating.
   std::sort(all.begin(), all.end(), closer);
+  // Nothing behind an opaque hit that covers the whole cone can contribute (its weight is
+  // 0 in both compositors), so the list ends there: the per-pixel path and the Warnock
+  // driver, which drops primitives hidden behind such a cover, then keep the same lists.
+  for (size_t i = 0; i < all.size(); ++i) {
+    const ConeHit& h = all[i];
+    if (h.coverage >= kFullCoverage && h.mask == kFullMask &&
+        scene.materials[scene.material_of(h.prim)].transmittance <= 0) {
+      all.resize(i + 1);
+      break;
+    }
+  }
   for (const ConeHit& h : all) {
     if (out->size() == out->capacity()) break;
     out->insert(h);

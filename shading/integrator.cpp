@@ -38,10 +38,24 @@ static std::unique_ptr<PixelRenderer> make_renderer(const Scene& scene, const Ac
                                     : make_ray_renderer(scene, accel, camera, o);
 }
 
+void store_pixel(Film& film, int x, int y, const PixelResult& px) {
+  float* f = film.pixel(x, y);
+  f[kR] = static_cast<float>(px.rgb.x);
+  f[kG] = static_cast<float>(px.rgb.y);
+  f[kB] = static_cast<float>(px.rgb.z);
+  f[kA] = static_cast<float>(px.alpha);
+  f[kDepth] = static_cast<float>(px.depth);
+  f[kCandidates] = static_cast<float>(px.primary.candidates);
+  f[kInoutTests] = static_cast<float>(px.primary.inout_tests);
+  f[kCoverageEvals] = static_cast<float>(px.primary.coverage_evals);
+  f[kHits] = static_cast<float>(px.primary.hits);
+}
+
 RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress) {
+  if (o.warnock && o.mode == RenderMode::cone) return render_warnock(scene, accel, o, progress);
   const CameraModel camera = make_camera(scene, o);
   const std::unique_ptr<PixelRenderer> renderer = make_renderer(scene, accel, camera, o);
-  RenderResult result{Film(camera.width(), camera.height()), {}, 0};
+  RenderResult result{Film(camera.width(), camera.height()), {}, {}, 0};
   Film& film = result.film;
   const int ts = std::max(1, o.tile_size);
   const int tiles_x = (camera.width() + ts - 1) / ts;
@@ -58,17 +72,7 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions&
         const int x1 = std::min(x0 + ts, camera.width()), y1 = std::min(y0 + ts, camera.height());
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
-            const PixelResult px = renderer->render_pixel(x, y, local, nullptr);
-            float* f = film.pixel(x, y);
-            f[kR] = static_cast<float>(px.rgb.x);
-            f[kG] = static_cast<float>(px.rgb.y);
-            f[kB] = static_cast<float>(px.rgb.z);
-            f[kA] = static_cast<float>(px.alpha);
-            f[kDepth] = static_cast<float>(px.depth);
-            f[kCandidates] = static_cast<float>(px.primary.candidates);
-            f[kInoutTests] = static_cast<float>(px.primary.inout_tests);
-            f[kCoverageEvals] = static_cast<float>(px.primary.coverage_evals);
-            f[kHits] = static_cast<float>(px.primary.hits);
+            store_pixel(film, x, y, renderer->render_pixel(x, y, local, nullptr));
           }
         if (progress) progress->advance(static_cast<uint64_t>(x1 - x0) * (y1 - y0));
       }

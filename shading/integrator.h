@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accel/accel.h"
+#include "accel/warnock.h"
 #include "core/camera.h"
 #include "core/coverage.h"
 #include "core/film.h"
@@ -32,6 +33,8 @@ struct RenderOptions {
   bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
   bool shadows = true;
   int tile_size = 16;
+  bool warnock = false;    // cone mode through the Warnock driver
+  WarnockOptions warnock_options;
 };
 
 struct RenderCounters {
@@ -48,6 +51,7 @@ struct RenderCounters {
 struct RenderResult {
   Film film;
   RenderCounters counters;
+  WarnockCounters warnock;  // zero unless RenderOptions::warnock
   double render_s = 0;
 };
 
@@ -79,6 +83,12 @@ std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel
                                                  const CameraModel& camera, const RenderOptions& o);
 
 CameraModel make_camera(const Scene& scene, const RenderOptions& o);
+
+// Writes one pixel's result (colour, alpha, depth, count AOVs) into the film.
+void store_pixel(Film& film, int x, int y, const PixelResult& px);
+
+// Cone mode through the Warnock driver (render() calls it when o.warnock is set).
+RenderResult render_warnock(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress);
 
 // Renders the whole image. `progress` may be null.
 RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress);

@@ -1,90 +1,98 @@
-// Cone mode: one cone per pixel. Candidates from the accelerator go through the quick
-// in/out test and the coverage kernel; the K closest hits are shaded at their
-// representative points and composited front to back over the background.
 #include <cmath>
 #include <vector>
 
-#include "shading/integrator.h"
+#include "shading/cone_renderer.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
 
 namespace ct {
 
-namespace {
+PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
+  return render(
+      x, y,
+      [&](const ConeFrame& frame, auto&& visit) {
+        accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit));
+      },
+      counters, trace);
+}
 
-class ConeRenderer final : public PixelRenderer {
- public:
-  ConeRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
-      : scene_(scene), accel_(accel), camera_(camera), o_(o) {}
+PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32_t> candidates,
+                                            RenderCounters& counters, PixelTrace* trace) const {
+  return render(
+      x, y,
+      [&](const ConeFrame&, auto&& visit) {
+        for (uint32_t p : candidates) visit(p);
+      },
+      counters, trace);
+}
 
-  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override {
-    const Cone cone = camera_.primary_cone(x, y);
-    const ConeFrame frame = ConeFrame::from(cone);
-    ConeCounters cc;
-    cc.cones = 1;
-    // Every hit is kept until the list is built, so the result does not depend on the
-    // order of the candidates (brute force and each culling strategy agree exactly).
-    thread_local std::vector<ConeHit> all;
-    all.clear();
-    auto visit = [&](uint32_t prim) {
-      ConeHit h;
-      if (test_candidate(scene_, frame, prim, o_.coverage, &h, cc)) all.push_back(h);
-    };
-    accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit));
-    counters.of(ConeKind::primary) += cc;
-    const uint64_t hit_count = all.size();
-    HitList hits(o_.hitlist);
-    uint64_t merges = 0;
-    build_hit_list(scene_, all, &hits, &merges);
-    counters.merged_hits += merges;
-    if (all.size() > static_cast<size_t>(hits.capacity())) ++counters.hitlist_overflows;
+PixelResult ConeRenderer::background() const {
+  PixelResult px;
+  px.rgb = scene_.background;
+  return px;
+}
 
-    double weights[kMaxHitList];
-    PixelResult px;
-    px.alpha = composite_weights(hits, o_.composite, weights);
-    px.primary = cc;
-    if (hits.size() > 0) px.depth = hits[0].depth;
-    for (int i = 0; i < hits.size(); ++i) {
-      const Vec3 c = weights[i] > 0 ? shade(hits[i], cone, counters) : Vec3{};
-      px.rgb += c * weights[i];
-      if (trace) {
-        trace->hits.push_back(hits[i]);
-        trace->weights.push_back(weights[i]);
-        trace->colors.push_back(c);
-      }
-    }
-    px.rgb += scene_.background * (1.0 - px.alpha);
+template <class Gather>
+PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& counters, PixelTrace* trace) const {
+  const Cone cone = camera_.primary_cone(x, y);
+  const ConeFrame frame = ConeFrame::from(cone);
+  ConeCounters cc;
+  cc.cones = 1;
+  // Every hit is kept until the list is built, so the result does not depend on the
+  // order of the candidates (brute force and each culling strategy agree exactly).
+  thread_local std::vector<ConeHit> all;
+  all.clear();
+  auto visit = [&](uint32_t prim) {
+    ConeHit h;
+    if (test_candidate(scene_, frame, prim, o_.coverage, &h, cc)) all.push_back(h);
+  };
+  gather(frame, visit);
+  counters.of(ConeKind::primary) += cc;
+  const uint64_t hit_count = all.size();
+  HitList hits(o_.hitlist);
+  uint64_t merges = 0;
+  build_hit_list(scene_, all, &hits, &merges);
+  counters.merged_hits += merges;
+  if (all.size() > static_cast<size_t>(hits.capacity())) ++counters.hitlist_overflows;
+
+  double weights[kMaxHitList];
+  PixelResult px;
+  px.alpha = composite_weights(hits, o_.composite, weights);
+  px.primary = cc;
+  if (hits.size() > 0) px.depth = hits[0].depth;
+  for (int i = 0; i < hits.size(); ++i) {
+    const Vec3 c = weights[i] > 0 ? shade(hits[i], cone, counters) : Vec3{};
+    px.rgb += c * weights[i];
     if (trace) {
-      trace->cone = cone;
-      trace->hits_total = hit_count;
+      trace->hits.push_back(hits[i]);
+      trace->weights.push_back(weights[i]);
+      trace->colors.push_back(c);
     }
-    return px;
   }
-
- private:
-  Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const {
-    const Material& m = scene_.materials[scene_.material_of(h.prim)];
-    const Vec3 view = normalize(cone.apex() - h.point);
-    double shine = m.shine;
-    if (o_.phong_clamp && scene_.kind(h.prim) == PrimKind::sphere) {
-      // The normal turns by footprint / R radians across the footprint on a sphere;
-      // flat polygons and planes have a single normal.
-      const Sphere& s = scene_.spheres[scene_.local_index(h.prim)];
-      const double cos_i = std::fabs(dot(h.normal, view));
-      const double footprint = h.footprint / std::max(cos_i, 0.05);
-      shine = clamp_phong_exponent(m.shine, footprint / s.radius);
-    }
-    const ShadowRays shadows(accel_, h.prim, o_.shadows, counters);
-    return shade_phong(scene_, m, h.point, h.normal, view, shine, shadows);
+  px.rgb += scene_.background * (1.0 - px.alpha);
+  if (trace) {
+    trace->cone = cone;
+    trace->hits_total = hit_count;
   }
+  return px;
+}
 
-  const Scene& scene_;
-  const Accel& accel_;
-  const CameraModel& camera_;
-  RenderOptions o_;
-};
+Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const {
+  const Material& m = scene_.materials[scene_.material_of(h.prim)];
+  const Vec3 view = normalize(cone.apex() - h.point);
+  double shine = m.shine;
+  if (o_.phong_clamp && scene_.kind(h.prim) == PrimKind::sphere) {
+    // The normal turns by footprint / R radians across the footprint on a sphere;
+    // flat polygons and planes have a single normal.
+    const Sphere& s = scene_.spheres[scene_.local_index(h.prim)];
+    const double cos_i = std::fabs(dot(h.normal, view));
+    const double footprint = h.footprint / std::max(cos_i, 0.05);
+    shine = clamp_phong_exponent(m.shine, footprint / s.radius);
+  }
+  const ShadowRays shadows(accel_, h.prim, o_.shadows, counters);
+  return shade_phong(scene_, m, h.point, h.normal, view, shine, shadows);
+}
 
-}  // namespace
 
 std::unique_ptr<PixelRenderer> make_cone_renderer(const Scene& scene, const Accel& accel,
                                                   const CameraModel& camera, const RenderOptions& o) {

@@ -18,12 +18,15 @@ f 1 0.5 0.2 0.8 0.2 20 0 1
 """
 
 
+OUTPUTS = {"out.exr", "out.png", "stats.json"}
+
+
 def assert_clean_failure(r, tmp_path, *needles):
     assert r.code == 2, r
     assert "Segmentation" not in r.err and "Sanitizer" not in r.err, r
     for n in needles:
         assert n in r.err, f"expected {n!r} in stderr\n{r}"
-    leftovers = [p.name for p in tmp_path.iterdir() if p.suffix in (".exr", ".png", ".json") or ".tmp-" in p.name]
+    leftovers = [p.name for p in tmp_path.iterdir() if p.name in OUTPUTS or ".tmp-" in p.name]
     assert leftovers == [], f"output files were written: {leftovers}"
 
 
@@ -45,7 +48,8 @@ def test_missing_file(run, tmp_path):
 
 def test_truncated_nff(run, tmp_path):
     r, scene = render_file(run, tmp_path, "trunc.nff", GOOD_NFF_HEADER + "p 4\n0 0 0\n1 0 0\n")
-    assert_clean_failure(r, tmp_path, f"{scene}:11")
+    # Where the file ends, and where the unfinished polygon started.
+    assert_clean_failure(r, tmp_path, f"{scene}:13", "started at line 11")
 
 
 @pytest.mark.parametrize("radius", ["nan", "NaN", "inf", "-inf", "1e999"])

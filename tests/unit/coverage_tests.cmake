@@ -6,4 +6,5 @@ ct_test(test_coverage
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_oracle.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_sphere.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_plane.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_polygon.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_polygon.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_kernels.cpp)

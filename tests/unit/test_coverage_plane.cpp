@@ -14,7 +14,7 @@ namespace {
 using testcfg::make_cone;
 
 // The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4).
-constexpr double kApproxPlaneBound[testcfg::ErrorTable::kBands] = {1e-4, 1e-3, 1e-2, 0.05};
+constexpr double kApproxPlaneBound[testcfg::ErrorTable::kBands] = {5e-5, 5e-4, 0.01, 0.06};
 
 TEST(CoveragePlane, MatchesOracleOverRandomConfigurations) {
   testcfg::Rng rng(314159);

@@ -18,7 +18,7 @@ using testcfg::make_cone;
 
 // The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4),
 // convex polygons (non-convex ones go to the exact kernel).
-constexpr double kApproxPolygonBound[testcfg::ErrorTable::kBands] = {0.2, 0.2, 0.2, 0.3};
+constexpr double kApproxPolygonBound[testcfg::ErrorTable::kBands] = {5e-5, 2e-3, 0.03, 0.15};
 
 TEST(CoveragePolygon, MatchesOracleOverRandomConfigurations) {
   testcfg::Rng rng(1618);

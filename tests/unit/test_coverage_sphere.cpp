@@ -15,8 +15,9 @@ namespace {
 
 using testcfg::make_cone;
 
-// The approx method's documented bounds (planar model: they grow with the spread).
-constexpr double kApproxSphereBound[testcfg::ErrorTable::kBands] = {0.02, 0.03, 0.1, 0.5};
+// The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4):
+// planar models, so they grow with the spread (measured: 1.1e-4, 8e-3, 4.6e-2, 0.11).
+constexpr double kApproxSphereBound[testcfg::ErrorTable::kBands] = {3e-4, 0.015, 0.08, 0.2};
 
 TEST(CoverageSphere, MatchesOracleOverRandomConfigurations) {
   testcfg::Rng rng(20240601);

@@ -37,6 +37,10 @@ struct RenderArgs {
   bool no_shadows = false;
   bool no_phong_clamp = false;
   std::string ray_precision = "exact";
+  bool warnock = false;
+  int warnock_min_block = 4;
+  int warnock_stop_unchanged = 0;
+  bool no_warnock_opaque = false;
   bool quiet = false;
   CLI::Option* spp_option = nullptr;
 };

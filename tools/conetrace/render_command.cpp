@@ -114,6 +114,15 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                 "Embree rays: exact (every primitive tested in double, equal to brute force) or float "
                 "(convex polygons as Embree's float triangles, faster)")
       ->check(CLI::IsMember({"exact", "float"}));
+  r->add_flag("--warnock", a.warnock,
+              "Cone mode through Warnock screen subdivision: block cones prune candidate lists (exact)");
+  r->add_option("--warnock-min-block", a.warnock_min_block, "Blocks this wide and high or smaller trace their pixels")
+      ->check(CLI::Range(1, 4096));
+  r->add_option("--warnock-stop-unchanged", a.warnock_stop_unchanged,
+                "Stop subdividing after this many levels that removed no candidate (0: never)")
+      ->check(CLI::Range(0, 64));
+  r->add_flag("--no-warnock-opaque", a.no_warnock_opaque,
+              "Do not shrink a block's list to one opaque primitive covering it in front of the rest");
   r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
@@ -133,6 +142,11 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.threads = a.threads;
   o.shadows = !a.no_shadows;
   o.phong_clamp = !a.no_phong_clamp;
+  o.warnock = a.warnock;
+  o.warnock_options.min_block = a.warnock_min_block;
+  o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;
+  o.warnock_options.opaque_cover = !a.no_warnock_opaque;
+  if (a.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
   if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
   if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
     throw UsageError("--spp applies to --mode ray only");
@@ -155,6 +169,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   report.scene_path = a.scene;
   report.options = o;
   report.accel_requested = a.accel;
+  report.float_triangles = a.ray_precision == "float";
   const bool verbose = !a.quiet;
 
   Stopwatch load_clock;

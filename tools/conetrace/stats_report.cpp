@@ -61,7 +61,13 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                    {"accel", r.accel ? accel_name(r.accel->kind()) : "?"},
                    {"accel_requested", r.accel_requested},
                    {"shadows", o.shadows},
-                   {"phong_clamp", o.phong_clamp}};
+                   {"phong_clamp", o.phong_clamp},
+                   {"ray_precision", r.float_triangles ? "float" : "exact"},
+                   {"warnock", o.warnock}};
+  if (o.warnock)
+    j["settings"]["warnock_options"] = {{"min_block", o.warnock_options.min_block},
+                                        {"stop_unchanged", o.warnock_options.stop_unchanged},
+                                        {"opaque_cover", o.warnock_options.opaque_cover}};
   j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
   if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
   nlohmann::json c = counters_json(total);
@@ -78,6 +84,29 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                            {"coverage_evals", per(p.coverage_evals, p.cones)},
                            {"hits", per(p.hits, p.cones)}};
   j["counters"] = c;
+  if (o.warnock) {
+    const WarnockCounters& w = result.warnock;
+    const uint64_t pixels = static_cast<uint64_t>(result.film.width()) * result.film.height();
+    const uint64_t pixel_tests = p.inout_tests + p.coverage_evals;
+    const uint64_t block_tests = w.block_inout_tests + w.block_coverage_evals;
+    // Brute force per pixel runs one in/out test per primitive per pixel, whatever else.
+    const uint64_t brute_inout = pixels * scene.prim_count();
+    j["warnock"] = {{"blocks", w.blocks},
+                    {"leaf_blocks", w.leaf_blocks},
+                    {"background_blocks", w.background_blocks},
+                    {"background_pixels", w.background_pixels},
+                    {"opaque_blocks", w.opaque_blocks},
+                    {"root_candidates", w.root_candidates},
+                    {"block_inout_tests", w.block_inout_tests},
+                    {"block_coverage_evals", w.block_coverage_evals},
+                    {"pixel_inout_tests", p.inout_tests},
+                    {"pixel_coverage_evals", p.coverage_evals},
+                    {"tests_total", block_tests + pixel_tests},
+                    {"tests_per_pixel", per(block_tests + pixel_tests, pixels)},
+                    {"brute_force_inout_tests", brute_inout},
+                    {"inout_tests_removed_vs_brute_force",
+                     brute_inout ? 1.0 - double(w.block_inout_tests + p.inout_tests) / double(brute_inout) : 0.0}};
+  }
   j["time"] = {{"load_s", r.load_s},
                {"build_s", r.build_s},
                {"render_s", r.render_s},
@@ -121,6 +150,13 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
         << " M/s); per cone: " << per(p.candidates, p.cones) << " candidates, " << per(p.inout_tests, p.cones)
         << " in/out tests, " << per(p.coverage_evals, p.cones) << " coverage evals, " << per(p.hits, p.cones)
         << " hits\n";
+    if (o.warnock) {
+      const WarnockCounters& w = result.warnock;
+      const double pixels = double(result.film.width()) * result.film.height();
+      out << "warnock  " << w.blocks << " blocks (" << w.background_blocks << " background, " << w.opaque_blocks
+          << " opaque-covered); tests per pixel: " << (w.block_inout_tests + w.block_coverage_evals) / pixels
+          << " block level + " << (p.inout_tests + p.coverage_evals) / pixels << " pixel level\n";
+    }
     if (rc.hitlist_overflows)
       out << "hitlist  " << rc.hitlist_overflows << " cones had more than K=" << o.hitlist
           << " hits (the farthest were dropped; raise --hitlist)\n";

@@ -17,6 +17,7 @@ struct RunReport {
   const Accel* accel = nullptr;
   std::vector<std::string> outputs;
   std::string ocio;
+  bool float_triangles = false;
   double load_s = 0, build_s = 0, render_s = 0, write_s = 0;
   double peak_rss_mib = 0;
 };

@@ -1,0 +1,79 @@
+// The Warnock driver: recursive screen-space cone subdivision (the paper's "Reducing
+// Intersection Calculations"). The screen splits recursively into blocks; each block gets
+// a cone enclosing the cones of all its pixels, and the block's candidate list is its
+// parent's list filtered by the quick in/out test against the block cone. Every early stop
+// is exact, because pixels still run the exact tests on the list they inherit:
+//  - an empty list: the block is background, its pixels' cones are never traced;
+//  - one opaque primitive covering the whole block cone in front of all the others: the
+//    list shrinks to that primitive (the others are hidden in every pixel);
+//  - the block reaches --warnock-min-block, or its list stayed unchanged for
+//    `stop_unchanged` levels in a row: its pixels are traced on the list.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "accel/accel.h"
+#include "core/camera.h"
+#include "core/cone_hit.h"
+
+namespace ct {
+
+struct WarnockOptions {
+  int min_block = 4;       // blocks at most this wide and high go to the pixels
+  int stop_unchanged = 0;  // stop after this many levels without a change (0: never)
+  bool opaque_cover = true;
+  int parallel_area = 64 * 64;  // blocks larger than this recurse in parallel
+};
+
+struct WarnockCounters {
+  uint64_t blocks = 0;             // block cones traced
+  uint64_t block_inout_tests = 0;  // in/out tests against block cones (the root list included)
+  uint64_t block_coverage_evals = 0;  // opaque-cover checks
+  uint64_t background_blocks = 0, background_pixels = 0;
+  uint64_t opaque_blocks = 0;
+  uint64_t leaf_blocks = 0;        // blocks whose pixels were traced
+  uint64_t root_candidates = 0;
+  WarnockCounters& operator+=(const WarnockCounters& o);
+};
+
+// What the driver hands to the integrator: a block of pixels [x0, x1) x [y0, y1) at
+// recursion depth `depth` (0: the whole image), with the candidates its pixels must test
+// (empty: background).
+struct WarnockBlock {
+  int x0, y0, x1, y1, depth;
+  std::span<const uint32_t> candidates;
+};
+
+class WarnockDriver {
+ public:
+  WarnockDriver(const Scene& scene, const Accel& root_accel, const CameraModel& camera, WarnockOptions options);
+
+  // Visits every pixel of the image exactly once, through `leaf` (called concurrently from
+  // worker threads; blocks are disjoint). Returns the block-level counters.
+  WarnockCounters run(const std::function<void(const WarnockBlock&)>& leaf) const;
+
+  // The list a block cone keeps of its parent's (exposed for the conservativeness tests).
+  void filter(const ConeFrame& block, std::span<const uint32_t> parent, std::vector<uint32_t>& out,
+              WarnockCounters& counters) const;
+
+ private:
+  void process(int x0, int y0, int x1, int y1, int depth, std::span<const uint32_t> parent, int unchanged,
+               const std::function<void(const WarnockBlock&)>& leaf, WarnockCounters& counters) const;
+  // The primitive that covers the whole cone in front of all others, or UINT32_MAX.
+  uint32_t opaque_cover(const ConeFrame& block, std::span<const uint32_t> list, WarnockCounters& counters) const;
+
+  const Scene& scene_;
+  const Accel& root_accel_;
+  const CameraModel& camera_;
+  WarnockOptions o_;
+};
+
+// Depth bounds of a primitive as seen from `apex` (distance of its nearest point, and of
+// its farthest point visible from outside), used by the opaque-cover rule.
+double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
+double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
+
+}  // namespace ct

@@ -1,0 +1,35 @@
+// Cone mode for one pixel: candidates (from the accelerator, or an inherited Warnock
+// list) go through the quick in/out test and the coverage kernel; the K closest hits are
+// shaded at their representative points and composited front to back over the background.
+#pragma once
+
+#include <span>
+
+#include "shading/integrator.h"
+
+namespace ct {
+
+class ConeRenderer final : public PixelRenderer {
+ public:
+  ConeRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
+      : scene_(scene), accel_(accel), camera_(camera), o_(o) {}
+
+  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override;
+  // The same pixel, testing exactly `candidates` instead of asking the accelerator.
+  PixelResult render_pixel_from(int x, int y, std::span<const uint32_t> candidates, RenderCounters& counters,
+                                PixelTrace* trace) const;
+  // A pixel that no primitive can reach: background, no cone traced.
+  PixelResult background() const;
+
+ private:
+  template <class Gather>
+  PixelResult render(int x, int y, Gather&& gather, RenderCounters& counters, PixelTrace* trace) const;
+  Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
+
+  const Scene& scene_;
+  const Accel& accel_;
+  const CameraModel& camera_;
+  RenderOptions o_;
+};
+
+}  // namespace ct
