@@ -27,8 +27,11 @@ double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
       return std::max(0.0, length(s.center - apex) - s.radius);
     }
     case PrimKind::polygon: {
+      // The larger of two lower bounds: the bounding sphere's, and the distance to the
+      // polygon's plane (tight for big walls and floors).
       const Polygon& p = scene.polygons[scene.local_index(prim)];
-      return std::max(0.0, length(p.bound_center - apex) - p.bound_radius);
+      const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
+      return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
     }
     case PrimKind::plane: {
       const Plane& p = scene.planes[scene.local_index(prim)];

@@ -138,14 +138,14 @@ struct PlanarFan {
     const double iu = 1.0 / std::sqrt(u.x * u.x + u.y * u.y);
     const double iv = 1.0 / std::sqrt(v.x * v.x + v.y * v.y);
     area += 0.5 * angle;
-    noise += std::fabs(angle);
+    noise += std::fabs(angle) + 1.0;  // each azimuth is good to ~eps absolute
     mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
     my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
   }
   void triangle(TangentPoint p, TangentPoint q) {
     const double cr = p.x * q.y - p.y * q.x;
     area += 0.5 * cr;
-    noise += std::fabs(cr);
+    noise += std::fabs(cr) + 1.0;
     mx += cr * (p.x + q.x) * (1.0 / 6.0);
     my += cr * (p.y + q.y) * (1.0 / 6.0);
   }

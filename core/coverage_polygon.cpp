@@ -27,8 +27,9 @@ struct FanAccumulator {
 
   void sector(TangentPoint u, TangentPoint v) {
     const double angle = std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y);
+    // atan2 of a cross and a dot product is good to ~eps absolute, whatever the angle.
     sum.solid += angle;
-    sum.noise += std::fabs(angle);
+    sum.noise += std::fabs(angle) + 1.0;
     // Unit-disk sector between the azimuths of u and v: area angle/2, moment
     // (sin b - sin a, cos a - cos b) / 3.
     const double iu = 1.0 / std::sqrt(u.x * u.x + u.y * u.y);
@@ -45,7 +46,7 @@ struct FanAccumulator {
     const double nc = std::sqrt(1.0 + t2 * (q.x * q.x + q.y * q.y));
     const double e = 2.0 * std::atan(t2 * cr / (nb * nc + nb + nc + 1.0 + t2 * dt)) * inv_versin;
     sum.solid += e;
-    sum.noise += std::fabs(e);
+    sum.noise += std::fabs(e) + 1.0;  // the cross product's own rounding, |P||Q| <= 1
     sum.area += 0.5 * cr;
     sum.mx += cr * (p.x + q.x) * (1.0 / 6.0);
     sum.my += cr * (p.y + q.y) * (1.0 / 6.0);

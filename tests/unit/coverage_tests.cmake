@@ -7,4 +7,7 @@ ct_test(test_coverage
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_sphere.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_plane.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_coverage_polygon.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_kernels.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_kernels.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_mask.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_inout.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_coverage_extremes.cpp)

@@ -23,7 +23,9 @@ const CoverageMethod kMethods[] = {CoverageMethod::exact, CoverageMethod::approx
 void expect_valid(const Coverage& c, const char* what) {
   EXPECT_TRUE(std::isfinite(c.fraction) && c.fraction >= 0 && c.fraction <= 1) << what << " " << c.fraction;
   EXPECT_TRUE(std::isfinite(c.cx) && std::isfinite(c.cy)) << what;
-  if (c.fraction == 0) EXPECT_TRUE(c.cx == 0 && c.cy == 0) << what;
+  if (c.fraction == 0) {
+    EXPECT_TRUE(c.cx == 0 && c.cy == 0) << what;
+  }
 }
 
 const double kSpreads[] = {0, 1e-9, 1e-7, 1e-5, 1e-3, 0.1, 0.7, 1.4};
@@ -41,33 +43,41 @@ TEST(CoverageExtremes, SpheresAreFiniteEverywhere) {
           for (CoverageMethod m : kMethods) expect_valid(coverage_sphere(cone, c, d * std::sin(beta), m, true), "sphere");
         }
       }
-      // Apex inside, on the surface, just outside.
+      // Apex inside, on the surface (to rounding: either way), just outside.
       for (double k : {0.5, 1.0, 1.0 + 1e-15, 1.0 + 1e-9}) {
         const Vec3 c = cone.apex + frame_direction(cone, 0.7, 1.0) * d;
         for (CoverageMethod m : kMethods) {
           const Coverage cov = coverage_sphere(cone, c, d / k, m, true);
           expect_valid(cov, "sphere at apex");
-          if (k <= 1.0) EXPECT_EQ(cov.fraction, 1.0);
+          if (k < 1.0) {
+            EXPECT_EQ(cov.fraction, 1.0);
+          }
         }
       }
     }
   }
 }
 
-TEST(CoverageExtremes, SphereJustTouchingTheApexSeesAHemisphere) {
-  // With the apex on the surface (to rounding) the silhouette is a hemisphere: the cap
-  // against the great circle at 90 degrees from the centre direction.
+TEST(CoverageExtremes, SphereJustTouchingTheApex) {
+  // The apex at distance R (1 + eps) from the centre. The silhouette's angular radius is
+  // pi/2 - sqrt(2 eps), known only to ~1e-16 / sqrt(2 eps) from double coordinates: the
+  // kernel must match the oracle to that (divided by the spread), and tend to the
+  // hemisphere (a plane through the apex, perpendicular to the centre's direction).
   for (double a : {1e-6, 1e-3, 0.5, 1.4}) {
     const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
-    for (double h : {-0.5, 0.0, 0.3}) {
-      if (std::fabs(h) > a) continue;
-      const double gamma = M_PI / 2 - h * a;  // horizon at h * a from the axis
-      const double R = 1e3;
-      const Vec3 c = frame_direction(cone, gamma, 0.4) * (R * (1 + 1e-14));
-      const Vec3 n = frame_direction(cone, gamma, 0.4);
-      const double sphere = coverage_sphere(cone, c, R, CoverageMethod::exact).fraction;
-      const double plane = coverage_plane(cone, n * 1e-3, n, CoverageMethod::exact).fraction;
-      EXPECT_NEAR(sphere, plane, 1e-5) << a << " " << h;
+    for (double eps : {1e-15, 1e-12, 1e-9, 1e-6}) {
+      for (double hr : {-0.5, 0.0, 0.3}) {
+        const double gamma = M_PI / 2 - hr * a, R = 1e3;
+        const Vec3 n = frame_direction(cone, gamma, 0.4);
+        const Vec3 c = n * (R * (1 + eps));
+        for (CoverageMethod m : kMethods) expect_valid(coverage_sphere(cone, c, R, m, true), "touching");
+        const double f = coverage_sphere(cone, c, R, CoverageMethod::exact).fraction;
+        const double ref = static_cast<double>(oracle::sphere(cone, c, R).fraction);
+        const double conditioning = 10 * 1.1e-16 / std::sqrt(2 * eps) / a;
+        EXPECT_NEAR(f, ref, 1e-9 + conditioning) << a << " " << eps << " " << hr;
+        const double hemisphere = coverage_plane(cone, n * 1e-3, n, CoverageMethod::exact).fraction;
+        EXPECT_NEAR(f, hemisphere, 2 * std::sqrt(2 * eps) / a + conditioning) << a << " " << eps << " " << hr;
+      }
     }
   }
 }
@@ -86,8 +96,12 @@ TEST(CoverageExtremes, SphereSweptAcrossTheConeEdgeIsContinuous) {
         const double f = coverage_sphere(cone, cone.apex + frame_direction(cone, gamma, 2.0) * d, R,
                                          CoverageMethod::exact).fraction;
         ASSERT_TRUE(f >= 0 && f <= 1);
-        if (prev >= 0) EXPECT_LE(std::fabs(f - prev), 2e-6 + 1e-12) << a << " " << beta_ratio << " " << k;
-        if (k >= 1) EXPECT_EQ(f, 0.0) << a << " " << k;
+        if (prev >= 0) {
+          EXPECT_LE(std::fabs(f - prev), 2e-6 + 1e-12) << a << " " << beta_ratio << " " << k;
+        }
+        if (k >= 1) {
+          EXPECT_EQ(f, 0.0) << a << " " << k;
+        }
         prev = f;
       }
     }
@@ -107,7 +121,9 @@ TEST(CoverageExtremes, TangentContactFromInsideIsContinuous) {
         const double gamma = std::fabs(a - beta) + k * 1e-7 * a;
         if (gamma < 0) continue;
         const double f = coverage_sphere(cone, frame_direction(cone, gamma, 0) * d, R, CoverageMethod::exact).fraction;
-        if (prev >= 0) EXPECT_LE(std::fabs(f - prev), 1e-6) << a << " " << beta << " " << k;
+        if (prev >= 0) {
+          EXPECT_LE(std::fabs(f - prev), 1e-6) << a << " " << beta << " " << k;
+        }
         prev = f;
       }
     }
@@ -132,7 +148,9 @@ TEST(CoverageExtremes, SpreadSweepIsContinuousAndPlanarAtTheThinEnd) {
       const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
       const double f = coverage_sphere(cone, c, R, CoverageMethod::exact).fraction;
       ASSERT_TRUE(f >= 0 && f <= 1);
-      if (prev >= 0) EXPECT_LE(std::fabs(f - prev), 4 * std::log(1.01)) << a;
+      if (prev >= 0) {
+        EXPECT_LE(std::fabs(f - prev), 4 * std::log(1.01)) << a;
+      }
       prev = f;
     }
     // Planar reference at a = 1e-9: the cone's unit circle against the silhouette's circle
@@ -153,7 +171,9 @@ TEST(CoverageExtremes, SpreadSweepIsContinuousAndPlanarAtTheThinEnd) {
       const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
       const double f = coverage_polygon(cone, tri.data(), 3, CoverageMethod::exact).fraction;
       ASSERT_TRUE(f >= 0 && f <= 1);
-      if (prev >= 0) EXPECT_LE(std::fabs(f - prev), 4 * std::log(1.01)) << a;
+      if (prev >= 0) {
+        EXPECT_LE(std::fabs(f - prev), 4 * std::log(1.01)) << a;
+      }
       prev = f;
     }
     const ConeFrame thin = make_cone(1e-9, {0, 0, 0}, {0, 0, 1});
@@ -184,25 +204,38 @@ TEST(CoverageExtremes, GrazingPlanes) {
 }
 
 TEST(CoverageExtremes, PolygonsAtAllScales) {
+  // Convex polygons around the cone at every spread and distance, on tilted planes.
   testcfg::Rng rng(62);
+  double worst = 0;
   for (double a : kSpreads) {
     const ConeFrame cone = make_cone(a, {-50, 20, 10}, normalize(Vec3{0.1, 0.9, 0.2}));
+    const double T = a > 0 ? cone.tan_a : 1e-3;  // rays: polygons of size 1e-3 d
     for (double d : kDistances) {
       for (int k = 0; k < 20; ++k) {
+        const std::vector<double> xy = testcfg::convex_outline(rng, rng.uniform(-1, 1), rng.uniform(-1, 1),
+                                                               rng.log_uniform(0.1, 5), rng.integer(3, 7));
+        const double tx = rng.uniform(-0.5, 0.5), ty = rng.uniform(-0.5, 0.5);
         std::vector<Vec3> v;
-        const int n = rng.integer(3, 7);
-        const double size = d * std::fmax(a, 1e-12) * rng.log_uniform(0.1, 10);
-        for (int i = 0; i < n; ++i)
-          v.push_back(cone.apex + cone.frame.to_world({size * rng.uniform(-1, 1), size * rng.uniform(-1, 1), d}));
+        for (size_t i = 0; i + 1 < xy.size(); i += 2) {
+          // Where the vertex's ray meets the plane Z = d + tx X + ty Y, if in front.
+          const double x = xy[i], y = xy[i + 1], den = 1 - T * (tx * x + ty * y);
+          if (!(den > 0.05)) break;
+          const double z = d / den;
+          v.push_back(cone.apex + cone.frame.to_world({T * x * z, T * y * z, z}));
+        }
+        const int n = static_cast<int>(v.size());
+        if (2 * static_cast<size_t>(n) != xy.size()) continue;
         for (CoverageMethod m : kMethods) expect_valid(coverage_polygon(cone, v.data(), n, m, true), "polygon");
         if (a > 0) {
           const double f = coverage_polygon(cone, v.data(), n, CoverageMethod::exact).fraction;
-          // Random vertex order may self-intersect: only the simple ones are compared.
-          (void)f;
+          const double ref = static_cast<double>(oracle::polygon(cone, v.data(), n).fraction);
+          worst = std::fmax(worst, std::fabs(f - ref));
+          EXPECT_NEAR(f, ref, 1e-6) << a << " " << d << " " << k;
         }
       }
     }
   }
+  std::printf("polygons at all scales: max |exact - oracle| = %.2e\n", worst);
 }
 
 TEST(CoverageExtremes, DegeneratePolygons) {

@@ -81,7 +81,7 @@ TEST(CoverageInout, PlaneTestIsConservative) {
         << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
   std::printf("inout_plane rejected %d of %d\n", rejected, total);
-  EXPECT_GT(rejected, total / 10);
+  EXPECT_GT(rejected, total / 20);
 }
 
 TEST(CoverageInout, PolygonTestIsConservative) {

@@ -1,0 +1,1 @@
+ct_test(test_warnock test_warnock.cpp)
