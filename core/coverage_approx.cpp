@@ -29,6 +29,7 @@
 //    cross products for the triangles and a polynomial atan2 for the sectors.
 // Areas are planar (in the equal-area plane, or for polygons the tangent plane), not solid
 // angles: the error grows with the spread (the tests assert the measured bounds per band).
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -42,7 +43,7 @@ constexpr double kHalfplaneCoef[3] = {1.6950863449028375, -0.48565234287471776, 
 }  // namespace
 
 double approx_halfplane_fraction(double u) {
-  u = std::fmin(1.0, std::fmax(0.0, u));
+  u = std::min(1.0, std::max(0.0, u));
   const bool upper = u > 0.5;
   const double v = upper ? 1.0 - u : u;
   const double* c = kHalfplaneCoef;
@@ -61,7 +62,7 @@ double approx_lens_fraction(double dist, double r2, double gap) {
   const double height2 = (1.0 - gap) * (1.0 + gap) / (2.0 * dist);
   const double f = approx_halfplane_fraction(0.5 * (1.0 - x_r)) +
                    r2 * r2 * approx_halfplane_fraction(0.5 * height2 / r2);
-  return std::fmin(std::fmin(1.0, r2 * r2), std::fmax(0.0, f));
+  return std::min(std::min(1.0, r2 * r2), std::max(0.0, f));
 }
 
 namespace {
@@ -74,28 +75,42 @@ double chord_of(double sin_x, double cos_x) {
 
 }  // namespace
 
-Coverage sphere_approx(const ConeFrame& cone, const SphereView& s) {
-  // Equal-area (Lambert azimuthal) plane: polar angle theta -> radius 2 sin(theta / 2). The
-  // cap maps to a disk of exactly its area; the silhouette's image is modelled as the disk
-  // spanning its exact extent on the symmetry line, [2 sin(g/2), 2 sin((gamma + beta)/2)].
-  Coverage out;
+namespace {
+
+// Equal-area (Lambert azimuthal) plane: polar angle theta -> radius 2 sin(theta / 2). The
+// cap maps to a disk of exactly its area; the silhouette's image is modelled as the disk
+// spanning its exact extent on the symmetry line, [2 sin(g/2), 2 sin((gamma + beta)/2)].
+double equal_area_lens(const ConeFrame& cone, const SphereView& s) {
   const double R = s.radius, L = s.tangent, z = s.z, rho = s.rho, d2 = s.d * s.d;
   const double ra = std::sqrt(2.0 * cone.versin_a);
   const double lo = chord_of(s.sin_gap, s.cos_gap) / ra;
-  const double hi = chord_of((rho * L + z * R) / d2, (z * L - rho * R) / d2) / ra;
   // Past the antipode of the axis (gamma + beta > pi) the image is no longer a disk: its far
   // edge is the projection's rim.
-  const double far = (rho * L + z * R < 0) ? 2.0 / ra : hi;
-  out.fraction = approx_lens_fraction(0.5 * (lo + far), 0.5 * (far - lo), lo);
-  if (out.fraction > 0 && out.fraction < 1 && rho > 0) {
+  const double sin_far = (rho * L + z * R) / d2, cos_far = (z * L - rho * R) / d2;
+  const double hi = sin_far < 0 ? 2.0 / ra : chord_of(sin_far, cos_far) / ra;
+  return approx_lens_fraction(0.5 * (lo + hi), 0.5 * (hi - lo), lo);
+}
+
+}  // namespace
+
+Coverage sphere_approx(const ConeFrame& cone, const SphereView& s) {
+  Coverage out;
+  // Empty, full and nested are decided (and the nested fraction computed) as by the exact
+  // kernel: cheap, and it keeps the quick in/out test conservative for approx too.
+  switch (classify_sphere(cone, s)) {
+    case CapOverlap::disjoint: return out;
+    case CapOverlap::cone_inside: out.fraction = 1.0; return out;
+    case CapOverlap::silhouette_inside: out.fraction = silhouette_over_cone(cone, s); break;
+    case CapOverlap::lens: out.fraction = equal_area_lens(cone, s); break;
+  }
+  if (out.fraction > 0 && out.fraction < 1 && s.rho > 0) {
     // Midpoint of the exact covered interval on the symmetry line (tangent coordinates):
     // inside the covered part, which is convex and symmetric about that line.
-    const double T = cone.tan_a;
+    const double T = cone.tan_a, cos_far = s.z * s.tangent - s.rho * s.radius;
     const double t_lo = s.sin_gap / (s.cos_gap * T);
-    const double cos_far = z * L - rho * R;
-    const double t_hi = cos_far > 0 ? (rho * L + z * R) / (cos_far * T) : INFINITY;
-    const double c = std::fmin(1.0, 0.5 * (std::fmax(t_lo, -1.0) + std::fmin(t_hi, 1.0)));
-    out.cx = c * s.x / rho, out.cy = c * s.y / rho;
+    const double t_hi = cos_far > 0 ? (s.rho * s.tangent + s.z * s.radius) / (cos_far * T) : INFINITY;
+    const double c = std::min(1.0, 0.5 * (std::max(t_lo, -1.0) + std::min(t_hi, 1.0)));
+    out.cx = c * s.x / s.rho, out.cy = c * s.y / s.rho;
   }
   return out;
 }
@@ -112,10 +127,11 @@ Coverage halfplane_approx(double x, double xt, double ex, double ey) {
   }
   if (x <= -1.0) return out;
   out.fraction = approx_halfplane_fraction(0.5 * (1.0 + x));
-  // Planar centroid of the covered segment: the moment exact, the area the polynomial's;
-  // kept inside the segment, where the true centroid is.
+  // Planar centroid of the covered segment in tangent coordinates: the moment exact, the
+  // area by the polynomial; kept inside the segment, where the true centroid is.
   const double s2 = (1.0 - xt) * (1.0 + xt);
-  double c = (2.0 / 3.0) * s2 * std::sqrt(std::fmax(s2, 0.0)) / (kPi * out.fraction);
+  const double area = kPi * approx_halfplane_fraction(0.5 * (1.0 + xt));
+  double c = area > 0 ? (2.0 / 3.0) * s2 * std::sqrt(std::max(s2, 0.0)) / area : 0.0;
   if (!(c > -xt && c < 1.0)) c = 0.5 * (1.0 - xt);
   out.cx = c * ex, out.cy = c * ey;
   return out;
@@ -125,24 +141,35 @@ Coverage halfplane_approx(double x, double xt, double ex, double ey) {
 constexpr double kAtanCoef[6] = {0.9999800182686132,  -0.3326474662021339,  0.19358035091228415,
                                  -0.11635513065928052, 0.052442209316406946, -0.011601818238441641};
 
+inline double atan2_poly(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+  if (!(hi > 0)) return 0.0;
+  const double t = lo / hi, t2 = t * t;
+  const double* c = kAtanCoef;
+  double r = t * (c[0] + t2 * (c[1] + t2 * (c[2] + t2 * (c[3] + t2 * (c[4] + t2 * c[5])))));
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0) r = kPi - r;
+  return std::copysign(r, y);
+}
+
 // Planar fan pieces: triangles by their cross product, sectors by differences of azimuths
 // from the polynomial atan2. Each point's azimuth is computed the same way wherever it
 // appears, so around a polygon that stays outside the disk the sweeps cancel exactly and
 // the polynomial's error never shows up as a phantom coverage.
 struct PlanarFan {
   double area = 0, mx = 0, my = 0, noise = 0;
-  void sector(TangentPoint u, TangentPoint v) {
-    double angle = approx_atan2(v.y, v.x) - approx_atan2(u.y, u.x);
+  void sector(const FanPoint& u, const FanPoint& v) {
+    double angle = atan2_poly(v.y, v.x) - atan2_poly(u.y, u.x);
     if (angle > kPi) angle -= kTwoPi;
     if (angle < -kPi) angle += kTwoPi;
-    const double iu = 1.0 / std::sqrt(u.x * u.x + u.y * u.y);
-    const double iv = 1.0 / std::sqrt(v.x * v.x + v.y * v.y);
+    const double iu = 1.0 / u.r, iv = 1.0 / v.r;
     area += 0.5 * angle;
     noise += std::fabs(angle) + 1.0;  // each azimuth is good to ~eps absolute
     mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
     my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
   }
-  void triangle(TangentPoint p, TangentPoint q) {
+  void triangle(const FanPoint& p, const FanPoint& q) {
     const double cr = p.x * q.y - p.y * q.x;
     area += 0.5 * cr;
     noise += std::fabs(cr) + 1.0;
@@ -153,25 +180,17 @@ struct PlanarFan {
 
 }  // namespace
 
-double approx_atan2(double y, double x) {
-  const double ax = std::fabs(x), ay = std::fabs(y);
-  const double hi = std::fmax(ax, ay), lo = std::fmin(ax, ay);
-  if (!(hi > 0)) return 0.0;
-  const double t = lo / hi, t2 = t * t;
-  const double* c = kAtanCoef;
-  double r = t * (c[0] + t2 * (c[1] + t2 * (c[2] + t2 * (c[3] + t2 * (c[4] + t2 * c[5])))));
-  if (ay > ax) r = 0.5 * kPi - r;
-  if (x < 0) r = kPi - r;
-  return std::copysign(r, y);
-}
+double approx_atan2(double y, double x) { return atan2_poly(y, x); }
 
 Coverage plane_approx(const ConeFrame& cone, const PlaneView& v) {
-  if (!(v.mxy > 0)) {
-    Coverage out;
-    out.fraction = v.mz > 0 ? 1.0 : 0.0;
-    return out;
+  // Empty and full as decided by the exact kernel.
+  Coverage out;
+  switch (classify_plane(cone, v)) {
+    case HorizonCut::all_seen: out.fraction = 1.0; return out;
+    case HorizonCut::none_seen: return out;
+    case HorizonCut::partial: break;
   }
-  return halfplane_approx(v.h / cone.half_angle, v.mz / (v.mxy * cone.tan_a), v.mx / v.mxy,
+  return halfplane_approx(std::atan2(v.sin_h, v.cos_h) / cone.half_angle, v.mz / (v.mxy * cone.tan_a), v.mx / v.mxy,
                           v.my / v.mxy);
 }
 
@@ -179,12 +198,13 @@ bool projected_is_convex(const ProjectedPolygon& poly) {
   // Turns of one sign and edge directions whose x components change sign at most twice
   // (which rules out star polygons that turn consistently but wind twice).
   const int n = poly.size();
+  if (n < 3) return false;
   int turn_sign = 0, flips = 0, prev_sx = 0, first_sx = 0;
+  double ex = poly[0].x - poly[n - 1].x, ey = poly[0].y - poly[n - 1].y;
   for (int i = 0; i < n; ++i) {
-    const TangentPoint& a = poly[i];
-    const TangentPoint& b = poly[(i + 1) % n];
-    const TangentPoint& c = poly[(i + 2) % n];
-    const double ex = b.x - a.x, ey = b.y - a.y, fx = c.x - b.x, fy = c.y - b.y;
+    const TangentPoint& b = poly[i];
+    const TangentPoint& c = poly[i + 1 < n ? i + 1 : 0];
+    const double fx = c.x - b.x, fy = c.y - b.y;
     const double cr = ex * fy - ey * fx;
     const int s = (cr > 0) - (cr < 0);
     if (s != 0) {
@@ -197,6 +217,7 @@ bool projected_is_convex(const ProjectedPolygon& poly) {
       if (first_sx == 0) first_sx = sx;
       prev_sx = sx;
     }
+    ex = fx, ey = fy;
   }
   if (prev_sx != 0 && first_sx != 0 && prev_sx != first_sx) ++flips;
   return flips <= 2;
@@ -238,7 +259,7 @@ Coverage polygon_approx(const ConeFrame& cone, const ProjectedPolygon& poly) {
   PlanarFan fan;
   split_edges_by_unit_circle(poly, fan);
   if (std::fabs(fan.area) <= 32 * 2.2e-16 * fan.noise) return out;
-  out.fraction = std::fmin(1.0, std::fabs(fan.area) / kPi);
+  out.fraction = std::min(1.0, std::fabs(fan.area) / kPi);
   if (out.fraction >= 1) return out;
   TangentPoint c{fan.mx / fan.area, fan.my / fan.area};
   // For slivers the polynomial's 1e-6 rad can move the centroid out of the covered part:

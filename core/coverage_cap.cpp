@@ -9,8 +9,9 @@
 // which matters when a big cap's thin segment is divided by a tiny cone's cap. Below
 // psi = pi/2 we integrate instead: dS/dpsi = 2t(1-t)/(1+t) (1 - cos psi)/(1 + 2t cos psi + t^2),
 // and with w = tan(s/2) the integrand becomes the rational 4w^2 / ((1+w^2)(A + B w^2)),
-// A = (1+t)^2, B = (1-t)^2: positive, trig-free, and analytic in a disk of radius 1 around
-// [0, 1], so a 16-point Gauss-Legendre rule is exact to ~1e-21 relative for w <= 1.
+// A = (1+t)^2, B = (1-t)^2: positive, trig-free, with its nearest poles at w = +-i (distance
+// 1 from [0, 1]), so a 16-point Gauss-Legendre rule is exact to ~1e-21 relative for w <= 1.
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -44,17 +45,21 @@ double segment_by_quadrature(double t, double w_end) {
   return 8.0 * t * (1.0 - t) / (1.0 + t) * half * sum;
 }
 
-// Segment for a chord of half-angle phi in [pi/4, pi/2]: the closed form, whose two terms
-// no longer cancel much (psi - sin psi >= 0.57 psi / 1.57 there).
-double segment_closed_form(double t, double phi) {
-  const double psi = 2.0 * phi;
-  return 2.0 * t * psi / (1.0 + t) - 2.0 * std::atan2(t * std::sin(psi), 1.0 + t * std::cos(psi));
+// Segment for a chord of half-angle phi = atan2(y, x) in [pi/4, pi/2]: the closed form,
+// whose two terms no longer cancel much there (psi - sin psi >= 0.36 psi). sin psi and
+// cos psi come from (y, x) directly.
+double segment_closed_form(double t, double y, double x) {
+  const double psi = 2.0 * std::atan2(y, x);
+  const double inv = 1.0 / (x * x + y * y);
+  const double sin_psi = 2.0 * x * y * inv, cos_psi = (x - y) * (x + y) * inv;
+  return 2.0 * t * psi / (1.0 + t) - 2.0 * std::atan2(t * sin_psi, 1.0 + t * cos_psi);
 }
 
 // Segment for the chord of half-angle phi = atan2(y, x), y >= 0, phi <= pi/2 (x >= 0).
 double minor_segment(double t, double y, double x) {
+  if (!(y > 0)) return 0.0;  // a chord of zero length (tangency), also when x = 0
   if (y <= x) return segment_by_quadrature(t, y / x);
-  return segment_closed_form(t, std::atan2(y, x));
+  return segment_closed_form(t, y, x);
 }
 
 }  // namespace
@@ -71,12 +76,6 @@ double cap_segment_solid_angle(double t, double psi) {
   if (psi >= kTwoPi) return cap_solid_angle(t);
   const double phi = 0.5 * psi;
   return cap_segment_from_chord(t, std::sin(phi), std::cos(phi));
-}
-
-double cap_chord_half_angle(double rho, double cos_rho, double delta) {
-  // sin^2(l) cos^2(delta) = sin(rho - delta) sin(rho + delta): no cancellation at |delta| ~ rho.
-  const double y2 = std::sin(rho - delta) * std::sin(rho + delta);
-  return std::atan2(std::sqrt(std::fmax(y2, 0.0)), cos_rho * std::sin(delta));
 }
 
 }  // namespace ct::coverage_detail

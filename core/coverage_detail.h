@@ -7,6 +7,7 @@
 // radius rho (versin = 2t / (1 + t), cap solid angle = 4 pi t / (1 + t)).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -29,12 +30,9 @@ inline double cap_solid_angle(double t) { return 4.0 * kPi * t / (1.0 + t); }
 double cap_segment_solid_angle(double t, double psi);
 // The same with the chord's half-angle given as phi = atan2(y, x), y >= 0 (x < 0: psi > pi),
 // which is how the kernels know it (no angle has to be formed for the quadrature regime).
+// For a great circle at signed angular distance delta from the centre (|delta| <= rho):
+// y = sqrt(sin(rho - delta) sin(rho + delta)), x = cos(rho) sin(delta).
 double cap_segment_from_chord(double t, double y, double x);
-
-// Half-angle phi (at the cap's centre) of the chord cut by a great circle at signed angular
-// distance delta from the centre, |delta| <= rho; phi > pi/2 when delta < 0. The segment
-// beyond the chord is cap_segment_solid_angle(t, 2 phi).
-double cap_chord_half_angle(double rho, double cos_rho, double delta);
 
 // ---- The sphere as seen from the apex (coverage_sphere.cpp) -----------------------------
 
@@ -44,25 +42,42 @@ struct SphereView {
   double rho = 0, d = 0;       // distance of the centre from the axis / from the apex
   double radius = 0;
   double tangent = 0;  // L = sqrt(d^2 - R^2): apex to the silhouette
-  double sin_gap = 0, cos_gap = 1;  // of g = gamma - beta, the signed angle from the axis
-                                    // to the silhouette
-  // The angles themselves (three atan2), filled only when asked for: the approx method
-  // works from the sines and cosines.
-  double beta = 0;   // angular radius of the silhouette, asin(R / d)
-  double gamma = 0;  // angle between the axis and the centre
-  double gap = 0;    // g
+  // Sine and cosine of g = gamma - beta, the signed angle from the axis to the silhouette
+  // (gamma: axis to centre, beta = asin(R / d): the silhouette's angular radius). No angle is
+  // formed: every decision is a sign of a sine of a difference.
+  double sin_gap = 0, cos_gap = 1;
 };
-SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius, bool with_angles);
+SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius);
+
+// How the silhouette's cap and the cone's cap meet (a > 0), by signs of sines of
+// differences of angles, so that exact and approx agree on what is empty or full.
+enum class CapOverlap { disjoint, cone_inside, silhouette_inside, lens };
+CapOverlap classify_sphere(const ConeFrame& cone, const SphereView& s);
+// cap(beta) / cap(a), for CapOverlap::silhouette_inside.
+double silhouette_over_cone(const ConeFrame& cone, const SphereView& s);
 
 // Solid angle of cap(a) ∩ cap(beta) divided by cap(a), a > 0 (lens decomposed by the great
 // circle through the two boundary intersections).
 double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s);
 
-// Whether the direction through tangent point p meets the sphere (d > R assumed).
-bool sphere_contains(const ConeFrame& cone, const SphereView& s, TangentPoint p);
+// Whether the direction through tangent point p meets the sphere (d > R assumed), for the
+// mask: D = (T p, 1) meets it iff D.c >= 0 and (D.c)^2 - |D|^2 L^2 >= 0, which expands to
+// u^2 + 2 z u + (R - rho)(R + rho) - (T L)^2 |p|^2 with u = T p.(x, y): every term is
+// accurate on the scale of the cone (z^2 - L^2 = R^2 - rho^2 exactly), no square root.
+struct SphereSampleTest {
+  double tx, ty, z, c, tl2;
+  SphereSampleTest(const ConeFrame& cone, const SphereView& s)
+      : tx(cone.tan_a * s.x), ty(cone.tan_a * s.y), z(s.z),
+        c((s.radius - s.rho) * (s.radius + s.rho)),
+        tl2(cone.tan_a * cone.tan_a * s.tangent * s.tangent) {}
+  bool operator()(TangentPoint p) const {
+    const double u = tx * p.x + ty * p.y;
+    return (u + z >= 0) & (u * (u + 2.0 * z) + c - tl2 * (p.x * p.x + p.y * p.y) >= 0);
+  }
+};
 
 // A shading point inside the covered part (planar lens model, clamped to the exact covered
-// interval on the symmetry line), for 0 < fraction < 1.
+// interval on the symmetry line); meaningful for 0 < fraction < 1.
 TangentPoint sphere_centroid(const ConeFrame& cone, const SphereView& s);
 
 // ---- The plane as seen from the apex (coverage_plane.cpp) -------------------------------
@@ -71,9 +86,16 @@ struct PlaneView {
   bool on_plane = false;     // apex exactly on the plane: nothing is seen
   double mx = 0, my = 0, mz = 0;  // unit normal pointing from the apex to the plane, frame coords
   double mxy = 0;            // sqrt(mx^2 + my^2)
-  double h = 0;  // signed angle from the horizon (boundary great circle) to the axis, > 0 seen
+  // Sine and cosine of h, the signed angle from the horizon (boundary great circle) to the
+  // axis (> 0: the axis reaches the plane): m.w and |m - (m.w) w| over |m|.
+  double sin_h = 0, cos_h = 1;
 };
 PlaneView view_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal);
+// Whether the horizon misses the cap (all or nothing) or cuts it, by the signs of
+// sin(h -+ a) (h in [-pi/2, pi/2], a in [0, pi/2)); shared by exact and approx. A partial
+// view has mxy > 0.
+enum class HorizonCut { none_seen, all_seen, partial };
+HorizonCut classify_plane(const ConeFrame& cone, const PlaneView& p);
 // Planar centroid of the covered segment (exact: the horizon projects to a straight line).
 TangentPoint plane_centroid(const ConeFrame& cone, const PlaneView& p);
 inline bool plane_contains(const ConeFrame& cone, const PlaneView& p, TangentPoint q) {
@@ -101,24 +123,35 @@ double unit_disk_lens_centroid(double lo, double hi);
 // centrally projected to normalized tangent coordinates; small polygons stay on the stack.
 class ProjectedPolygon {
  public:
-  ProjectedPolygon() = default;
-  ProjectedPolygon(const ProjectedPolygon&) = delete;  // points_ may point into inline_
+  ProjectedPolygon() {}
+  ProjectedPolygon(const ProjectedPolygon&) = delete;  // pts_ may point into inline_
   ProjectedPolygon& operator=(const ProjectedPolygon&) = delete;
 
   int size() const { return n_; }
-  const TangentPoint* points() const { return pts_; }
   const TangentPoint& operator[](int i) const { return pts_[i]; }
   TangentPoint* resize(int n);  // contents are not kept
   void truncate(int n) { n_ = n < n_ ? n : n_; }
 
  private:
   static constexpr int kInline = 24;
-  TangentPoint inline_[kInline];
+  // Left uninitialized (a union with an empty constructor): zeroing it would cost as much
+  // as projecting a triangle.
+  union InlineStorage {
+    InlineStorage() {}
+    TangentPoint pts[kInline];
+  } inline_;
   std::vector<TangentPoint> heap_;
-  TangentPoint* pts_ = inline_;
+  TangentPoint* pts_ = inline_.pts;
   int n_ = 0;
 };
 void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, ProjectedPolygon& out);
+
+// A point handed to the fan accumulators: r = |(x, y)|, exactly 1 for the points where an
+// edge crosses the unit circle (so accumulators can use 1 / r and sqrt(1 + T^2 r^2) =
+// 1 / cos a there without a square root).
+struct FanPoint {
+  double x, y, r;
+};
 
 // Splits each edge (p, q) of the projected polygon where it crosses the unit circle and
 // hands the pieces to `acc`: acc.triangle(P, Q) for a piece inside the disk (the triangle
@@ -129,29 +162,37 @@ void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, Project
 template <class Accumulator>
 void split_edges_by_unit_circle(const ProjectedPolygon& poly, Accumulator& acc) {
   const int n = poly.size();
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const TangentPoint p = poly[j], q = poly[i];
+  if (n == 0) return;
+  auto vertex = [&](int k) {
+    const TangentPoint& v = poly[k];
+    return FanPoint{v.x, v.y, std::sqrt(v.x * v.x + v.y * v.y)};
+  };
+  FanPoint p = vertex(n - 1);
+  for (int i = 0; i < n; ++i) {
+    const FanPoint q = vertex(i);
     const double dx = q.x - p.x, dy = q.y - p.y;
     const double A = dx * dx + dy * dy;
-    if (!(A > 0)) continue;
-    // |p + s d|^2 = 1: A s^2 + 2 B s + C = 0.
-    const double B = p.x * dx + p.y * dy;
-    const double C = std::fma(p.x, p.x, std::fma(p.y, p.y, -1.0));
-    const double disc = B * B - A * C;
-    double lo = 1, hi = 1;  // the inside part [lo, hi] of the edge, empty by default
-    if (disc > 0) {
-      const double sq = std::sqrt(disc);
-      const double qq = B >= 0 ? -(B + sq) : sq - B;
-      double r1 = qq / A, r2 = C / qq;
-      if (r1 > r2) std::swap(r1, r2);
-      lo = std::fmin(1.0, std::fmax(0.0, r1));
-      hi = std::fmin(1.0, std::fmax(0.0, r2));
+    if (A > 0) {
+      // |p + s d|^2 = 1: A s^2 + 2 B s + C = 0.
+      const double B = p.x * dx + p.y * dy;
+      const double C = std::fma(p.x, p.x, std::fma(p.y, p.y, -1.0));
+      const double disc = B * B - A * C;
+      double lo = 1, hi = 1;  // the inside part [lo, hi] of the edge, empty by default
+      if (disc > 0) {
+        const double sq = std::sqrt(disc);
+        const double qq = B >= 0 ? -(B + sq) : sq - B;
+        double r1 = qq / A, r2 = C / qq;
+        if (r1 > r2) std::swap(r1, r2);
+        lo = std::min(1.0, std::max(0.0, r1));
+        hi = std::min(1.0, std::max(0.0, r2));
+      }
+      const FanPoint p1{p.x + lo * dx, p.y + lo * dy, 1.0};
+      const FanPoint p2{p.x + hi * dx, p.y + hi * dy, 1.0};
+      if (lo > 0) acc.sector(p, lo < 1 ? p1 : q);
+      if (hi > lo) acc.triangle(lo > 0 ? p1 : p, hi < 1 ? p2 : q);
+      if (hi < 1) acc.sector(hi > 0 ? p2 : p, q);
     }
-    const TangentPoint p1{p.x + lo * dx, p.y + lo * dy};
-    const TangentPoint p2{p.x + hi * dx, p.y + hi * dy};
-    if (lo > 0) acc.sector(p, lo < 1 ? p1 : q);
-    if (hi > lo) acc.triangle(lo > 0 ? p1 : p, hi < 1 ? p2 : q);
-    if (hi < 1) acc.sector(hi > 0 ? p2 : p, q);
+    p = q;
   }
 }
 
@@ -164,9 +205,36 @@ struct FanSum {
 };
 FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly);
 
-// Even-odd test; each edge is evaluated with its endpoints in a canonical order so that two
-// polygons sharing an edge classify every point consistently (crack-free masks).
-bool polygon_contains(const ProjectedPolygon& poly, TangentPoint p);
+// Even-odd point test. Each edge is stored with its endpoints in a canonical order (lower y
+// first), so that two polygons sharing an edge compute the same side test for every point,
+// whatever their windings (crack-free masks). The loop over edges is branch-free.
+class PolygonSampleTest {
+ public:
+  explicit PolygonSampleTest(const ProjectedPolygon& poly);
+  PolygonSampleTest(const PolygonSampleTest&) = delete;
+  PolygonSampleTest& operator=(const PolygonSampleTest&) = delete;
+  bool operator()(TangentPoint p) const {
+    bool inside = false;
+    for (int k = 0; k < n_; ++k) {
+      const Edge& e = edges_[k];
+      const bool straddles = (e.lo_y <= p.y) & (e.hi_y > p.y);
+      const bool left = e.dx * (p.y - e.lo_y) - e.dy * (p.x - e.lo_x) > 0;
+      inside ^= straddles & left;
+    }
+    return inside;
+  }
+
+ private:
+  struct Edge {
+    double lo_x, lo_y, hi_y, dx, dy;  // lower endpoint, upper y, hi - lo
+  };
+  static constexpr int kInline = 24;
+  Edge inline_[kInline];
+  std::vector<Edge> heap_;
+  Edge* edges_ = inline_;
+  int n_ = 0;
+};
+inline bool polygon_contains(const ProjectedPolygon& poly, TangentPoint p) { return PolygonSampleTest(poly)(p); }
 
 // a = 0: whether the axis meets the polygon at depth > max(0, z_near).
 bool polygon_hits_axis(const ConeFrame& cone, const Vec3* vertices, int n);
@@ -202,8 +270,9 @@ CoverageMask build_mask(const ConeFrame& cone, Inside&& inside) {
   TangentPoint s[kMaskSamples];
   mask_samples(cone, s);
   CoverageMask m = 0;
-  for (int i = 0; i < kMaskSamples; ++i)
-    if (inside(s[i])) m |= CoverageMask(1) << i;
+  // Branch-free: the bits of a partial overlap are unpredictable, a branch per sample would
+  // cost more than the tests.
+  for (int i = 0; i < kMaskSamples; ++i) m |= CoverageMask(inside(s[i])) << i;
   return m;
 }
 

@@ -1,6 +1,7 @@
 // Planar geometry of the unit disk (the cone's cross-section in normalized tangent
 // coordinates): circular segments and lens centroids. The centroids of all three shapes are
 // planar moments in these coordinates; the approx method measures areas here too.
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -28,7 +29,7 @@ double u_minus_sin_u(double u) {
 }
 
 DiskSegment unit_disk_segment(double delta) {
-  delta = std::fmin(1.0, std::fmax(-1.0, delta));
+  delta = std::min(1.0, std::max(-1.0, delta));
   const double s2 = (1.0 - delta) * (1.0 + delta);  // half-chord^2, no cancellation at |delta| ~ 1
   const double s = std::sqrt(s2);
   DiskSegment seg;
@@ -58,7 +59,7 @@ double unit_disk_lens_centroid(double lo, double hi) {
   const double a2 = r2 * r2 * s2.area;
   const double m2 = c2 * a2 - r2 * r2 * r2 * s2.moment;
   const double area = s1.area + a2;
-  return area > 0 ? (s1.moment + m2) / area : 0.5 * (std::fmax(lo, -1.0) + std::fmin(hi, 1.0));
+  return area > 0 ? (s1.moment + m2) / area : 0.5 * (std::max(lo, -1.0) + std::min(hi, 1.0));
 }
 
 }  // namespace ct::coverage_detail

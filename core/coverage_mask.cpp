@@ -4,8 +4,8 @@
 //
 // In normalized tangent coordinates sample i lies at radius tan(theta_i) / tan(a). For thin
 // cones that is sqrt((i + 0.5) / 64) (1 + O(a^2)), a fixed table; above a = 1e-4 (where the
-// O(a^2) term could reach 1e-8) the radii are recomputed per cone: 64 square roots and
-// divisions, no trigonometry (the azimuths are tabled).
+// O(a^2) term could reach 1e-8) the radii are recomputed per cone, by a short series up to
+// a = 0.2 and directly above; no trigonometry (the azimuths are tabled).
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -39,10 +39,31 @@ const SampleTable& sample_table() {
 }
 
 // tan(theta_i) / tan(a) from versin(theta_i) = u_i versin(a): exact at every spread.
-double wide_radius(const ConeFrame& cone, double u) {
-  const double vs = u * cone.versin_a;
-  const double sin_t = std::sqrt(vs * (2.0 - vs));
-  return sin_t / ((1.0 - vs) * cone.tan_a);
+double wide_radius(double versin_a, double inv_tan_a, double u) {
+  const double vs = u * versin_a;
+  return std::sqrt(vs * (2.0 - vs)) / (1.0 - vs) * inv_tan_a;
+}
+
+// Below a = 0.2 (versin < 0.02) the same as sqrt(u) sqrt(2 versin_a) / tan(a) g(u versin_a)
+// with g(x) = sqrt(1 - x/2) / (1 - x) = 1 + 3/4 x + 23/32 x^2 + 91/128 x^3 + 1451/2048 x^4
+// + 5797/8192 x^5 + O(0.71 x^6): relative error < 5e-11, and no square root or division per
+// sample (a mask costs 64 of them otherwise). Below versin 1e-4 (a < 0.014, primary cones)
+// the quadratic suffices (error < 0.71 x^3 < 1e-12).
+constexpr double kModerateVersin = 0.02, kSmallVersin = 1e-4;
+
+template <int kDegree>
+void moderate_radii(const SampleTable& t, double scale, double versin_a, TangentPoint out[kMaskSamples]) {
+  for (int i = 0; i < kMaskSamples; ++i) {
+    const double x = t.u[i] * versin_a;
+    double g;
+    if constexpr (kDegree == 2) {
+      g = 1.0 + x * (0.75 + x * (23.0 / 32));
+    } else {
+      g = 1.0 + x * (0.75 + x * (23.0 / 32 + x * (91.0 / 128 + x * (1451.0 / 2048 + x * (5797.0 / 8192)))));
+    }
+    const double r = scale * t.r_thin[i] * g;
+    out[i] = {r * t.cos_phi[i], r * t.sin_phi[i]};
+  }
 }
 
 }  // namespace
@@ -51,9 +72,22 @@ namespace coverage_detail {
 
 void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]) {
   const SampleTable& t = sample_table();
-  const bool thin = cone.half_angle < kThinCone;
+  if (cone.half_angle < kThinCone) {
+    for (int i = 0; i < kMaskSamples; ++i) out[i] = {t.r_thin[i] * t.cos_phi[i], t.r_thin[i] * t.sin_phi[i]};
+    return;
+  }
+  const double versin_a = cone.versin_a, inv_tan_a = 1.0 / cone.tan_a;
+  if (versin_a < kModerateVersin) {
+    const double scale = std::sqrt(2.0 * versin_a) * inv_tan_a;
+    if (versin_a < kSmallVersin) {
+      moderate_radii<2>(t, scale, versin_a, out);
+    } else {
+      moderate_radii<5>(t, scale, versin_a, out);
+    }
+    return;
+  }
   for (int i = 0; i < kMaskSamples; ++i) {
-    const double r = thin ? t.r_thin[i] : wide_radius(cone, t.u[i]);
+    const double r = wide_radius(versin_a, inv_tan_a, t.u[i]);
     out[i] = {r * t.cos_phi[i], r * t.sin_phi[i]};
   }
 }
@@ -61,10 +95,11 @@ void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]) {
 }  // namespace coverage_detail
 
 TangentPoint coverage_mask_sample(const ConeFrame& cone, int i) {
-  const SampleTable& t = sample_table();
   if (i < 0 || i >= kMaskSamples) return {};
-  const double r = cone.half_angle < kThinCone ? t.r_thin[i] : wide_radius(cone, t.u[i]);
-  return {r * t.cos_phi[i], r * t.sin_phi[i]};
+  // The same arithmetic as mask_samples, so that the published positions are the tested ones.
+  TangentPoint all[kMaskSamples];
+  mask_samples(cone, all);
+  return all[i];
 }
 
 }  // namespace ct

@@ -2,9 +2,11 @@
 //
 // The directions from the apex that reach the plane form the open hemisphere around m, the
 // unit normal oriented from the apex towards the plane. Its boundary (the horizon) is a great
-// circle at signed angular distance h from the axis, h = atan2(m.w, |m - (m.w) w|): formed
-// from the axis component directly, so grazing planes (h ~ 1e-9) keep full relative precision.
+// circle at signed angular distance h from the axis, sin h = m.w / |m|, cos h = |m - (m.w) w| /
+// |m|: from the axis component directly, so grazing planes (h ~ 1e-9) keep full relative
+// precision.
 // cap ∩ hemisphere is the segment of the cap beyond the chord at distance -h.
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -25,21 +27,34 @@ PlaneView view_plane(const ConeFrame& cone, const Vec3& point, const Vec3& norma
   const Vec3 m = cone.frame.to_local(s > 0 ? normal : -normal);
   v.mx = m.x, v.my = m.y, v.mz = m.z;
   v.mxy = std::sqrt(m.x * m.x + m.y * m.y);
-  v.h = std::atan2(m.z, v.mxy);
+  const double inv = 1.0 / std::sqrt(v.mxy * v.mxy + m.z * m.z);
+  v.sin_h = m.z * inv, v.cos_h = v.mxy * inv;
   return v;
+}
+
+HorizonCut classify_plane(const ConeFrame& cone, const PlaneView& v) {
+  const double p = cone.sin_a * v.cos_h, q = cone.cos_a * v.sin_h;  // sin(a +- h) = p +- q
+  if (q - p >= 0) return HorizonCut::all_seen;   // h >= a
+  if (q + p <= 0) return HorizonCut::none_seen;  // h <= -a
+  return HorizonCut::partial;
 }
 
 namespace {
 
 double plane_fraction_exact(const ConeFrame& cone, const PlaneView& v) {
-  const double a = cone.half_angle, h = v.h;
-  if (h >= a) return 1.0;
-  if (h <= -a) return 0.0;
-  // Chord at delta = -h: half-angle atan2(sqrt(sin(a + h) sin(a - h)), -cos a sin h).
-  const double y = std::sqrt(std::fmax(std::sin(a + h) * std::sin(a - h), 0.0));
-  const double x = -cone.cos_a * std::sin(h);
+  switch (classify_plane(cone, v)) {
+    case HorizonCut::all_seen: return 1.0;
+    case HorizonCut::none_seen: return 0.0;
+    case HorizonCut::partial: break;
+  }
+  // Chord at delta = -h: half-angle atan2(sqrt(sin(a + h) sin(a - h)), -cos a sin h). Both
+  // terms of sin(a +- h) = p +- q are ~a for thin cones, so their sum and difference keep
+  // their precision relative to the cone.
+  const double p = cone.sin_a * v.cos_h, q = cone.cos_a * v.sin_h;
+  const double y = std::sqrt(std::max((p + q) * (p - q), 0.0));
+  const double x = -q;
   const double t_a = tan2_half_from_versin(cone.versin_a);
-  return std::fmin(1.0, std::fmax(0.0, cap_segment_from_chord(t_a, y, x) / cone.cap_area));
+  return std::min(1.0, std::max(0.0, cap_segment_from_chord(t_a, y, x) / cone.cap_area));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // (Van Oosterom-Strackee with one vertex on the axis: the denominator is >= 3, no branch, and
 // E ~ T^2 |P x Q| / 2 keeps its relative precision at T = 1e-9); a piece outside contributes
 // the cap sector, versin_a times its signed azimuth sweep. Sums are kept divided by versin_a.
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -22,28 +23,29 @@ namespace {
 
 struct FanAccumulator {
   double t2;  // tan^2 a
-  double inv_versin;
+  double inv_versin, inv_cos;
   FanSum sum;
 
-  void sector(TangentPoint u, TangentPoint v) {
+  void sector(const FanPoint& u, const FanPoint& v) {
     const double angle = std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y);
     // atan2 of a cross and a dot product is good to ~eps absolute, whatever the angle.
     sum.solid += angle;
     sum.noise += std::fabs(angle) + 1.0;
     // Unit-disk sector between the azimuths of u and v: area angle/2, moment
     // (sin b - sin a, cos a - cos b) / 3.
-    const double iu = 1.0 / std::sqrt(u.x * u.x + u.y * u.y);
-    const double iv = 1.0 / std::sqrt(v.x * v.x + v.y * v.y);
+    const double iu = 1.0 / u.r, iv = 1.0 / v.r;
     sum.area += 0.5 * angle;
     sum.mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
     sum.my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
   }
 
-  void triangle(TangentPoint p, TangentPoint q) {
+  // |(T P, 1)|: on the unit circle it is 1 / cos a.
+  double lift_norm(const FanPoint& p) const { return p.r == 1.0 ? inv_cos : std::sqrt(1.0 + t2 * p.r * p.r); }
+
+  void triangle(const FanPoint& p, const FanPoint& q) {
     const double cr = p.x * q.y - p.y * q.x;
     const double dt = p.x * q.x + p.y * q.y;
-    const double nb = std::sqrt(1.0 + t2 * (p.x * p.x + p.y * p.y));
-    const double nc = std::sqrt(1.0 + t2 * (q.x * q.x + q.y * q.y));
+    const double nb = lift_norm(p), nc = lift_norm(q);
     const double e = 2.0 * std::atan(t2 * cr / (nb * nc + nb + nc + 1.0 + t2 * dt)) * inv_versin;
     sum.solid += e;
     sum.noise += std::fabs(e) + 1.0;  // the cross product's own rounding, |P||Q| <= 1
@@ -56,7 +58,7 @@ struct FanAccumulator {
 }  // namespace
 
 FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly) {
-  FanAccumulator acc{cone.tan_a * cone.tan_a, 1.0 / cone.versin_a, {}};
+  FanAccumulator acc{cone.tan_a * cone.tan_a, 1.0 / cone.versin_a, cone.inv_cos_a, {}};
   split_edges_by_unit_circle(poly, acc);
   return acc.sum;
 }
@@ -124,11 +126,11 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     // A sum within rounding of zero is zero: degenerate (collinear, edge-on) polygons and
     // polygons wholly outside the disk, whose sector sweeps cancel.
     if (std::fabs(fan.solid) <= 32 * 2.2e-16 * fan.noise) return out;
-    out.fraction = std::fmin(1.0, std::fabs(fan.solid) / kTwoPi);
+    out.fraction = std::min(1.0, std::fabs(fan.solid) / kTwoPi);
     if (out.fraction < 1 && fan.area != 0) out.cx = fan.mx / fan.area, out.cy = fan.my / fan.area;
   }
   if (want_mask)
-    out.mask = mask_for(cone, out.fraction, [&](TangentPoint p) { return polygon_contains(poly, p); });
+    out.mask = mask_for(cone, out.fraction, PolygonSampleTest(poly));
   return out;
 }
 

@@ -34,12 +34,6 @@ class VertexBuffer {
   std::vector<P3> heap_;
 };
 
-// Half-space a.P + c >= 0.
-struct ClipPlane {
-  double ax, ay, az, c;
-  double eval(const P3& p) const { return ax * p.x + ay * p.y + az * p.z + c; }
-};
-
 P3 cut(const P3& a, double fa, const P3& b, double fb) {
   const bool a_in = fa >= 0;
   const P3& in = a_in ? a : b;
@@ -49,16 +43,17 @@ P3 cut(const P3& a, double fa, const P3& b, double fb) {
   return {in.x + (out.x - in.x) * s, in.y + (out.y - in.y) * s, in.z + (out.z - in.z) * s};
 }
 
-// Sutherland-Hodgman against one half-space; out must hold 2 n vertices. A non-convex
-// polygon may come out with edges running back and forth along the plane: they lie outside
-// the cone and cancel in the signed sums and the even-odd test.
-int clip(const P3* in, int n, const ClipPlane& plane, P3* out) {
+// Sutherland-Hodgman against the half-space plane(P) >= 0; out must hold 2 n vertices. A
+// non-convex polygon may come out with edges running back and forth along the plane: they
+// lie outside the cone and cancel in the signed sums and the even-odd test.
+template <class Plane>
+int clip(const P3* in, int n, Plane plane, P3* out) {
   int m = 0;
   P3 prev = in[n - 1];
-  double f_prev = plane.eval(prev);
+  double f_prev = plane(prev);
   for (int i = 0; i < n; ++i) {
     const P3 cur = in[i];
-    const double f_cur = plane.eval(cur);
+    const double f_cur = plane(cur);
     if ((f_cur >= 0) != (f_prev >= 0)) out[m++] = cut(prev, f_prev, cur, f_cur);
     if (f_cur >= 0) out[m++] = cur;
     prev = cur, f_prev = f_cur;
@@ -66,11 +61,26 @@ int clip(const P3* in, int n, const ClipPlane& plane, P3* out) {
   return m;
 }
 
+// Clips `cur` (m vertices) in place through the spare buffer, skipping the work when every
+// vertex is inside. Returns the new count (0 when every vertex is outside).
+template <int N, class Plane>
+int clip_step(P3*& cur, int m, VertexBuffer<N>& a, VertexBuffer<N>& b, bool& in_a, Plane plane) {
+  int outside = 0;
+  for (int i = 0; i < m; ++i) outside += plane(cur[i]) < 0;
+  if (outside == 0) return m;
+  if (outside == m) return 0;
+  P3* next = in_a ? b.reserve(2 * m) : a.reserve(2 * m);
+  m = clip(cur, m, plane, next);
+  cur = next;
+  in_a = !in_a;
+  return m;
+}
+
 }  // namespace
 
 TangentPoint* ProjectedPolygon::resize(int n) {
   if (n <= kInline) {
-    pts_ = inline_;
+    pts_ = inline_.pts;
   } else {
     heap_.resize(n);
     pts_ = heap_.data();
@@ -89,24 +99,14 @@ void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, Project
     const Vec3 p = cone.frame.to_local(vertices[i] - cone.apex);
     cur[i] = {p.x, p.y, p.z};
   }
-  const double k = cone.tan_a * (1.0 + 1e-6);
-  ClipPlane planes[5] = {{-1, 0, k, 0}, {1, 0, k, 0}, {0, -1, k, 0}, {0, 1, k, 0}, {0, 0, 1, -cone.z_near}};
-  const int n_planes = cone.z_near > 0 ? 5 : 4;
+  const double k = cone.tan_a * (1.0 + 1e-6), z_near = cone.z_near;
   int m = n;
   bool in_a = true;
-  for (int j = 0; j < n_planes && m > 0; ++j) {
-    int outside = 0;
-    for (int i = 0; i < m; ++i) outside += planes[j].eval(cur[i]) < 0;
-    if (outside == 0) continue;
-    if (outside == m) {
-      m = 0;
-      break;
-    }
-    P3* next = in_a ? buf_b.reserve(2 * m) : buf_a.reserve(2 * m);
-    m = clip(cur, m, planes[j], next);
-    cur = next;
-    in_a = !in_a;
-  }
+  m = clip_step(cur, m, buf_a, buf_b, in_a, [k](const P3& p) { return k * p.z - p.x; });
+  if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [k](const P3& p) { return k * p.z + p.x; });
+  if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [k](const P3& p) { return k * p.z - p.y; });
+  if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [k](const P3& p) { return k * p.z + p.y; });
+  if (m > 0 && z_near > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [z_near](const P3& p) { return p.z - z_near; });
   if (m < 3) return;
   TangentPoint* p = out.resize(m);
   int k_out = 0;
@@ -127,20 +127,20 @@ double projected_area2(const ProjectedPolygon& poly) {
   return a;
 }
 
-bool polygon_contains(const ProjectedPolygon& poly, TangentPoint p) {
-  bool inside = false;
+PolygonSampleTest::PolygonSampleTest(const ProjectedPolygon& poly) {
   const int n = poly.size();
+  if (n > kInline) {
+    heap_.resize(n);
+    edges_ = heap_.data();
+  }
   for (int i = 0, j = n - 1; i < n; j = i++) {
     const TangentPoint& a = poly[j];
     const TangentPoint& b = poly[i];
-    if ((a.y > p.y) == (b.y > p.y)) continue;
-    // Orient the straddling edge upwards before the side test, so that its two traversals
-    // (in two polygons sharing it) compute the same number.
+    if (a.y == b.y) continue;  // never straddles
     const TangentPoint& lo = a.y < b.y ? a : b;
     const TangentPoint& hi = a.y < b.y ? b : a;
-    if ((hi.x - lo.x) * (p.y - lo.y) - (hi.y - lo.y) * (p.x - lo.x) > 0) inside = !inside;
+    edges_[n_++] = {lo.x, lo.y, hi.y, hi.x - lo.x, hi.y - lo.y};
   }
-  return inside;
 }
 
 }  // namespace ct::coverage_detail

@@ -2,8 +2,8 @@
 // the sphere's silhouette cap, in solid angle), the shading point and the mask test.
 //
 // Numerics. Everything is derived from the centre in frame coordinates (x, y, z), rho =
-// |(x, y)|, d = |c| and the tangent length L = sqrt((d - R)(d + R)); no angle is formed as a
-// difference of large angles:
+// |(x, y)|, d = |c| and the tangent length L = sqrt(d^2 - R^2) (see view_sphere for its
+// cancellation-free forms); no angle is formed as a difference of large angles:
 //  - the gap g = gamma - beta (axis to silhouette) from sin g = (rho - R)(rho + R) /
 //    (rho L + z R) (z > 0; for z <= 0 the direct (rho L - z R) / d^2 has no cancellation) and
 //    cos g = (z L + rho R) / d^2: at a = 1e-9 the lens depends on g to 1e-9 relative;
@@ -13,6 +13,7 @@
 //    (rho - R)(rho + R) / ((L + z) d) when z > 0;
 //  - each cap's part beyond that chord from cap_segment_from_chord (quadrature where the
 //    closed form would cancel).
+#include <algorithm>
 #include <cmath>
 
 #include "core/coverage_detail.h"
@@ -23,7 +24,7 @@ using namespace coverage_detail;
 
 namespace coverage_detail {
 
-SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius, bool with_angles) {
+SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius) {
   SphereView s;
   const Vec3 c = cone.frame.to_local(center - cone.apex);
   s.x = c.x, s.y = c.y, s.z = c.z, s.radius = radius;
@@ -42,23 +43,34 @@ SphereView view_sphere(const ConeFrame& cone, const Vec3& center, double radius,
   const double L = s.tangent;
   s.sin_gap = z > 0 ? (rho - R) * (rho + R) / (rho * L + z * R) : (rho * L - z * R) / d2;
   s.cos_gap = (z * L + rho * R) / d2;
-  if (with_angles) {
-    s.beta = std::atan2(R, L);
-    s.gamma = std::atan2(rho, z);
-    s.gap = std::atan2(s.sin_gap, s.cos_gap);
-  }
   return s;
 }
 
+CapOverlap classify_sphere(const ConeFrame& cone, const SphereView& s) {
+  // Each difference stays in (-pi, pi): g in (-pi/2, pi), a in (0, pi/2), and
+  // gamma + beta < 2 beta + a < pi + a once |g| < a.
+  const double sa = cone.sin_a, ca = cone.cos_a;
+  if (s.sin_gap * ca - s.cos_gap * sa >= 0) return CapOverlap::disjoint;     // g >= a
+  if (s.sin_gap * ca + s.cos_gap * sa <= 0) return CapOverlap::cone_inside;  // g <= -a
+  // sin and cos of gamma + beta, times d^2.
+  const double sin_far = s.rho * s.tangent + s.z * s.radius, cos_far = s.z * s.tangent - s.rho * s.radius;
+  if (sin_far * ca - cos_far * sa <= 0) return CapOverlap::silhouette_inside;  // gamma + beta <= a
+  return CapOverlap::lens;
+}
+
+double silhouette_over_cone(const ConeFrame& cone, const SphereView& s) {
+  const double versin_b = s.radius * s.radius / (s.d * (s.d + s.tangent));  // 1 - L/d, no cancellation
+  return std::min(1.0, versin_b / cone.versin_a);
+}
+
 double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s) {
-  const double a = cone.half_angle;
-  if (s.gap >= a) return 0.0;                  // silhouette entirely outside the cone
-  if (s.gap <= -a) return 1.0;                 // cone inside the silhouette
-  const double R = s.radius, d = s.d, L = s.tangent, z = s.z, rho = s.rho;
-  if (s.gamma + s.beta <= a) {                 // silhouette inside the cone
-    const double versin_b = R * R / (d * (d + L));  // 1 - L/d without cancellation
-    return std::fmin(1.0, versin_b / cone.versin_a);
+  switch (classify_sphere(cone, s)) {
+    case CapOverlap::disjoint: return 0.0;
+    case CapOverlap::cone_inside: return 1.0;
+    case CapOverlap::silhouette_inside: return silhouette_over_cone(cone, s);
+    case CapOverlap::lens: break;
   }
+  const double R = s.radius, d = s.d, L = s.tangent, z = s.z, rho = s.rho;
   // Lens. Chord at h1 from the axis (towards the centre): sin h1, cos h1 from tan h1.
   const double l_minus_z = z > 0 ? (rho - R) * (rho + R) / (L + z) : L - z;
   const double num = l_minus_z + z * cone.versin_a;
@@ -69,29 +81,16 @@ double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s) {
   // sin(a - h1) sin(a + h1) = (sin a cos h1)^2 - (cos a sin h1)^2 = sin^2(l) cos^2(h1):
   // rounding can push it below 0 at tangency, where the lens degenerates continuously.
   const double p = cone.sin_a * ch1, q = cone.cos_a * sh1;
-  const double y1 = std::sqrt(std::fmax((p - q) * (p + q), 0.0));
+  const double y1 = std::sqrt(std::max((p - q) * (p + q), 0.0));
   // The chord seen from the sphere's centre: h2 = gamma - h1.
   const double sg = rho / d, cg = z / d;
   const double sh2 = sg * ch1 - cg * sh1, ch2 = cg * ch1 + sg * sh1;
-  const double y2 = ch1 > 0 ? std::fmax(y1 * ch2 / ch1, 0.0) : 0.0;
+  const double y2 = ch1 > 0 ? std::max(y1 * ch2 / ch1, 0.0) : 0.0;
   const double x2 = (L / d) * sh2;
   const double t_a = tan2_half_from_versin(cone.versin_a);
   const double t_b = R * R / ((d + L) * (d + L));  // tan^2(beta/2) = (d - L)/(d + L)
   const double area = cap_segment_from_chord(t_a, y1, q) + cap_segment_from_chord(t_b, y2, x2);
-  return std::fmin(1.0, std::fmax(0.0, area / cone.cap_area));
-}
-
-bool sphere_contains(const ConeFrame& cone, const SphereView& s, TangentPoint p) {
-  // D = (T p, 1) meets the sphere iff D.c >= |D| L. Written as
-  //   T p.(x, y) + (z - L) - L (|D| - 1) >= 0
-  // with z - L = (R - rho)(R + rho) / (z + L) for z > 0 and |D| - 1 = u / (sqrt(1 + u) + 1):
-  // each term is accurate on the scale of the cone, so thin cones classify correctly.
-  const double T = cone.tan_a;
-  const double z_minus_l =
-      s.z > 0 ? (s.radius - s.rho) * (s.radius + s.rho) / (s.z + s.tangent) : s.z - s.tangent;
-  const double u = T * T * (p.x * p.x + p.y * p.y);
-  const double norm_minus_1 = u / (std::sqrt(1.0 + u) + 1.0);
-  return T * (p.x * s.x + p.y * s.y) + z_minus_l - s.tangent * norm_minus_1 >= 0;
+  return std::min(1.0, std::max(0.0, area / cone.cap_area));
 }
 
 TangentPoint sphere_centroid(const ConeFrame& cone, const SphereView& s) {
@@ -104,7 +103,7 @@ TangentPoint sphere_centroid(const ConeFrame& cone, const SphereView& s) {
   const double lo = s.sin_gap / (s.cos_gap * T);
   const double cos_far = z * L - rho * R;  // cos(gamma + beta) d^2
   const double hi = cos_far > 0 ? (rho * L + z * R) / (cos_far * T) : INFINITY;
-  const double lo_c = std::fmax(lo, -1.0), hi_c = std::fmin(hi, 1.0);
+  const double lo_c = std::max(lo, -1.0), hi_c = std::min(hi, 1.0);
   double c = unit_disk_lens_centroid(lo, hi);
   if (!(c > lo_c && c < hi_c)) c = 0.5 * (lo_c + hi_c);
   return {c * s.x / rho, c * s.y / rho};
@@ -127,8 +126,7 @@ bool inout_sphere(const ConeFrame& cone, const Vec3& center, double radius) {
 
 Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius,
                          CoverageMethod method, bool want_mask) {
-  const bool approx = method == CoverageMethod::approx;
-  const SphereView s = view_sphere(cone, center, radius, !approx);
+  const SphereView s = view_sphere(cone, center, radius);
   Coverage out;
   if (s.apex_inside) {
     out.fraction = 1.0;
@@ -140,7 +138,7 @@ Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radiu
     out.mask = want_mask && out.fraction > 0 ? kFullMask : 0;
     return out;
   }
-  if (approx) {
+  if (method == CoverageMethod::approx) {
     out = sphere_approx(cone, s);
   } else {
     out.fraction = sphere_fraction_exact(cone, s);
@@ -150,7 +148,7 @@ Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radiu
     }
   }
   if (want_mask)
-    out.mask = mask_for(cone, out.fraction, [&](TangentPoint p) { return sphere_contains(cone, s, p); });
+    out.mask = mask_for(cone, out.fraction, SphereSampleTest(cone, s));
   return out;
 }
 

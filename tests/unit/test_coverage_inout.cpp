@@ -1,5 +1,5 @@
-// The quick in/out tests must be conservative: never "out" when the exact kernel finds
-// coverage > 0, over random configurations at every spread (tiny and huge cones), including
+// The quick in/out tests must be conservative: never "out" when a kernel (exact or approx)
+// finds coverage > 0, over random configurations at every spread (tiny and huge cones), including
 // configurations placed at the tests' own boundaries. They must also reject something.
 #include <gtest/gtest.h>
 
@@ -55,8 +55,9 @@ TEST(CoverageInout, SphereTestIsConservative) {
     ++total;
     if (inout_sphere(c.cone, c.center, c.radius)) continue;
     ++rejected;
-    EXPECT_EQ(coverage_sphere(c.cone, c.center, c.radius, CoverageMethod::exact).fraction, 0.0)
-        << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
+    for (CoverageMethod m : {CoverageMethod::exact, CoverageMethod::approx})
+      EXPECT_EQ(coverage_sphere(c.cone, c.center, c.radius, m).fraction, 0.0)
+          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
   std::printf("inout_sphere rejected %d of %d\n", rejected, total);
   EXPECT_GT(rejected, total / 10);
@@ -77,8 +78,9 @@ TEST(CoverageInout, PlaneTestIsConservative) {
     ++total;
     if (inout_plane(c.cone, c.point, c.normal)) continue;
     ++rejected;
-    EXPECT_EQ(coverage_plane(c.cone, c.point, c.normal, CoverageMethod::exact).fraction, 0.0)
-        << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
+    for (CoverageMethod m : {CoverageMethod::exact, CoverageMethod::approx})
+      EXPECT_EQ(coverage_plane(c.cone, c.point, c.normal, m).fraction, 0.0)
+          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
   std::printf("inout_plane rejected %d of %d\n", rejected, total);
   EXPECT_GT(rejected, total / 20);
@@ -98,8 +100,9 @@ TEST(CoverageInout, PolygonTestIsConservative) {
     const Bound b = polygon_bound(c.v);
     if (inout_polygon(c.cone, b.center, b.radius, c.v[0], b.normal)) continue;
     ++rejected;
-    EXPECT_EQ(coverage_polygon(c.cone, c.v.data(), static_cast<int>(c.v.size()), CoverageMethod::exact).fraction, 0.0)
-        << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
+    for (CoverageMethod m : {CoverageMethod::exact, CoverageMethod::approx})
+      EXPECT_EQ(coverage_polygon(c.cone, c.v.data(), static_cast<int>(c.v.size()), m).fraction, 0.0)
+          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
   std::printf("inout_polygon rejected %d of %d\n", rejected, total);
   EXPECT_GT(rejected, total / 20);

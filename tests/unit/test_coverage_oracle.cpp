@@ -3,8 +3,10 @@
 // kernels), and agreement with stratified Monte Carlo.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "tests/unit/coverage_oracle.h"
 #include "tests/unit/test_coverage_configs.h"
@@ -104,6 +106,63 @@ TEST(CoverageOracle, AgreesWithStratifiedMonteCarlo) {
     EXPECT_NEAR(mc, ref, 3e-3) << "config " << i;
   }
   std::printf("oracle vs stratified Monte Carlo (300x300): max |diff| = %.2e\n", worst);
+}
+
+// A second, unrelated integration for spheres: over the polar angle theta in [0, a], the
+// azimuth range 2 Delta(theta) inside the silhouette from the haversine law,
+// hav Delta = (hav beta - hav(theta - gamma)) / (sin theta sin gamma), by tanh-sinh per
+// smooth piece. Catches features the azimuthal integrator could step over.
+Real sphere_by_polar_angle(Real a, Real beta, Real gamma) {
+  auto width = [&](Real th) {
+    const Real den = std::sin(th) * std::sin(gamma);
+    const Real num = std::sin((beta + th - gamma) / 2) * std::sin((beta - th + gamma) / 2);
+    if (den <= 0) return num >= 0 ? 2 * Real(M_PI) : Real(0);
+    const Real h = num / den;
+    if (h <= 0) return Real(0);
+    if (h >= 1) return 2 * Real(M_PI);
+    return 4 * std::asin(std::sqrt(h));
+  };
+  std::vector<Real> br = {0, a};
+  for (Real b : {std::fabs(gamma - beta), gamma + beta})
+    if (b > 0 && b < a) br.push_back(b);
+  std::sort(br.begin(), br.end());
+  Real total = 0;
+  for (size_t k = 0; k + 1 < br.size(); ++k) {
+    const Real lo = br[k], hi = br[k + 1], h = 1.0L / 64;
+    Real s = 0;
+    for (int j = -64 * 6; j <= 64 * 6; ++j) {
+      const Real t = j * h, u = std::tanh(Real(M_PI) / 2 * std::sinh(t));
+      const Real ch = std::cosh(Real(M_PI) / 2 * std::sinh(t));
+      const Real w = Real(M_PI) / 2 * std::cosh(t) / (ch * ch);
+      const Real x = (lo + hi) / 2 + (hi - lo) / 2 * u;
+      if (x <= lo || x >= hi) continue;
+      s += w * width(x) * std::sin(x);
+    }
+    total += s * h * (hi - lo) / 2;
+  }
+  const Real sa = std::sin(a / 2);
+  return total / (4 * Real(M_PI) * sa * sa);
+}
+
+TEST(CoverageOracle, SphereAgreesWithAPolarAngleIntegration) {
+  testcfg::Rng rng(13);
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double a = rng.log_uniform(1e-6, 1.4);
+    const double beta = std::fmin(1.45, a * std::pow(10.0, rng.uniform(-1.5, 1.5)));
+    const double gamma = rng.uniform(std::fabs(a - beta), std::fmin(a + beta, M_PI));
+    const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
+    // Angles as the double inputs represent them.
+    const Vec3 c{std::sin(gamma), 0, std::cos(gamma)};
+    const double R = std::sin(beta);
+    const Real d = std::sqrt(Real(c.x) * c.x + Real(c.z) * c.z);
+    const Real b = std::asin(R / d), g = std::atan2(Real(c.x), Real(c.z)), al = std::atan(Real(cone.tan_a));
+    const double ref = static_cast<double>(sphere_by_polar_angle(al, b, g));
+    const double got = static_cast<double>(oracle::sphere(cone, c, R).fraction);
+    worst = std::fmax(worst, std::fabs(got - ref));
+    EXPECT_NEAR(got, ref, 1e-11) << i << " a=" << a << " beta=" << beta << " gamma=" << gamma;
+  }
+  std::printf("oracle vs polar-angle integration (spheres): max |diff| = %.2e\n", worst);
 }
 
 TEST(CoverageOracle, ReportsAConvergedErrorEstimate) {

@@ -13,7 +13,9 @@ namespace {
 
 using testcfg::make_cone;
 
-// The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4).
+// The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4):
+// the polynomial's 2.5e-5, then the planar model's error (measured: 2.5e-5, 1.6e-4, 4.3e-3,
+// 4.2e-2).
 constexpr double kApproxPlaneBound[testcfg::ErrorTable::kBands] = {5e-5, 5e-4, 0.01, 0.06};
 
 TEST(CoveragePlane, MatchesOracleOverRandomConfigurations) {

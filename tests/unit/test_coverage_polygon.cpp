@@ -16,8 +16,8 @@ namespace {
 
 using testcfg::make_cone;
 
-// The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4),
-// convex polygons (non-convex ones go to the exact kernel).
+// The approx method's documented bounds by spread band (a < 1e-3, < 0.1, < 0.5, <= 1.4):
+// planar measure in the tangent plane (measured: 2.5e-5, 7.4e-4, 1.7e-2, 9.4e-2).
 constexpr double kApproxPolygonBound[testcfg::ErrorTable::kBands] = {5e-5, 2e-3, 0.03, 0.15};
 
 TEST(CoveragePolygon, MatchesOracleOverRandomConfigurations) {

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""SPD scenes at 513x513: cone mode with each culling strategy beside Embree ray mode
+(1 spp, centre rays) in the same run, and Havran's intersection tests per ray.
+
+    python3 tools/bench/spd_table.py [--res 513] [--threads 2]
+"""
+import argparse
+import re
+
+from benchlib import SHARED, machine, per_cone, render, table
+
+SCENES = ["balls", "gears", "mount", "rings", "teapot", "tetra", "tree"]
+
+
+def havran_tests_per_ray(path):
+    """The smallest N_IT (intersection tests per ray) published for each scene anywhere in
+    one of Havran's files (the best grid, or the best octree, of all configurations)."""
+    best, scene = {}, None
+    for line in path.read_text().splitlines():
+        word = line.strip()
+        if word.lower() in SCENES:
+            scene = word.lower()
+        elif word.startswith("N_IT") and scene:
+            values = [float(v) for v in word.split()[1:] if re.fullmatch(r"[0-9.]+", v)]
+            if values:
+                best[scene] = min(best.get(scene, float("inf")), *values)
+    return best
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--res", type=int, default=513)
+    p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--accels", default="embree-box,embree-fatray")
+    a = p.parse_args()
+    grids = havran_tests_per_ray(SHARED / "spd" / "havran_stats_grids.txt")
+    octrees = havran_tests_per_ray(SHARED / "spd" / "havran_stats_octrees.txt")
+    print(f"machine: {machine()}\nresolution {a.res}x{a.res}, threads {a.threads or 'all'}\n")
+    rows = []
+    for scene in SCENES:
+        path = SHARED / "spd" / f"{scene}.nff"
+        ray = render(path, "--res", f"{a.res}x{a.res}", "--mode", "ray", "--accel", "embree-box", "--threads", a.threads)
+        for accel in a.accels.split(","):
+            s = render(path, "--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
+            t = s["time"]["render_s"]
+            cand, hits = per_cone(s, "candidates"), per_cone(s, "hits")
+            rows.append([scene, accel, f"{t:.3f}", f"{s['throughput']['cones_per_s'] / 1e6:.2f}",
+                         f"{cand:.2f}", f"{per_cone(s, 'inout_tests'):.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
+                         f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{ray['time']['render_s']:.3f}",
+                         f"{t / ray['time']['render_s']:.1f}", grids.get(scene, "-"), octrees.get(scene, "-")])
+    table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "in/out/cone", "cov/cone", "hits/cone",
+           "cand/hit", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
+
+
+if __name__ == "__main__":
+    main()

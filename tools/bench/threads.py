@@ -1,0 +1,32 @@
+#!/usr/bin/env python3
+"""Thread scaling: render time on 1 thread over render time on 2 (or --threads N), for
+the default scene and SPD scenes, cone mode and ray mode.
+
+    python3 tools/bench/threads.py [--res 1024] [--threads 2]
+"""
+import argparse
+
+from benchlib import ROOT, SHARED, machine, render, table
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--res", type=int, default=1024)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--repeat", type=int, default=3, help="best of N runs per setting")
+    a = p.parse_args()
+    print(f"machine: {machine()}\nresolution {a.res}x{a.res}, best of {a.repeat}\n")
+    scenes = [ROOT / "scenes" / "six_spheres.json"] + [SHARED / "spd" / f"{s}.nff" for s in ("balls", "teapot", "tree")]
+    rows = []
+    for scene in scenes:
+        for mode in (["--accel", "embree-fatray"], ["--mode", "ray", "--accel", "embree-box"]):
+            t = {}
+            for n in (1, a.threads):
+                t[n] = min(render(scene, "--res", f"{a.res}x{a.res}", "--threads", n, *mode)["time"]["render_s"]
+                           for _ in range(a.repeat))
+            rows.append([scene.stem, " ".join(mode), f"{t[1]:.3f}", f"{t[a.threads]:.3f}", f"{t[1] / t[a.threads]:.2f}"])
+    table(["scene", "mode", "1 thread s", f"{a.threads} threads s", "speed-up"], rows)
+
+
+if __name__ == "__main__":
+    main()
