@@ -87,13 +87,35 @@ TEST(BuildHitList, MergesCoplanarPiecesIndependentOfOrder) {
   build_hit_list(s, shuffled, &b, &merges_b);
   EXPECT_EQ(merges_a, 31u);
   EXPECT_EQ(merges_b, 31u);
-  ASSERT_EQ(a.size(), 2);
-  ASSERT_EQ(b.size(), 2);
+  // The merged disk covers the whole cone: the sphere behind it can never show.
+  ASSERT_EQ(a.size(), 1);
+  ASSERT_EQ(b.size(), 1);
   EXPECT_NEAR(a[0].coverage, 1.0, 1e-12);
   EXPECT_EQ(a[0].mask, kFullMask);
   EXPECT_EQ(a[0].prim, b[0].prim);
   EXPECT_NEAR(a[0].coverage, b[0].coverage, 1e-15);
-  EXPECT_EQ(a[1].prim, 0u);
+}
+
+TEST(BuildHitList, KeepsWhatShowsThroughAPartialCover) {
+  Scene s = test::empty_scene(8);
+  test::add_disk_fan(s, 1.0, 32);
+  test::add_sphere(s, {0, 0, -5}, 1);
+  s.finalize();
+  std::vector<ConeHit> hits;
+  for (uint32_t i = 0; i < 31; ++i) {  // one piece of the disk missing
+    ConeHit h = hit(s.spheres.size() + i, 10.0, 1.0 / 32, CoverageMask(3) << (2 * i));
+    h.normal = {0, 0, 1};
+    hits.push_back(h);
+  }
+  hits.push_back(hit(0, 14.0, 1.0, kFullMask));
+  HitList l(8);
+  build_hit_list(s, hits, &l, nullptr);
+  ASSERT_EQ(l.size(), 2);
+  EXPECT_NEAR(l[0].coverage, 31.0 / 32, 1e-12);
+  EXPECT_EQ(l[1].prim, 0u);
+  double w[kMaxHitList];
+  EXPECT_NEAR(composite_weights(l, CompositeMethod::mask, w), 1.0, 1e-12);
+  EXPECT_NEAR(w[1], 1.0 / 32, 1e-12);  // the sphere shows through the missing piece
 }
 
 }  // namespace
