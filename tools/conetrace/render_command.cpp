@@ -197,6 +197,11 @@ int run_render(const RenderArgs& a, const char* argv0) {
     return 0;
   }
 
+  // A broken colour config must fail now, not after the render.
+  std::unique_ptr<DisplayEncoder> display;
+  for (const std::string& out : outputs)
+    if (lower_extension(out) == ".png" && !display) display = std::make_unique<DisplayEncoder>(shipped_ocio_config(argv0));
+
   Progress progress("render", static_cast<uint64_t>(camera.width()) * camera.height(),
                     verbose && Progress::stderr_is_terminal());
   RenderResult result = render(scene, *accel, o, &progress);
@@ -208,9 +213,8 @@ int run_render(const RenderArgs& a, const char* argv0) {
     if (lower_extension(out) == ".exr") {
       write_exr(out, result.film);
     } else {
-      const DisplayEncoding enc = encode_for_display(result.film, shipped_ocio_config(argv0));
-      write_png_rgb8(out, result.film.width(), result.film.height(), enc.rgb8);
-      report.ocio = enc.config + " (display " + enc.display + ", view " + enc.view + ")";
+      write_png_rgb8(out, result.film.width(), result.film.height(), display->encode(result.film));
+      report.ocio = display->description();
     }
     report.outputs.push_back(out);
   }
