@@ -20,45 +20,6 @@ WarnockCounters& WarnockCounters::operator+=(const WarnockCounters& o) {
   return *this;
 }
 
-double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[prim];
-      return std::max(0.0, length(s.center - apex) - s.radius);
-    }
-    case PrimKind::polygon: {
-      // The larger of two lower bounds: the bounding sphere's, and the distance to the
-      // polygon's plane (tight for big walls and floors).
-      const Polygon& p = scene.polygons[scene.local_index(prim)];
-      const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
-      return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
-    }
-    case PrimKind::plane: {
-      const Plane& p = scene.planes[scene.local_index(prim)];
-      return std::fabs(dot(p.normal, apex - p.point));
-    }
-  }
-  return 0;
-}
-
-double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[prim];
-      const double d = length(s.center - apex);
-      // Seen from outside, the visible cap ends at the silhouette, sqrt(d^2 - R^2) away.
-      if (s.inside_visible || d <= s.radius) return d + s.radius;
-      return std::sqrt((d - s.radius) * (d + s.radius));
-    }
-    case PrimKind::polygon: {
-      const Polygon& p = scene.polygons[scene.local_index(prim)];
-      return length(p.bound_center - apex) + p.bound_radius;
-    }
-    case PrimKind::plane: return INFINITY;
-  }
-  return INFINITY;
-}
-
 WarnockDriver::WarnockDriver(const Scene& scene, const Accel& root_accel, const CameraModel& camera,
                              WarnockOptions options)
     : scene_(scene), root_accel_(root_accel), camera_(camera), o_(options) {

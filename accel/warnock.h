@@ -71,9 +71,5 @@ class WarnockDriver {
   WarnockOptions o_;
 };
 
-// Depth bounds of a primitive as seen from `apex` (distance of its nearest point, and of
-// its farthest point visible from outside), used by the opaque-cover rule.
-double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
-double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
 
 }  // namespace ct

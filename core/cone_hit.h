@@ -40,6 +40,12 @@ struct ConeCounters {
   }
 };
 
+// Depth bounds of a primitive seen from `apex`: a lower bound of the distance to any of
+// its points, and an upper bound of the distance to any point of it visible from outside.
+// Hits are ordered by the distance of their representative point, which lies in between.
+double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
+double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex);
+
 // The quick in/out test alone (counted as an in/out test by the caller).
 bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim);
 

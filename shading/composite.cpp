@@ -43,7 +43,33 @@ void HitList::insert(const ConeHit& hit) {
   hits_[i] = hit;
 }
 
-void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out, uint64_t* merges) {
+bool is_opaque(const Scene& scene, uint32_t prim) {
+  return scene.materials[scene.material_of(prim)].transmittance <= 0;
+}
+
+size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, CompositeMethod method) {
+  // Mask compositing gives a hit behind a full union of opaque masks exactly zero weight;
+  // scalar compositing gives a hit behind one opaque full cover at most 1e-9. The list
+  // ends there, so every path (brute force, each culling strategy, the Warnock driver's
+  // pruned lists) keeps the same list whatever it did not evaluate behind that point.
+  CoverageMask covered = 0;
+  for (size_t i = 0; i < sorted.size(); ++i) {
+    const ConeHit& h = sorted[i];
+    if (!is_opaque(scene, h.prim)) continue;
+    if (method == CompositeMethod::mask) {
+      covered |= h.mask;
+      if (covered == kFullMask) return i + 1;
+    } else if (h.coverage >= kFullCoverage && h.mask == kFullMask) {
+      return i + 1;
+    }
+  }
+  return sorted.size();
+}
+
+bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim) { return coplanar_same_material(scene, a.prim, prim); }
+
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, HitList* out,
+                    uint64_t* merges) {
   std::sort(all.begin(), all.end(), closer);
   out->clear();
   // Merge in depth order into the nearest hit of each flat surface. A sample point on a
@@ -70,17 +96,7 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out,
   all.resize(kept);
   // A merged hit's depth moves within its surface: restore the order before truncating.
   std::sort(all.begin(), all.end(), closer);
-  // Nothing behind an opaque hit that covers the whole cone can contribute (its weight is
-  // 0 in both compositors), so the list ends there: the per-pixel path and the Warnock
-  // driver, which drops primitives hidden behind such a cover, then keep the same lists.
-  for (size_t i = 0; i < all.size(); ++i) {
-    const ConeHit& h = all[i];
-    if (h.coverage >= kFullCoverage && h.mask == kFullMask &&
-        scene.materials[scene.material_of(h.prim)].transmittance <= 0) {
-      all.resize(i + 1);
-      break;
-    }
-  }
+  all.resize(hidden_after(scene, all, method));
   for (const ConeHit& h : all) {
     if (out->size() == out->capacity()) break;
     out->insert(h);

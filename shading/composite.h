@@ -40,9 +40,19 @@ class HitList {
 // Builds a cone's hit list from all its hits, independent of the order they arrived in:
 // sorts them by depth, merges coplanar polygons of one material whose masks are disjoint
 // (abutting pieces of one flat surface: their coverages add exactly, so a tessellated disk
-// comes out solid however many triangles meet inside one cone), then keeps the closest.
+// comes out solid however many triangles meet inside one cone), ends the list where
+// nothing behind can contribute (hidden_after), then keeps the closest K.
 // `merges` counts the merged hits.
-void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, HitList* out, uint64_t* merges);
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, HitList* out,
+                    uint64_t* merges);
+
+// Number of depth-sorted hits that can contribute: in mask mode, up to the hit where the
+// union of opaque masks becomes full; in scalar mode, up to the first opaque hit covering
+// the whole cone.
+size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, CompositeMethod method);
+
+// Whether a primitive could merge into hit `a` (see build_hit_list).
+bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim);
 
 // Visible weight of each hit, front to back; returns their sum, the pixel's alpha, in [0, 1].
 double composite_weights(const HitList& hits, CompositeMethod method, double* weights);

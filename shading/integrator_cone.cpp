@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -38,20 +39,51 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   const ConeFrame frame = ConeFrame::from(cone);
   ConeCounters cc;
   cc.cones = 1;
-  // Every hit is kept until the list is built, so the result does not depend on the
-  // order of the candidates (brute force and each culling strategy agree exactly).
-  thread_local std::vector<ConeHit> all;
+  // Candidates front to back by a lower bound of their depth, so that once the hits found
+  // so far hide everything behind some depth (hidden_after), the candidates beyond it are
+  // never tested: they would end up behind the list's end anyway. What is kept does not
+  // depend on the order the candidates arrived in, so brute force, every culling strategy
+  // and the Warnock lists give the same hit lists.
+  thread_local std::vector<std::pair<double, uint32_t>> candidates;
+  thread_local std::vector<ConeHit> all, sorted;
+  candidates.clear();
   all.clear();
-  auto visit = [&](uint32_t prim) {
+  auto collect = [&](uint32_t prim) { candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim); };
+  gather(frame, collect);
+  cc.candidates = candidates.size();
+  std::sort(candidates.begin(), candidates.end());
+  double cutoff = INFINITY;
+  CoverageMask opaque_union = 0;
+  for (const auto& [near, prim] : candidates) {
+    if (near > cutoff) {
+      // Hidden, unless it is a piece of a visible flat surface that it would merge into.
+      bool merges_into_visible = false;
+      for (const ConeHit& h : all) merges_into_visible |= h.depth <= cutoff && mergeable(scene_, h, prim);
+      if (!merges_into_visible) continue;
+    }
+    ++cc.inout_tests;
+    if (!cone_may_touch(scene_, frame, prim)) continue;
     ConeHit h;
-    if (test_candidate(scene_, frame, prim, o_.coverage, &h, cc)) all.push_back(h);
-  };
-  gather(frame, visit);
+    if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
+    all.push_back(h);
+    if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
+    opaque_union |= h.mask;
+    const bool may_hide = o_.composite == CompositeMethod::mask ? opaque_union == kFullMask
+                                                                : h.coverage >= kFullCoverage && h.mask == kFullMask;
+    if (may_hide) {
+      sorted.assign(all.begin(), all.end());
+      std::sort(sorted.begin(), sorted.end(),
+                [](const ConeHit& a, const ConeHit& b) { return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim); });
+      // The union is full here, so at least one hit is visible and the list ends at one.
+      const size_t visible = hidden_after(scene_, sorted, o_.composite);
+      cutoff = std::min(cutoff, sorted[visible - 1].depth);
+    }
+  }
   counters.of(ConeKind::primary) += cc;
   const uint64_t hit_count = all.size();
   HitList hits(o_.hitlist);
   uint64_t merges = 0;
-  build_hit_list(scene_, all, &hits, &merges);
+  build_hit_list(scene_, all, o_.composite, &hits, &merges);
   counters.merged_hits += merges;
   if (all.size() > static_cast<size_t>(hits.capacity())) ++counters.hitlist_overflows;
 

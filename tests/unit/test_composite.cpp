@@ -83,8 +83,8 @@ TEST(BuildHitList, MergesCoplanarPiecesIndependentOfOrder) {
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(11));
   HitList a(8), b(8);
   uint64_t merges_a = 0, merges_b = 0;
-  build_hit_list(s, hits, &a, &merges_a);
-  build_hit_list(s, shuffled, &b, &merges_b);
+  build_hit_list(s, hits, CompositeMethod::mask, &a, &merges_a);
+  build_hit_list(s, shuffled, CompositeMethod::mask, &b, &merges_b);
   EXPECT_EQ(merges_a, 31u);
   EXPECT_EQ(merges_b, 31u);
   // The merged disk covers the whole cone: the sphere behind it can never show.
@@ -109,7 +109,7 @@ TEST(BuildHitList, KeepsWhatShowsThroughAPartialCover) {
   }
   hits.push_back(hit(0, 14.0, 1.0, kFullMask));
   HitList l(8);
-  build_hit_list(s, hits, &l, nullptr);
+  build_hit_list(s, hits, CompositeMethod::mask, &l, nullptr);
   ASSERT_EQ(l.size(), 2);
   EXPECT_NEAR(l[0].coverage, 31.0 / 32, 1e-12);
   EXPECT_EQ(l[1].prim, 0u);
