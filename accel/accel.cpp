@@ -14,14 +14,10 @@ const char* accel_name(AccelKind k) {
   return "?";
 }
 
-AccelKind choose_accel(const Scene& scene) {
-  // Measured on the SPD scenes (BENCHMARKS.md): fat rays win for primary cones whenever
-  // there is more than a handful of primitives; brute force wins below that.
-  return scene.prim_count() <= 16 ? AccelKind::brute : AccelKind::embree_fatray;
-}
-
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
-  if (kind == AccelKind::automatic) kind = choose_accel(scene);
+  // A handful of primitives: testing them all beats any traversal (six_spheres: brute force
+  // renders in 0.68 of the fat-ray time, BENCHMARKS.md).
+  if (kind == AccelKind::automatic && scene.prim_count() <= 16) kind = AccelKind::brute;
   if (kind == AccelKind::brute) return make_brute_force_accel(scene);
   return make_embree_accel(kind, scene, hints);
 }

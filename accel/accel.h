@@ -47,6 +47,8 @@ struct CullingHints {
   // Rays through Embree's float triangles for convex polygons: ~1.3x faster rays (SPD,
   // BENCHMARKS.md), but near an edge an answer can differ from brute force's double test.
   bool float_triangles = false;
+  // A few primary cone axes (a coarse grid over the image) for `automatic` to sample.
+  std::vector<Vec3> sample_dirs;
 };
 
 class Accel {
@@ -68,9 +70,8 @@ class Accel {
 };
 
 std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene);
+// kind: embree_box, embree_fatray, or automatic (the better of the two for this scene).
 std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
-// What `automatic` resolves to for this scene.
-AccelKind choose_accel(const Scene& scene);
 // Builds the requested accelerator (`automatic` picks by scene statistics).
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
 

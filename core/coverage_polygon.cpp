@@ -11,6 +11,8 @@
 // the cap sector, versin_a times its signed azimuth sweep. Sums are kept divided by versin_a.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/coverage_detail.h"
 
@@ -110,6 +112,8 @@ bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound
 Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
                           CoverageMethod method, bool want_mask) {
   Coverage out;
+  { static long tot[4]; static int reg2 = 0; if (!reg2) { reg2 = 1; std::atexit([] { std::fprintf(stderr, "total %ld n<3 %ld ray %ld\n", tot[0], tot[1], tot[2]); }); }
+    tot[0]++; if (n < 3) tot[1]++; else if (!(cone.tan_a > 0)) tot[2]++; }
   if (n < 3) return out;
   if (!(cone.tan_a > 0)) {
     out.fraction = polygon_hits_axis(cone, vertices, n) ? 1.0 : 0.0;
@@ -117,7 +121,24 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     return out;
   }
   ProjectedPolygon poly;
-  project_polygon(cone, vertices, n, poly);
+  {
+    static long cnt[8][3]; static int reg = 0;
+    if (!reg) { reg = 1; std::atexit([] { for (int i = 0; i < 8; ++i) if (cnt[i][0]) std::fprintf(stderr, "code %d: %ld empty %ld fanzero %ld\n", i, cnt[i][0], cnt[i][1], cnt[i][2]); }); }
+    // classify
+    int any = 0, all = 31, oct_all = 15;
+    const double k = cone.tan_a * (1.0 + 1e-6), k2 = k * std::sqrt(2.0);
+    for (int i = 0; i < n; ++i) {
+      const Vec3 p = cone.frame.to_local(vertices[i] - cone.apex);
+      int c = (k * p.z - p.x < 0) | (k * p.z + p.x < 0) << 1 | (k * p.z - p.y < 0) << 2 | (k * p.z + p.y < 0) << 3 | (p.z - cone.z_near < 0) << 4;
+      int o = (k2 * p.z - p.x - p.y < 0) | (k2 * p.z - p.x + p.y < 0) << 1 | (k2 * p.z + p.x - p.y < 0) << 2 | (k2 * p.z + p.x + p.y < 0) << 3;
+      any |= c; all &= c; oct_all &= o;
+    }
+    int code = all ? 0 : oct_all ? 1 : any == 0 ? 2 : 3 + (__builtin_popcount(any) > 1) + (__builtin_popcount(any) > 2);
+    project_polygon(cone, vertices, n, poly);
+    cnt[code][0]++;
+    if (poly.size() < 3) cnt[code][1]++;
+    else if (method == CoverageMethod::exact) { const FanSum f = polygon_disk_fan(cone, poly); if (std::fabs(f.solid) <= 32 * 2.2e-16 * f.noise) cnt[code][2]++; }
+  }
   if (poly.size() < 3) return out;
   if (method == CoverageMethod::approx) {
     out = polygon_approx(cone, poly);
