@@ -31,6 +31,7 @@ struct RenderOptions {
   int width = 0;           // 0: the scene's resolution
   int height = 0;
   bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
+  bool occlusion_cull = true;  // skip candidates hidden behind the hits found so far (exact)
   bool shadows = true;
   int tile_size = 16;
   bool warnock = false;    // cone mode through the Warnock driver

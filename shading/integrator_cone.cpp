@@ -55,7 +55,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
   for (const auto& [near, prim] : candidates) {
-    if (near > cutoff) {
+    if (o_.occlusion_cull && near > cutoff) {
       // Hidden, unless it is a piece of a visible flat surface that it would merge into.
       bool merges_into_visible = false;
       for (const ConeHit& h : all) merges_into_visible |= h.depth <= cutoff && mergeable(scene_, h, prim);

@@ -41,6 +41,7 @@ struct RenderArgs {
   int warnock_min_block = 4;
   int warnock_stop_unchanged = 0;
   bool no_warnock_opaque = false;
+  bool no_occlusion_cull = false;
   bool quiet = false;
   CLI::Option* spp_option = nullptr;
 };

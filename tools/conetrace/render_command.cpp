@@ -123,6 +123,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
       ->check(CLI::Range(0, 64));
   r->add_flag("--no-warnock-opaque", a.no_warnock_opaque,
               "Do not shrink a block's list to one opaque primitive covering it in front of the rest");
+  r->add_flag("--no-occlusion-cull", a.no_occlusion_cull,
+              "Test every candidate, also those hidden behind the hits found so far (same image, slower; "
+              "counts every primitive each cone touches)");
   r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
@@ -142,6 +145,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.threads = a.threads;
   o.shadows = !a.no_shadows;
   o.phong_clamp = !a.no_phong_clamp;
+  o.occlusion_cull = !a.no_occlusion_cull;
   o.warnock = a.warnock;
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;

@@ -62,6 +62,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                    {"accel_requested", r.accel_requested},
                    {"shadows", o.shadows},
                    {"phong_clamp", o.phong_clamp},
+                   {"occlusion_cull", o.occlusion_cull},
                    {"ray_precision", r.float_triangles ? "float" : "exact"},
                    {"warnock", o.warnock}};
   if (o.warnock)
