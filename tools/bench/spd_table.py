@@ -40,16 +40,20 @@ def main():
     for scene in SCENES:
         path = SHARED / "spd" / f"{scene}.nff"
         ray = render(path, "--res", f"{a.res}x{a.res}", "--mode", "ray", "--accel", "embree-box", "--threads", a.threads)
+        # Tightness from a run that tests every candidate (occlusion culling would stop
+        # counting hits behind the list's end): candidates over the primitives cones touch.
+        touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--no-occlusion-cull",
+                               "--no-shadows", "--threads", a.threads) for acc in a.accels.split(",")}
         for accel in a.accels.split(","):
             s = render(path, "--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
             t = s["time"]["render_s"]
-            cand, hits = per_cone(s, "candidates"), per_cone(s, "hits")
+            cand, hits = per_cone(s, "candidates"), per_cone(touched[accel], "hits")
             rows.append([scene, accel, f"{t:.3f}", f"{s['throughput']['cones_per_s'] / 1e6:.2f}",
                          f"{cand:.2f}", f"{per_cone(s, 'inout_tests'):.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
                          f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{ray['time']['render_s']:.3f}",
                          f"{t / ray['time']['render_s']:.1f}", grids.get(scene, "-"), octrees.get(scene, "-")])
-    table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "in/out/cone", "cov/cone", "hits/cone",
-           "cand/hit", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
+    table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "in/out/cone", "cov/cone", "touched/cone",
+           "cand/touched", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
 
 
 if __name__ == "__main__":

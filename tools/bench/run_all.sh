@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs every benchmark behind BENCHMARKS.md into one log (build Release first: tools/demo or
+# tools/test). Takes about 15 minutes on 2 cores.
+#   tools/bench/run_all.sh [LOG]
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
+LOG="${1:-$ROOT/out/benchmarks.log}"
+mkdir -p "$(dirname "$LOG")"
+B="$ROOT/tools/bench"
+{
+  echo "# $(date -u +%FT%TZ) $(git -C "$ROOT" rev-parse --short HEAD)"
+  echo "## coverage kernels"
+  "$ROOT/build/bin/bench_coverage" --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+  echo "## default scene"; python3 "$B/default_scene.py"
+  echo "## threads"; python3 "$B/threads.py"
+  echo "## SPD"; python3 "$B/spd_table.py"
+  echo "## scaling"; python3 "$B/scaling.py"
+  echo "## warnock"; python3 "$B/warnock_table.py"
+} 2>&1 | tee "$LOG"
