@@ -19,6 +19,35 @@ const char* cone_kind_name(ConeKind k) {
   return "?";
 }
 
+namespace {
+
+// For a convex polygon, the directions from the apex that reach it form the polyhedral cone
+// bounded by the planes through the apex and each edge. The cone misses the polygon when
+// it lies wholly outside one of those planes: the angle between the axis and the plane's
+// inward normal exceeds 90 degrees plus the spread, i.e. dot(n, w) < -sin(a) |n|. Cheap
+// next to a coverage evaluation, and it rejects most of the candidates that the bounding
+// sphere lets through near a triangle's corners and edges.
+bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Polygon& p) {
+  const Vec3* v = scene.polygon_vertices(p);
+  // The vertex mean lies inside a convex polygon (its bounding box centre may not).
+  Vec3 mean;
+  for (uint32_t i = 0; i < p.count; ++i) mean += v[i];
+  const Vec3 inside = mean / p.count - cone.apex;
+  // Slack against rounding: never reject a cone that touches.
+  const double sin_a = cone.sin_a + 1e-12;
+  for (uint32_t i = 0; i < p.count; ++i) {
+    const Vec3 a = v[i] - cone.apex, b = v[(i + 1) % p.count] - cone.apex;
+    Vec3 n = cross(a, b);
+    const double side = dot(n, inside);
+    if (side == 0) continue;
+    if (side < 0) n = -n;
+    if (dot(n, cone.frame.w) < -sin_a * length(n)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
   const uint32_t i = scene.local_index(prim);
   switch (scene.kind(prim)) {
@@ -28,8 +57,8 @@ bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
     }
     case PrimKind::polygon: {
       const Polygon& p = scene.polygons[i];
-      return inout_polygon(cone, p.bound_center, p.bound_radius,
-                           scene.vertices[p.first], p.normal);
+      if (!inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal)) return false;
+      return !(p.convex && outside_an_edge_plane(scene, cone, p));
     }
     case PrimKind::plane: {
       const Plane& p = scene.planes[i];

@@ -52,6 +52,11 @@ void Scene::finalize() {
     const double len = length(n);
     p.normal = len > 0 ? n / len : Vec3{0, 0, 1};  // degenerate: coverage comes out 0
     p.bound_center = c;
+    p.convex = len > 0;
+    for (uint32_t i = 0; i < p.count && p.convex; ++i) {
+      const Vec3 e0 = local[(i + 1) % p.count] - local[i], e1 = local[(i + 2) % p.count] - local[(i + 1) % p.count];
+      p.convex = dot(cross(e0, e1), n) >= 0;
+    }
     double r2 = 0;
     for (uint32_t i = 0; i < p.count; ++i) r2 = std::fmax(r2, length_squared(v[i] - c));
     p.bound_radius = std::sqrt(r2);

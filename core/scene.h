@@ -62,6 +62,7 @@ struct Polygon {
   Vec3 normal;                      // unit geometric normal (Newell), set by finalize()
   Vec3 bound_center;                // bounding sphere, set by finalize()
   double bound_radius = 0;
+  bool convex = false;              // set by finalize(); enables the edge-plane in/out test
 };
 
 struct Plane {

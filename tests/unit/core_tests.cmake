@@ -2,4 +2,5 @@ ct_test(test_core
   test_camera.cpp
   test_ray_intersect.cpp
   test_composite.cpp
+  test_cone_hit.cpp
   test_image_io.cpp)

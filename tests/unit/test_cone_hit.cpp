@@ -1,0 +1,62 @@
+// cone_may_touch (the quick in/out test, with the edge-plane test for convex polygons) is
+// conservative: it never rejects a primitive the cone covers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/cone_hit.h"
+#include "scene_builders.h"
+
+namespace ct {
+namespace {
+
+TEST(ConeMayTouch, NeverRejectsACoveredPrimitive) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+  std::normal_distribution<double> g;
+  int covered = 0, rejected_wrongly = 0, rejected = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Scene s = test::empty_scene(8);
+    for (int i = 0; i < 50; ++i) {
+      const Vec3 c{3 * u(rng), 3 * u(rng), 3 * u(rng)};
+      const double size = std::exp(-5 + 5.5 * u01(rng));
+      if (i % 5 == 0) {
+        test::add_polygon(s, {c, c + Vec3{size, 0, 0}, c + Vec3{size, size, 0.3 * size}, c + Vec3{0, size, 0.3 * size}});
+      } else {
+        test::add_polygon(s, {c, c + Vec3{size * u(rng), size * u(rng), size * u(rng)},
+                              c + Vec3{size * u(rng), size * u(rng), size * u(rng)}});
+      }
+    }
+    s.finalize();
+    for (int k = 0; k < 400; ++k) {
+      const double spread = std::exp(std::log(1e-9) + (std::log(1.4) - std::log(1e-9)) * u01(rng));
+      Cone cone;
+      cone.origin = {6 * u(rng), 6 * u(rng), 6 * u(rng)};
+      const uint32_t target = static_cast<uint32_t>(rng() % s.prim_count());
+      const Polygon& tp = s.polygons[target];
+      const double jitter = std::tan(spread) * length(tp.bound_center - cone.origin) * 2 + tp.bound_radius * 0.5;
+      cone.dir = normalize(tp.bound_center + Vec3{g(rng), g(rng), g(rng)} * jitter - cone.origin);
+      cone.tan_spread = std::tan(spread);
+      const ConeFrame f = ConeFrame::from(cone);
+      for (uint32_t p = 0; p < s.prim_count(); ++p) {
+        const bool may = cone_may_touch(s, f, p);
+        rejected += !may;
+        ConeHit h;
+        ConeCounters cc;
+        if (!cone_coverage(s, f, p, CoverageMethod::exact, &h, cc)) continue;
+        ++covered;
+        if (!may) {
+          ++rejected_wrongly;
+          ADD_FAILURE() << "rejected a covered polygon: coverage " << h.coverage << " spread " << spread;
+        }
+      }
+    }
+  }
+  std::printf("cone_may_touch: %d covered primitives, %d rejected in all, %d wrongly\n", covered, rejected, rejected_wrongly);
+  EXPECT_GT(covered, 5000);
+  EXPECT_EQ(rejected_wrongly, 0);
+}
+
+}  // namespace
+}  // namespace ct
