@@ -163,11 +163,10 @@ struct PlanarFan {
     double angle = atan2_poly(v.y, v.x) - atan2_poly(u.y, u.x);
     if (angle > kPi) angle -= kTwoPi;
     if (angle < -kPi) angle += kTwoPi;
-    const double iu = 1.0 / u.r, iv = 1.0 / v.r;
     area += 0.5 * angle;
     noise += std::fabs(angle) + 1.0;  // each azimuth is good to ~eps absolute
-    mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
-    my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
+    mx += (v.y * v.inv_r - u.y * u.inv_r) * (1.0 / 3.0);
+    my += (u.x * u.inv_r - v.x * v.inv_r) * (1.0 / 3.0);
   }
   void triangle(const FanPoint& p, const FanPoint& q) {
     const double cr = p.x * q.y - p.y * q.x;

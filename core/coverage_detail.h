@@ -119,8 +119,9 @@ double unit_disk_lens_centroid(double lo, double hi);
 
 // ---- Polygons (coverage_polygon_clip.cpp, coverage_polygon.cpp) -------------------------
 
-// A polygon clipped to the cone's circumscribed square pyramid (and to z >= z_near) and
-// centrally projected to normalized tangent coordinates; small polygons stay on the stack.
+// A polygon clipped to a pyramid of 64 cone radii around the cone (and to z >= z_near) and
+// centrally projected to normalized tangent coordinates (see coverage_polygon_clip.cpp);
+// empty when it surely misses the cone. Small polygons stay on the stack.
 class ProjectedPolygon {
  public:
   ProjectedPolygon() {}
@@ -146,11 +147,12 @@ class ProjectedPolygon {
 };
 void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, ProjectedPolygon& out);
 
-// A point handed to the fan accumulators: r = |(x, y)|, exactly 1 for the points where an
-// edge crosses the unit circle (so accumulators can use 1 / r and sqrt(1 + T^2 r^2) =
-// 1 / cos a there without a square root).
+// A point handed to the fan accumulators: r = |(x, y)| and inv_r = 1 / r (0 at the origin),
+// exactly 1 for the points where an edge crosses the unit circle (so accumulators can use
+// sqrt(1 + T^2 r^2) = 1 / cos a there without a square root). Each vertex's are computed
+// once, for the two edges that share it.
 struct FanPoint {
-  double x, y, r;
+  double x, y, r, inv_r;
 };
 
 // Splits each edge (p, q) of the projected polygon where it crosses the unit circle and
@@ -158,14 +160,16 @@ struct FanPoint {
 // O P Q lies in the disk), acc.sector(P, Q) for a piece outside (triangle O P Q ∩ disk is
 // the sector between the azimuths of P and Q). Signed sums of the pieces over all edges give
 // polygon ∩ disk for any simple polygon, either winding. Crossings come from the robust
-// quadratic pair (-B -+ sqrt(disc)) / A = C / (-B +- sqrt(disc)).
+// quadratic pair (-B -+ sqrt(disc)) / A = C / (-B +- sqrt(disc)), the discriminant formed
+// without the cancellation of its textbook form for edges reaching far outside the disk.
 template <class Accumulator>
 void split_edges_by_unit_circle(const ProjectedPolygon& poly, Accumulator& acc) {
   const int n = poly.size();
   if (n == 0) return;
   auto vertex = [&](int k) {
     const TangentPoint& v = poly[k];
-    return FanPoint{v.x, v.y, std::sqrt(v.x * v.x + v.y * v.y)};
+    const double r = std::sqrt(v.x * v.x + v.y * v.y);
+    return FanPoint{v.x, v.y, r, r > 0 ? 1.0 / r : 0.0};
   };
   FanPoint p = vertex(n - 1);
   for (int i = 0; i < n; ++i) {
@@ -176,7 +180,10 @@ void split_edges_by_unit_circle(const ProjectedPolygon& poly, Accumulator& acc) 
       // |p + s d|^2 = 1: A s^2 + 2 B s + C = 0.
       const double B = p.x * dx + p.y * dy;
       const double C = std::fma(p.x, p.x, std::fma(p.y, p.y, -1.0));
-      const double disc = B * B - A * C;
+      // B^2 - A C = A - (p x d)^2: relative error ~eps |p| rather than B^2 - A C's eps |p|^2
+      // (both terms ~ |p|^2 A), for the long edges that reach far outside the disk.
+      const double cr = p.x * dy - p.y * dx;
+      const double disc = A - cr * cr;
       double lo = 1, hi = 1;  // the inside part [lo, hi] of the edge, empty by default
       if (disc > 0) {
         const double sq = std::sqrt(disc);
@@ -186,8 +193,8 @@ void split_edges_by_unit_circle(const ProjectedPolygon& poly, Accumulator& acc) 
         lo = std::min(1.0, std::max(0.0, r1));
         hi = std::min(1.0, std::max(0.0, r2));
       }
-      const FanPoint p1{p.x + lo * dx, p.y + lo * dy, 1.0};
-      const FanPoint p2{p.x + hi * dx, p.y + hi * dy, 1.0};
+      const FanPoint p1{p.x + lo * dx, p.y + lo * dy, 1.0, 1.0};
+      const FanPoint p2{p.x + hi * dx, p.y + hi * dy, 1.0, 1.0};
       if (lo > 0) acc.sector(p, lo < 1 ? p1 : q);
       if (hi > lo) acc.triangle(lo > 0 ? p1 : p, hi < 1 ? p2 : q);
       if (hi < 1) acc.sector(hi > 0 ? p2 : p, q);
@@ -262,26 +269,58 @@ double approx_atan2(double y, double x);
 
 // ---- Masks (coverage_mask.cpp) ----------------------------------------------------------
 
-// The 64 sample positions for this cone (the planar table for thin cones).
+// The 64 sample positions of a cone, structure of arrays (the mask builders test two samples
+// per SSE2 instruction), with their bounding box.
+struct MaskSampleSet {
+  alignas(16) double x[kMaskSamples];
+  alignas(16) double y[kMaskSamples];
+  alignas(16) double r2[kMaskSamples];  // x * x + y * y, as the sphere test forms it
+  double x_min, x_max, y_min, y_max;
+};
+// The positions for this cone: the planar table for thin cones (a < 1e-4), otherwise from a
+// small per-thread cache (least recently used out) keyed by the bits of (half_angle, tan_a,
+// versin_a), the only inputs of the positions, so a hit returns exactly what a recomputation
+// would. All primary cones of an image share one spread: one computation per thread. The
+// reference is valid until this thread's next call.
+constexpr int kMaskSampleCacheEntries = 4;
+const MaskSampleSet& mask_sample_set(const ConeFrame& cone);
+
+// The same, computed afresh one sample at a time (the reference for the two-lane
+// computation behind the cache, for the tests).
+void mask_sample_set_reference(const ConeFrame& cone, MaskSampleSet& out);
+
+// The 64 sample positions for this cone (the same values as mask_sample_set).
 void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]);
 
+// The masks of the three kernels, bit i set when sample i is inside, each equal bit for bit
+// to build_mask with the per-sample test named (tests/unit/test_coverage_mask.cpp checks it),
+// two samples per instruction:
+//  - sphere_mask: SphereSampleTest;
+//  - plane_mask: plane_contains;
+//  - polygon_mask: PolygonSampleTest (even-odd, edges in canonical order), edge by edge over
+//    all samples. Edges that provably cannot change a bit are skipped or reduced to their
+//    straddle test (see coverage_mask.cpp): the far edges of a polygon larger than the cone.
+CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& test);
+CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p);
+CoverageMask polygon_mask(const ConeFrame& cone, const ProjectedPolygon& poly);
+
+// Any per-sample test, one sample at a time (the reference for the builders above).
 template <class Inside>
 CoverageMask build_mask(const ConeFrame& cone, Inside&& inside) {
-  TangentPoint s[kMaskSamples];
-  mask_samples(cone, s);
+  const MaskSampleSet& s = mask_sample_set(cone);
   CoverageMask m = 0;
   // Branch-free: the bits of a partial overlap are unpredictable, a branch per sample would
   // cost more than the tests.
-  for (int i = 0; i < kMaskSamples; ++i) m |= CoverageMask(inside(s[i])) << i;
+  for (int i = 0; i < kMaskSamples; ++i) m |= CoverageMask(inside(TangentPoint{s.x[i], s.y[i]})) << i;
   return m;
 }
 
 // Mask rule shared by every kernel: fraction 1 => full, fraction 0 => empty.
-template <class Inside>
-CoverageMask mask_for(const ConeFrame& cone, double fraction, Inside&& inside) {
+template <class Build>
+CoverageMask mask_by_fraction(double fraction, Build&& build) {
   if (fraction >= 1.0) return kFullMask;
   if (fraction <= 0.0) return 0;
-  return build_mask(cone, inside);
+  return build();
 }
 
 }  // namespace ct::coverage_detail

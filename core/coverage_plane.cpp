@@ -101,7 +101,7 @@ Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& no
     }
   }
   if (want_mask)
-    out.mask = mask_for(cone, out.fraction, [&](TangentPoint p) { return plane_contains(cone, v, p); });
+    out.mask = mask_by_fraction(out.fraction, [&] { return plane_mask(cone, v); });
   return out;
 }
 

@@ -9,10 +9,13 @@
 // (Van Oosterom-Strackee with one vertex on the axis: the denominator is >= 3, no branch, and
 // E ~ T^2 |P x Q| / 2 keeps its relative precision at T = 1e-9); a piece outside contributes
 // the cap sector, versin_a times its signed azimuth sweep. Sums are kept divided by versin_a.
+//
+// Both kinds of angles are arguments of complex numbers (a sector's sweep is arg(u.v + i u x v),
+// a triangle's E / 2 is arg(den + i T^2 P x Q)), so the pieces of each kind are multiplied
+// together and the sum taken as one atan2 of the product, plus 2 pi per counted turn: two
+// atan2 per polygon instead of one per piece (a triangle over the cone's rim has 4 to 5).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/coverage_detail.h"
 
@@ -23,22 +26,45 @@ using namespace coverage_detail;
 namespace coverage_detail {
 namespace {
 
+// Sum of arguments: multiply the complex numbers, count the turns. Multiplying by w moves
+// the argument by arg w; the product's principal argument jumps by -2 pi exactly when both
+// factors lie in the upper half-plane and the product does not (and +2 pi for the lower),
+// decided on the computed values and by signbit, as atan2 decides the sign of its result,
+// so the count and the final atan2 agree even when the product sits on the negative real
+// axis. Near +-pi the same-half products are free of cancellation (their imaginary part is
+// a sum of two terms of one sign) and the mixed ones stay within (-pi, pi): the count is
+// right where rounding could flip a sign. Each product rounds to ~eps relative (~eps rad),
+// as one atan2 of a cross and a dot product does. Factors have modulus >= 1 (sector ends
+// lie on or outside the unit circle; den >= 3); the product is rescaled by 2^-256, exactly,
+// before it could overflow.
+struct ArgumentSum {
+  double re = 1, im = 0;
+  int turns = 0;
+  int count = 0;
+  void add(double w_re, double w_im) {
+    const double p_re = re * w_re - im * w_im, p_im = re * w_im + im * w_re;
+    const bool up = !std::signbit(im), w_up = !std::signbit(w_im), p_up = !std::signbit(p_im);
+    turns += int(up & w_up & !p_up) - int(!up & !w_up & p_up);
+    re = p_re, im = p_im;
+    if (!(std::fabs(re) + std::fabs(im) <= 0x1p256)) re *= 0x1p-256, im *= 0x1p-256;
+    ++count;
+  }
+  double value() const { return count == 0 ? 0.0 : std::atan2(im, re) + kTwoPi * turns; }
+};
+
 struct FanAccumulator {
   double t2;  // tan^2 a
   double inv_versin, inv_cos;
   FanSum sum;
+  ArgumentSum sweeps, halves;  // of the sectors; of the triangles (E / 2 each)
 
   void sector(const FanPoint& u, const FanPoint& v) {
-    const double angle = std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y);
-    // atan2 of a cross and a dot product is good to ~eps absolute, whatever the angle.
-    sum.solid += angle;
-    sum.noise += std::fabs(angle) + 1.0;
-    // Unit-disk sector between the azimuths of u and v: area angle/2, moment
+    // The argument of (dot, cross) is good to ~eps absolute, whatever the angle.
+    sweeps.add(u.x * v.x + u.y * v.y, u.x * v.y - u.y * v.x);
+    // Unit-disk sector between the azimuths of u and v: area angle/2 (in finish), moment
     // (sin b - sin a, cos a - cos b) / 3.
-    const double iu = 1.0 / u.r, iv = 1.0 / v.r;
-    sum.area += 0.5 * angle;
-    sum.mx += (v.y * iv - u.y * iu) * (1.0 / 3.0);
-    sum.my += (u.x * iu - v.x * iv) * (1.0 / 3.0);
+    sum.mx += (v.y * v.inv_r - u.y * u.inv_r) * (1.0 / 3.0);
+    sum.my += (u.x * u.inv_r - v.x * v.inv_r) * (1.0 / 3.0);
   }
 
   // |(T P, 1)|: on the unit circle it is 1 / cos a.
@@ -48,21 +74,29 @@ struct FanAccumulator {
     const double cr = p.x * q.y - p.y * q.x;
     const double dt = p.x * q.x + p.y * q.y;
     const double nb = lift_norm(p), nc = lift_norm(q);
-    const double e = 2.0 * std::atan(t2 * cr / (nb * nc + nb + nc + 1.0 + t2 * dt)) * inv_versin;
-    sum.solid += e;
-    sum.noise += std::fabs(e) + 1.0;  // the cross product's own rounding, |P||Q| <= 1
+    halves.add(nb * nc + nb + nc + 1.0 + t2 * dt, t2 * cr);
     sum.area += 0.5 * cr;
     sum.mx += cr * (p.x + q.x) * (1.0 / 6.0);
     sum.my += cr * (p.y + q.y) * (1.0 / 6.0);
+  }
+
+  FanSum finish() {
+    const double angle = sweeps.value(), e = 2.0 * halves.value() * inv_versin;
+    sum.solid = angle + e;
+    sum.area += 0.5 * angle;
+    // One per piece, as for a sum of one atan2 per piece: its factor's rounding (a few eps
+    // rad, like one atan2 of a cross and a dot product) and the cross product's own.
+    sum.noise = std::fabs(angle) + std::fabs(e) + (sweeps.count + halves.count);
+    return sum;
   }
 };
 
 }  // namespace
 
 FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly) {
-  FanAccumulator acc{cone.tan_a * cone.tan_a, 1.0 / cone.versin_a, cone.inv_cos_a, {}};
+  FanAccumulator acc{cone.tan_a * cone.tan_a, 1.0 / cone.versin_a, cone.inv_cos_a, {}, {}, {}};
   split_edges_by_unit_circle(poly, acc);
-  return acc.sum;
+  return acc.finish();
 }
 
 bool polygon_hits_axis(const ConeFrame& cone, const Vec3* vertices, int n) {
@@ -101,9 +135,11 @@ bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound
     if (zc + bound_radius * (1.0 + 1e-12) < cone.z_near) return false;
   }
   // The plane test, unless the apex lies within rounding of the plane (the vertices may then
-  // put it on either side).
+  // put it on either side). The scale by the 1-norm, which bounds the length from above
+  // (a wider band, still conservative, and no square root).
   const double s = dot(plane_normal, plane_point - cone.apex);
-  const double scale = length(bound_center - cone.apex) + bound_radius;
+  const Vec3 to_center = bound_center - cone.apex;
+  const double scale = std::fabs(to_center.x) + std::fabs(to_center.y) + std::fabs(to_center.z) + bound_radius;
   if (std::fabs(s) <= 1e-12 * scale) return true;
   const double mw = s > 0 ? dot(plane_normal, cone.frame.w) : -dot(plane_normal, cone.frame.w);
   return mw > -(cone.sin_a * (1.0 + 1e-9) + 1e-12);
@@ -112,8 +148,6 @@ bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound
 Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
                           CoverageMethod method, bool want_mask) {
   Coverage out;
-  { static long tot[4]; static int reg2 = 0; if (!reg2) { reg2 = 1; std::atexit([] { std::fprintf(stderr, "total %ld n<3 %ld ray %ld\n", tot[0], tot[1], tot[2]); }); }
-    tot[0]++; if (n < 3) tot[1]++; else if (!(cone.tan_a > 0)) tot[2]++; }
   if (n < 3) return out;
   if (!(cone.tan_a > 0)) {
     out.fraction = polygon_hits_axis(cone, vertices, n) ? 1.0 : 0.0;
@@ -121,24 +155,7 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     return out;
   }
   ProjectedPolygon poly;
-  {
-    static long cnt[8][3]; static int reg = 0;
-    if (!reg) { reg = 1; std::atexit([] { for (int i = 0; i < 8; ++i) if (cnt[i][0]) std::fprintf(stderr, "code %d: %ld empty %ld fanzero %ld\n", i, cnt[i][0], cnt[i][1], cnt[i][2]); }); }
-    // classify
-    int any = 0, all = 31, oct_all = 15;
-    const double k = cone.tan_a * (1.0 + 1e-6), k2 = k * std::sqrt(2.0);
-    for (int i = 0; i < n; ++i) {
-      const Vec3 p = cone.frame.to_local(vertices[i] - cone.apex);
-      int c = (k * p.z - p.x < 0) | (k * p.z + p.x < 0) << 1 | (k * p.z - p.y < 0) << 2 | (k * p.z + p.y < 0) << 3 | (p.z - cone.z_near < 0) << 4;
-      int o = (k2 * p.z - p.x - p.y < 0) | (k2 * p.z - p.x + p.y < 0) << 1 | (k2 * p.z + p.x - p.y < 0) << 2 | (k2 * p.z + p.x + p.y < 0) << 3;
-      any |= c; all &= c; oct_all &= o;
-    }
-    int code = all ? 0 : oct_all ? 1 : any == 0 ? 2 : 3 + (__builtin_popcount(any) > 1) + (__builtin_popcount(any) > 2);
-    project_polygon(cone, vertices, n, poly);
-    cnt[code][0]++;
-    if (poly.size() < 3) cnt[code][1]++;
-    else if (method == CoverageMethod::exact) { const FanSum f = polygon_disk_fan(cone, poly); if (std::fabs(f.solid) <= 32 * 2.2e-16 * f.noise) cnt[code][2]++; }
-  }
+  project_polygon(cone, vertices, n, poly);
   if (poly.size() < 3) return out;
   if (method == CoverageMethod::approx) {
     out = polygon_approx(cone, poly);
@@ -151,7 +168,7 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     if (out.fraction < 1 && fan.area != 0) out.cx = fan.mx / fan.area, out.cy = fan.my / fan.area;
   }
   if (want_mask)
-    out.mask = mask_for(cone, out.fraction, PolygonSampleTest(poly));
+    out.mask = mask_by_fraction(out.fraction, [&] { return polygon_mask(cone, poly); });
   return out;
 }
 

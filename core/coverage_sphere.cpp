@@ -117,10 +117,15 @@ bool inout_sphere(const ConeFrame& cone, const Vec3& center, double radius) {
   // by no direction of the cone (a < pi/2). The slack covers the kernels' rounding.
   const Vec3 c = center - cone.apex;
   const double t = dot(c, cone.frame.w);
-  const double sep = length(c - cone.frame.w * t);
+  const Vec3 off = c - cone.frame.w * t;
+  const double sep2 = dot(off, off);
   const double reach = t * cone.tan_a + radius * cone.inv_cos_a;
-  const double slack = 1e-12 * (sep + std::fabs(t) * cone.tan_a + radius * cone.inv_cos_a);
-  if (sep > reach + slack) return false;
+  // Miss when sep > reach + slack, slack = 1e-12 (sep + |t| tan A + R / cos A), i.e. when
+  // sep (1 - 1e-12) > rhs = reach + 1e-12 (|t| tan A + R / cos A): compared squared, without
+  // the square root (a candidate test runs for every primitive the accelerator proposes).
+  const double rhs = reach + 1e-12 * (std::fabs(t) * cone.tan_a + radius * cone.inv_cos_a);
+  constexpr double kShrink = (1.0 - 1e-12) * (1.0 - 1e-12);
+  if (rhs < 0 || sep2 * kShrink > rhs * rhs) return false;
   return !(t < -radius * (1.0 + 1e-12));
 }
 
@@ -148,7 +153,7 @@ Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radiu
     }
   }
   if (want_mask)
-    out.mask = mask_for(cone, out.fraction, SphereSampleTest(cone, s));
+    out.mask = mask_by_fraction(out.fraction, [&] { return sphere_mask(cone, SphereSampleTest(cone, s)); });
   return out;
 }
 

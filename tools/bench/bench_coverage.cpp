@@ -4,6 +4,9 @@
 // compare): cones with spreads log-uniform in [1e-4, 0.3] rad (primary cones to broad shadow
 // cones), shapes placed so that the exact coverage is partial (0 < f < 1), or separately
 // wholly in or out (f = 0 or 1, where the kernels exit early). Items/s = configurations/s.
+// With one_spread:1 every cone has the spread of a 512-pixel image's primary cones (1.5e-3
+// rad), as in a render, where the mask sample positions come from the per-thread cache;
+// otherwise every configuration's cone has its own spread and its masks recompute them.
 //   ./build/bin/bench_coverage --benchmark_min_time=0.5 --benchmark_repetitions=3
 //       --benchmark_report_aggregates_only=true   (one command line)
 #include <benchmark/benchmark.h>
@@ -34,11 +37,14 @@ class Rng {
   std::mt19937_64 gen_;
 };
 
-ConeFrame random_cone(Rng& rng) {
+constexpr double kPrimarySpread = 1.5e-3;
+
+ConeFrame random_cone(Rng& rng, bool one_spread) {
   Cone c;
   c.origin = {rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
   c.dir = rng.unit();
-  c.tan_spread = std::tan(rng.log_uniform(1e-4, 0.3));
+  const double a = rng.log_uniform(1e-4, 0.3);  // drawn either way: the same shapes follow
+  c.tan_spread = std::tan(one_spread ? kPrimarySpread : a);
   return ConeFrame::from(c);
 }
 
@@ -56,13 +62,13 @@ struct SphereConfig {
   double radius;
 };
 
-const std::vector<SphereConfig>& spheres(Kind kind) {
-  static std::vector<SphereConfig> sets[2];
-  std::vector<SphereConfig>& set = sets[static_cast<int>(kind)];
+const std::vector<SphereConfig>& spheres(Kind kind, bool one_spread = false) {
+  static std::vector<SphereConfig> sets[2][2];
+  std::vector<SphereConfig>& set = sets[static_cast<int>(kind)][one_spread];
   if (!set.empty()) return set;
   Rng rng(1);
   while (set.size() < kConfigs) {
-    SphereConfig s{random_cone(rng), {}, 0};
+    SphereConfig s{random_cone(rng, one_spread), {}, 0};
     const double a = s.cone.half_angle, beta = std::fmin(1.4, a * rng.log_uniform(0.1, 10));
     const double gamma = kind == Kind::partial ? rng.uniform(std::fabs(a - beta), a + beta)
                                                : rng.uniform(0, 2 * (a + beta));
@@ -79,13 +85,13 @@ struct PlaneConfig {
   Vec3 point, normal;
 };
 
-const std::vector<PlaneConfig>& planes(Kind kind) {
-  static std::vector<PlaneConfig> sets[2];
-  std::vector<PlaneConfig>& set = sets[static_cast<int>(kind)];
+const std::vector<PlaneConfig>& planes(Kind kind, bool one_spread = false) {
+  static std::vector<PlaneConfig> sets[2][2];
+  std::vector<PlaneConfig>& set = sets[static_cast<int>(kind)][one_spread];
   if (!set.empty()) return set;
   Rng rng(2);
   while (set.size() < kConfigs) {
-    PlaneConfig p{random_cone(rng), {}, {}};
+    PlaneConfig p{random_cone(rng, one_spread), {}, {}};
     const double a = p.cone.half_angle, h = kind == Kind::partial ? rng.uniform(-a, a) : rng.uniform(-3 * a, 3 * a);
     const double phi = rng.uniform(0, 6.28);
     const Vec3 m = p.cone.frame.to_world({std::cos(h) * std::cos(phi), std::cos(h) * std::sin(phi), std::sin(h)});
@@ -104,13 +110,13 @@ struct TriangleConfig {
 };
 
 // Triangles of 0.3 to 3 cone radii near the axis, on planes tilted up to 60 degrees.
-const std::vector<TriangleConfig>& triangles(Kind kind) {
-  static std::vector<TriangleConfig> sets[2];
-  std::vector<TriangleConfig>& set = sets[static_cast<int>(kind)];
+const std::vector<TriangleConfig>& triangles(Kind kind, bool one_spread = false) {
+  static std::vector<TriangleConfig> sets[2][2];
+  std::vector<TriangleConfig>& set = sets[static_cast<int>(kind)][one_spread];
   if (!set.empty()) return set;
   Rng rng(3);
   while (set.size() < kConfigs) {
-    TriangleConfig t{random_cone(rng), {}, {}, {}, 0};
+    TriangleConfig t{random_cone(rng, one_spread), {}, {}, {}, 0};
     const double T = t.cone.tan_a, depth = rng.log_uniform(1, 1e3), size = rng.log_uniform(0.3, 3);
     const double cx = rng.uniform(-1.5, 1.5), cy = rng.uniform(-1.5, 1.5);
     const double tilt = rng.uniform(0, 1.05), az = rng.uniform(0, 6.28);
@@ -145,11 +151,12 @@ CoverageMethod method_of(const benchmark::State& state) {
   return state.range(0) == 0 ? CoverageMethod::exact : CoverageMethod::approx;
 }
 Kind kind_of(const benchmark::State& state) { return state.range(1) == 0 ? Kind::partial : Kind::in_or_out; }
+bool one_spread_of(const benchmark::State& state) { return state.range(3) != 0; }
 
 void BM_Sphere(benchmark::State& state) {
   const CoverageMethod m = method_of(state);
   const bool mask = state.range(2) != 0;
-  run(state, spheres(kind_of(state)), [&](const SphereConfig& c) {
+  run(state, spheres(kind_of(state), one_spread_of(state)), [&](const SphereConfig& c) {
     const Coverage cov = coverage_sphere(c.cone, c.center, c.radius, m, mask);
     return cov.fraction + static_cast<double>(cov.mask & 1);
   });
@@ -158,7 +165,7 @@ void BM_Sphere(benchmark::State& state) {
 void BM_Plane(benchmark::State& state) {
   const CoverageMethod m = method_of(state);
   const bool mask = state.range(2) != 0;
-  run(state, planes(kind_of(state)), [&](const PlaneConfig& c) {
+  run(state, planes(kind_of(state), one_spread_of(state)), [&](const PlaneConfig& c) {
     const Coverage cov = coverage_plane(c.cone, c.point, c.normal, m, mask);
     return cov.fraction + static_cast<double>(cov.mask & 1);
   });
@@ -167,7 +174,7 @@ void BM_Plane(benchmark::State& state) {
 void BM_Triangle(benchmark::State& state) {
   const CoverageMethod m = method_of(state);
   const bool mask = state.range(2) != 0;
-  run(state, triangles(kind_of(state)), [&](const TriangleConfig& c) {
+  run(state, triangles(kind_of(state), one_spread_of(state)), [&](const TriangleConfig& c) {
     const Coverage cov = coverage_polygon(c.cone, c.v, 3, m, mask);
     return cov.fraction + static_cast<double>(cov.mask & 1);
   });
@@ -189,13 +196,16 @@ void BM_InoutTriangle(benchmark::State& state) {
   });
 }
 
-// Args: {method (0 exact, 1 approx), set (0 partial, 1 in-or-out), mask (0, 1)}.
+// Args: {method (0 exact, 1 approx), set (0 partial, 1 in-or-out), mask (0, 1), one spread
+// (0, 1)}.
 void coverage_args(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"approx", "in_or_out", "mask"});
+  b->ArgNames({"approx", "in_or_out", "mask", "one_spread"});
   for (int kind : {0, 1})
-    for (int method : {0, 1}) b->Args({method, kind, 0});
-  b->Args({0, 0, 1});
-  b->Args({1, 0, 1});
+    for (int method : {0, 1}) b->Args({method, kind, 0, 0});
+  b->Args({0, 0, 1, 0});
+  b->Args({1, 0, 1, 0});
+  b->Args({0, 0, 0, 1});
+  b->Args({0, 0, 1, 1});
 }
 
 }  // namespace
