@@ -192,9 +192,29 @@ bool occludes(const Scene& scene, uint32_t prim, const Ray& ray, uint32_t self) 
     const double far_t = -2.0 * dot(ray.origin - s.center, ray.dir);
     return far_t > 1e-9 * s.radius && far_t < ray.t_max;
   }
-  RayHit h;
-  h.t = ray.t_max;
-  return intersect_primitive(scene, prim, ray, &h);
+  // Any hit in range, without the shading data intersect_primitive builds.
+  const uint32_t i = scene.local_index(prim);
+  switch (scene.kind(prim)) {
+    case PrimKind::sphere: {
+      const Sphere& s = scene.spheres[i];
+      double t0, t1;
+      if (!sphere_roots(s.center, s.radius, ray, &t0, &t1)) return false;
+      const bool near_ok = !s.inside_visible && t0 > ray.t_min && t0 < ray.t_max;
+      return near_ok || (t1 > ray.t_min && t1 < ray.t_max);
+    }
+    case PrimKind::polygon: {
+      double t;
+      return polygon_t(scene, scene.polygons[i], ray, &t);
+    }
+    case PrimKind::plane: {
+      const Plane& pl = scene.planes[i];
+      const double denom = dot(pl.normal, ray.dir);
+      if (denom == 0) return false;
+      const double t = dot(pl.normal, pl.point - ray.origin) / denom;
+      return t > ray.t_min && t < ray.t_max;
+    }
+  }
+  return false;
 }
 
 }  // namespace ct

@@ -75,32 +75,33 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
   // Merge in depth order into the nearest hit of each flat surface. A sample point on a
   // shared edge may land in both masks, so a couple of common bits are allowed.
   size_t kept = 0;
+  bool any_merge = false;
   for (size_t i = 0; i < all.size(); ++i) {
-    const ConeHit& h = all[i];
+    const ConeHit h = all[i];
     bool merged = false;
-    for (size_t j = 0; j < kept && !merged; ++j) {
-      ConeHit& k = all[j];
-      if (std::popcount(k.mask & h.mask) > 2 || !coplanar_same_material(scene, k.prim, h.prim)) continue;
-      const double w = k.coverage + h.coverage;
-      k.point = (k.point * k.coverage + h.point * h.coverage) / w;
-      k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
-      k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
-      k.footprint = std::max(k.footprint, h.footprint);
-      k.coverage = std::min(w, 1.0);
-      k.mask |= h.mask;
-      merged = true;
-      if (merges) ++*merges;
+    if (scene.kind(h.prim) == PrimKind::polygon) {
+      for (size_t j = 0; j < kept && !merged; ++j) {
+        ConeHit& k = all[j];
+        if (!coplanar_same_material(scene, k.prim, h.prim) || std::popcount(k.mask & h.mask) > 2) continue;
+        const double w = k.coverage + h.coverage;
+        k.point = (k.point * k.coverage + h.point * h.coverage) / w;
+        k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
+        k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
+        k.footprint = std::max(k.footprint, h.footprint);
+        k.coverage = std::min(w, 1.0);
+        k.mask |= h.mask;
+        merged = true;
+        if (merges) ++*merges;
+      }
     }
+    any_merge |= merged;
     if (!merged) all[kept++] = h;
   }
   all.resize(kept);
   // A merged hit's depth moves within its surface: restore the order before truncating.
-  std::sort(all.begin(), all.end(), closer);
+  if (any_merge) std::sort(all.begin(), all.end(), closer);
   all.resize(hidden_after(scene, all, method));
-  for (const ConeHit& h : all) {
-    if (out->size() == out->capacity()) break;
-    out->insert(h);
-  }
+  out->assign_sorted(all.data(), std::min<size_t>(all.size(), out->capacity()));
 }
 
 double composite_weights(const HitList& hits, CompositeMethod method, double* weights) {

@@ -27,6 +27,11 @@ class HitList {
   void clear() { size_ = 0; }
   // Keeps the `capacity` closest hits by depth (ties by primitive id, for determinism).
   void insert(const ConeHit& hit);
+  // Replaces the list with n hits already in depth order (n <= capacity).
+  void assign_sorted(const ConeHit* hits, size_t n) {
+    size_ = static_cast<int>(n);
+    for (size_t i = 0; i < n; ++i) hits_[i] = hits[i];
+  }
   int size() const { return size_; }
   int capacity() const { return capacity_; }
   const ConeHit& operator[](int i) const { return hits_[i]; }
