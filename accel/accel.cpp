@@ -15,8 +15,8 @@ const char* accel_name(AccelKind k) {
 }
 
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
-  // A handful of primitives: testing them all beats any traversal (six_spheres: brute force
-  // renders in 0.68 of the fat-ray time, BENCHMARKS.md).
+  // A handful of primitives: testing them all is as fast as any traversal (six_spheres at
+  // 1024x1024: 0.156 s brute force, 0.147 s fat rays, BENCHMARKS.md) and needs no build.
   if (kind == AccelKind::automatic && scene.prim_count() <= 16) kind = AccelKind::brute;
   if (kind == AccelKind::brute) return make_brute_force_accel(scene);
   return make_embree_accel(kind, scene, hints);

@@ -47,8 +47,6 @@ struct CullingHints {
   // Rays through Embree's float triangles for convex polygons: ~1.3x faster rays (SPD,
   // BENCHMARKS.md), but near an edge an answer can differ from brute force's double test.
   bool float_triangles = false;
-  // A few primary cone axes (a coarse grid over the image) for `automatic` to sample.
-  std::vector<Vec3> sample_dirs;
 };
 
 class Accel {

@@ -3,7 +3,6 @@
 //  embree-fatray  primary cones through fat rays, every other cone kind through the cone BVH;
 // both trace rays (ray mode, hard shadows) through the Embree ray scene. Infinite planes
 // are outside every BVH and handed to every cone.
-#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -25,8 +24,11 @@ class EmbreeAccel final : public Accel {
     const int64_t before = device.bytes_in_use();
     const Stopwatch clock;
     box_ = std::make_unique<ConeBVH>(scene);
-    std::string why;
-    if (kind_ == AccelKind::automatic) kind_ = choose(hints, &why);
+    // `automatic`: fat rays for the primary cones. Measured (BENCHMARKS.md), they beat the
+    // cone BVH on every SPD scene (by 1.1x on tree to 1.6x on balls, rings included) and on
+    // sphereflakes from 10 to 597,871 spheres; the cone BVH still serves every other kind.
+    const std::string why = kind_ == AccelKind::automatic ? " (chosen by auto)" : "";
+    if (kind_ == AccelKind::automatic) kind_ = AccelKind::embree_fatray;
     if (kind_ == AccelKind::embree_fatray)
       fat_ = std::make_unique<FatRayCuller>(scene, hints.eye, hints.primary_tan_spread);
     rays_ = std::make_unique<EmbreeRayScene>(scene, hints.float_triangles);
@@ -42,29 +44,6 @@ class EmbreeAccel final : public Accel {
 
   AccelKind kind() const override { return kind_; }
 
-  // Fat rays hand each candidate to a user-geometry callback through Embree; the cone BVH
-  // emits a leaf's primitives straight from its own loop. With few candidates per cone the
-  // fat rays' faster traversal wins (every SPD scene with under 10 candidates per cone, by
-  // 1.1 to 1.5x); with many (SPD rings, 181 per cone) the per-candidate cost dominates and
-  // the cone BVH wins by 1.5x (BENCHMARKS.md). Sampled on a coarse grid of primary cones.
-  AccelKind choose(const CullingHints& hints, std::string* why) const {
-    if (hints.sample_dirs.empty()) return AccelKind::embree_fatray;
-    uint64_t count = 0;
-    auto visit = [&](uint32_t) { ++count; };
-    for (const Vec3& d : hints.sample_dirs) {
-      Cone c;
-      c.origin = hints.eye;
-      c.dir = d;
-      c.tan_spread = hints.primary_tan_spread;
-      box_->traverse(ConeFrame::from(c), visit);
-    }
-    const double mean = static_cast<double>(count) / hints.sample_dirs.size();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, ", chosen by auto: %.1f candidates per sampled cone", mean);
-    *why = buf;
-    return mean > kManyCandidates ? AccelKind::embree_box : AccelKind::embree_fatray;
-  }
-  static constexpr double kManyCandidates = 40;
 
   void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink) const override {
     if (fat_ && kind == ConeKind::primary && fat_->serves(cone)) {

@@ -52,7 +52,13 @@ void Scene::finalize() {
     const double len = length(n);
     p.normal = len > 0 ? n / len : Vec3{0, 0, 1};  // degenerate: coverage comes out 0
     p.bound_center = c;
+    // The edge-plane in/out test needs the polygon's projection to be convex: planar to
+    // the loaders' tolerance (NFF prints 6 digits) and convex in its plane.
+    double extent = 0;
+    for (uint32_t i = 0; i < p.count; ++i) extent = std::fmax(extent, length(local[i]));
     p.convex = len > 0;
+    for (uint32_t i = 1; i < p.count && p.convex; ++i)
+      p.convex = std::fabs(dot(local[i] - local[0], p.normal)) <= 1e-6 * extent;
     for (uint32_t i = 0; i < p.count && p.convex; ++i) {
       const Vec3 e0 = local[(i + 1) % p.count] - local[i], e1 = local[(i + 2) % p.count] - local[(i + 1) % p.count];
       p.convex = dot(cross(e0, e1), n) >= 0;

@@ -58,5 +58,40 @@ TEST(ConeMayTouch, NeverRejectsACoveredPrimitive) {
   EXPECT_EQ(rejected_wrongly, 0);
 }
 
+TEST(ConeMayTouch, NeverRejectsACoveredPolygonOfTheSpdMeshes) {
+  // Quads and triangles as NFF prints them (6 digits: planar only to ~1e-6).
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u01(0, 1);
+  int covered = 0, wrong = 0;
+  for (const char* name : {"teapot", "mount", "tetra", "gears"}) {
+    const Scene s = load_scene(std::string(CT_SHARED_DIR) + "/spd/" + name + ".nff");
+    for (int k = 0; k < 3000; ++k) {
+      const uint32_t target = static_cast<uint32_t>(s.spheres.size() + rng() % s.polygons.size());
+      const Polygon& tp = s.polygons[s.local_index(target)];
+      const double spread = std::exp(std::log(1e-7) + (std::log(0.5) - std::log(1e-7)) * u01(rng));
+      Cone cone;
+      cone.origin = s.camera.from + Vec3{g(rng), g(rng), g(rng)} * 0.5;
+      const double jitter = std::tan(spread) * length(tp.bound_center - cone.origin) * 2 + tp.bound_radius;
+      cone.dir = normalize(tp.bound_center + Vec3{g(rng), g(rng), g(rng)} * jitter - cone.origin);
+      cone.tan_spread = std::tan(spread);
+      const ConeFrame f = ConeFrame::from(cone);
+      // The target and its neighbours in the file (they share its edges).
+      for (uint32_t p = std::max<uint32_t>(target, 40) - 40; p < std::min(s.prim_count(), target + 40); ++p) {
+        ConeHit h;
+        ConeCounters cc;
+        if (!cone_coverage(s, f, p, CoverageMethod::exact, &h, cc)) continue;
+        ++covered;
+        if (!cone_may_touch(s, f, p)) {
+          ++wrong;
+          ADD_FAILURE() << name << ": rejected polygon " << p << " with coverage " << h.coverage;
+        }
+      }
+    }
+  }
+  EXPECT_GT(covered, 10000);
+  EXPECT_EQ(wrong, 0);
+}
+
 }  // namespace
 }  // namespace ct

@@ -186,10 +186,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
                      std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) + " pixels");
 
   Stopwatch build_clock;
-  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == "float", {}};
-  for (int j = 0; j < 16; ++j)
-    for (int i = 0; i < 16; ++i)
-      hints.sample_dirs.push_back(camera.direction((i + 0.5) * camera.width() / 16.0 - 0.5, (j + 0.5) * camera.height() / 16.0 - 0.5));
+  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == "float"};
   const std::unique_ptr<Accel> accel = make_accel(kAccels.at(a.accel), scene, hints);
   report.build_s = build_clock.seconds();
   report.accel = accel.get();
