@@ -55,9 +55,13 @@ class Accel {
   virtual AccelKind kind() const = 0;
   const BuildInfo& build_info() const { return build_; }
 
-  // Calls `sink` once for every primitive that may touch the cone within its depth range.
-  virtual void cone_candidates(const ConeFrame& cone, ConeKind kind,
-                               const CandidateSink& sink) const = 0;
+  // Culls, then runs the quick in/out test (cone_may_touch) on what culling kept, and calls
+  // `sink` once for every primitive that passes it: only those may touch the cone within
+  // its depth range. Adds to `counters` what it did, as DESIGN.md counts: `candidates` are
+  // the primitives culling handed to the in/out test (brute force: all of them), and
+  // `inout_tests` the tests run. Culling's own box tests are not counted (its time is).
+  virtual void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
+                               ConeCounters& counters) const = 0;
   // Closest hit along the ray; counts the primitives it tested in *tests when known.
   virtual bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const = 0;
   // Any hit in (t_min, t_max), ignoring `self` where it cannot block (see occludes()).

@@ -15,9 +15,13 @@ class BruteForce final : public Accel {
   }
   AccelKind kind() const override { return AccelKind::brute; }
 
-  void cone_candidates(const ConeFrame&, ConeKind, const CandidateSink& sink) const override {
+  void cone_candidates(const ConeFrame& cone, ConeKind, const CandidateSink& sink,
+                       ConeCounters& counters) const override {
     const uint32_t n = scene_.prim_count();
-    for (uint32_t p = 0; p < n; ++p) sink(p);
+    counters.candidates += n;
+    counters.inout_tests += n;
+    for (uint32_t p = 0; p < n; ++p)
+      if (cone_may_touch(scene_, cone, p)) sink(p);
   }
 
   bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const override {

@@ -81,7 +81,7 @@ struct ConeBVHBuilder {
   }
 };
 
-ConeBVH::ConeBVH(const Scene& scene) : scene_(&scene) {
+ConeBVH::ConeBVH(const Scene& scene) {
   const Stopwatch clock;
   const uint32_t finite = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
   prim_lo_.resize(finite);

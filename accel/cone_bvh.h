@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "accel/cone_box.h"
-#include "core/cone_hit.h"
 #include "core/scene.h"
 
 namespace ct {
@@ -20,9 +19,9 @@ class ConeBVH {
  public:
   explicit ConeBVH(const Scene& scene);
 
-  // Calls visit(prim) for every finite primitive the cone may touch: its box, then the
-  // primitive itself by the quick in/out test (for triangles the box is loose: the edge
-  // planes halve the candidates on meshes). Planes are not in the BVH (the caller adds them).
+  // Calls visit(prim) for every finite primitive whose own (exact, double) box the cone may
+  // touch: the candidates for the quick in/out test, which the caller runs. Planes are not
+  // in the BVH (the caller adds them).
   template <class F>
   void traverse(const ConeFrame& cone, F&& visit) const;
 
@@ -46,7 +45,6 @@ class ConeBVH {
   std::vector<Leaf> leaves_;
   std::vector<uint32_t> leaf_prims_;
   std::vector<Vec3> prim_lo_, prim_hi_;  // exact (double) boxes, tested before a visit
-  const Scene* scene_;
   int32_t root_ = kEmpty;
   double build_s_ = 0;
 };
@@ -58,7 +56,7 @@ void ConeBVH::traverse(const ConeFrame& cone, F&& visit) const {
     const Leaf& leaf = leaves_[leaf_index];
     for (uint32_t k = 0; k < leaf.count; ++k) {
       const uint32_t prim = leaf_prims_[leaf.first + k];
-      if (cone_may_touch_box(cone, prim_lo_[prim], prim_hi_[prim]) && cone_may_touch(*scene_, cone, prim)) visit(prim);
+      if (cone_may_touch_box(cone, prim_lo_[prim], prim_hi_[prim])) visit(prim);
     }
   };
   if (root_ < 0) {

@@ -4,7 +4,6 @@
 
 #include "accel/cone_box.h"
 #include "accel/embree_device.h"
-#include "core/cone_hit.h"
 #include "core/stats.h"
 
 namespace ct {
@@ -27,16 +26,14 @@ void fat_bounds(const RTCBoundsFunctionArguments* args) {
   b->upper_x = round_up(hi.x), b->upper_y = round_up(hi.y), b->upper_z = round_up(hi.z);
 }
 
-// Records the primitive when the cone may touch its own (ungrown) box and the primitive
-// itself (the quick in/out test: for triangles the box is loose); never reports a hit, so
-// that Embree keeps traversing to the end of the ray.
+// Records the primitive when the cone may touch its own (ungrown) box, for the caller's
+// quick in/out test; never reports a hit, so that Embree keeps traversing to the end of
+// the ray.
 void fat_intersect(const RTCIntersectFunctionNArguments* args) {
   if (!args->valid[0]) return;
   const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
   const uint32_t p = args->primID;
-  if (cone_may_touch_box(*ctx->cone, ctx->owner->prim_lo(p), ctx->owner->prim_hi(p)) &&
-      cone_may_touch(ctx->owner->scene(), *ctx->cone, p))
-    (*ctx->sink)(p);
+  if (cone_may_touch_box(*ctx->cone, ctx->owner->prim_lo(p), ctx->owner->prim_hi(p))) (*ctx->sink)(p);
 }
 
 }  // namespace

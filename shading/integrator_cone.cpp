@@ -11,8 +11,10 @@ namespace ct {
 PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
-      [&](const ConeFrame& frame, auto&& visit) {
-        accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit));
+      // The accelerator runs the in/out test and counts it.
+      [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
+        accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
+        return true;
       },
       counters, trace);
 }
@@ -21,8 +23,11 @@ PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32
                                             RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
-      [&](const ConeFrame&, auto&& visit) {
+      // The block's list: the in/out test is still to run (after occlusion culling).
+      [&](const ConeFrame&, auto&& visit, ConeCounters& cc) {
+        cc.candidates += candidates.size();
         for (uint32_t p : candidates) visit(p);
+        return false;
       },
       counters, trace);
 }
@@ -49,8 +54,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   candidates.clear();
   all.clear();
   auto collect = [&](uint32_t prim) { candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim); };
-  gather(frame, collect);
-  cc.candidates = candidates.size();
+  const bool inout_done = gather(frame, collect, cc);
   std::sort(candidates.begin(), candidates.end());
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
@@ -61,8 +65,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
       for (const ConeHit& h : all) merges_into_visible |= h.depth <= cutoff && mergeable(scene_, h, prim);
       if (!merges_into_visible) continue;
     }
-    ++cc.inout_tests;
-    if (!cone_may_touch(scene_, frame, prim)) continue;
+    if (!inout_done) {
+      ++cc.inout_tests;
+      if (!cone_may_touch(scene_, frame, prim)) continue;
+    }
     ConeHit h;
     if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
     all.push_back(h);

@@ -55,7 +55,8 @@ Cone aimed_cone(std::mt19937_64& rng, const Scene& s, const Vec3& apex, double s
 std::set<uint32_t> candidates(const Accel& a, const ConeFrame& f, ConeKind kind) {
   std::set<uint32_t> out;
   auto visit = [&](uint32_t p) { out.insert(p); };
-  a.cone_candidates(f, kind, CandidateSink(visit));
+  ConeCounters counted;
+  a.cone_candidates(f, kind, CandidateSink(visit), counted);
   return out;
 }
 

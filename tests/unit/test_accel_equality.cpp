@@ -22,7 +22,7 @@ std::vector<uint32_t> hits_of(const Scene& s, const Accel& a, const ConeFrame& f
     ConeHit h;
     if (test_candidate(s, f, prim, CoverageMethod::exact, &h, cc)) hits.push_back(prim);
   };
-  a.cone_candidates(f, ConeKind::primary, CandidateSink(visit));
+  a.cone_candidates(f, ConeKind::primary, CandidateSink(visit), cc);
   std::sort(hits.begin(), hits.end());
   return hits;
 }
@@ -89,6 +89,38 @@ TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
     if (trial % 2) test::add_plane(s, {0, 0, -3}, {0.1, 0.2, 1});
     s.finalize();
     expect_same_as_brute(s, 24, "random");
+  }
+}
+
+// Counts mean the same for every strategy (DESIGN.md): candidates are what culling hands to
+// the in/out test, every one of them is tested, and only survivors reach the sink.
+TEST(Counting, CandidatesAreInoutTestedAndOnlySurvivorsComeOut) {
+  const Scene scene = load_scene(std::string(CT_SHARED_DIR) + "/spd/teapot.nff");
+  RenderOptions o;
+  o.width = o.height = 24;
+  const CameraModel cam = make_camera(scene, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  for (AccelKind k : {AccelKind::brute, AccelKind::embree_box, AccelKind::embree_fatray}) {
+    const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);
+    ConeCounters total;
+    uint64_t emitted = 0, not_touching = 0;
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x) {
+        const ConeFrame f = ConeFrame::from(cam.primary_cone(x, y));
+        ConeCounters cc;
+        auto visit = [&](uint32_t p) {
+          ++emitted;
+          not_touching += !cone_may_touch(scene, f, p);
+        };
+        accel->cone_candidates(f, ConeKind::primary, CandidateSink(visit), cc);
+        if (k == AccelKind::brute) EXPECT_EQ(cc.candidates, scene.prim_count());
+        total += cc;
+      }
+    EXPECT_EQ(total.inout_tests, total.candidates) << accel_name(k);
+    EXPECT_LE(emitted, total.candidates) << accel_name(k);
+    EXPECT_GT(emitted, 0u) << accel_name(k);
+    EXPECT_EQ(not_touching, 0u) << accel_name(k);
+    if (k != AccelKind::brute) EXPECT_LT(total.candidates, 24u * 24u * scene.prim_count() / 10) << accel_name(k);
   }
 }
 
