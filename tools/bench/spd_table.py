@@ -47,13 +47,17 @@ def main():
         for accel in a.accels.split(","):
             s = render(path, "--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
             t = s["time"]["render_s"]
-            cand, hits = per_cone(s, "candidates"), per_cone(touched[accel], "hits")
+            # Tightness of the culling stage (candidates: handed to the in/out test) and of
+            # culling plus the in/out test (kept: handed to exact coverage).
+            cand, hits = per_cone(touched[accel], "candidates"), per_cone(touched[accel], "hits")
+            kept = per_cone(touched[accel], "coverage_evals")
             rows.append([scene, accel, f"{t:.3f}", f"{s['throughput']['cones_per_s'] / 1e6:.2f}",
-                         f"{cand:.2f}", f"{per_cone(s, 'inout_tests'):.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
-                         f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{ray['time']['render_s']:.3f}",
-                         f"{t / ray['time']['render_s']:.1f}", grids.get(scene, "-"), octrees.get(scene, "-")])
-    table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "in/out/cone", "cov/cone", "touched/cone",
-           "cand/touched", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
+                         f"{cand:.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
+                         f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{kept / max(hits, 1e-9):.2f}",
+                         f"{ray['time']['render_s']:.3f}", f"{t / ray['time']['render_s']:.1f}",
+                         grids.get(scene, "-"), octrees.get(scene, "-")])
+    table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "cov/cone", "touched/cone",
+           "cand/touched", "kept/touched", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
 
 
 if __name__ == "__main__":
