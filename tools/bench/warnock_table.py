@@ -4,7 +4,7 @@ included) against the per-pixel path with brute force and with Embree culling, a
 wall time of each; six_spheres at several resolutions, then every SPD scene, then the
 effect of --warnock-min-block.
 
-    python3 tools/bench/warnock_table.py [--res 256,512,1024] [--spd-res 513]
+    python3 tools/bench/warnock_table.py [--res 256,512,1024] [--spd-res 129] [--min-blocks 1,2,4,8,16,32]
 """
 import argparse
 
