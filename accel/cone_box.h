@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <utility>
 
 #include "core/cone.h"
 
@@ -34,7 +35,7 @@ inline bool cone_may_touch_box(const ConeFrame& c, const Vec3& lo, const Vec3& h
   }
 
   const double rho = zmax * c.tan_a * (1 + kCullSlack) + slack;
-  double t0 = std::fmax(c.z_near, 0.0) - slack, t1 = c.z_far;
+  double t0 = (c.z_near > 0 ? c.z_near : 0.0) - slack, t1 = c.z_far;
   for (int i = 0; i < 3; ++i) {
     const double o = c.apex[i], d = w[i];
     const double a = lo[i] - rho, b = hi[i] + rho;
@@ -44,8 +45,10 @@ inline bool cone_may_touch_box(const ConeFrame& c, const Vec3& lo, const Vec3& h
     }
     double ta = (a - o) / d, tb = (b - o) / d;
     if (ta > tb) std::swap(ta, tb);
-    t0 = std::fmax(t0, ta);
-    t1 = std::fmin(t1, tb);
+    // Plain comparisons, not std::fmin/fmax: those are library calls without -ffast-math,
+    // and every value here is finite or +-inf (never NaN: d != 0).
+    t0 = ta > t0 ? ta : t0;
+    t1 = tb < t1 ? tb : t1;
     if (t0 > t1) return false;
   }
   return true;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "accel/cone_box.h"
+#include "accel/cone_box.h"  // kCullSlack
 #include "accel/embree_device.h"
 #include "core/stats.h"
 
@@ -11,9 +11,7 @@ namespace ct {
 namespace {
 
 struct FatRayContext {
-  RTCIntersectContext rtc;
-  const FatRayCuller* owner;
-  const ConeFrame* cone;
+  RTCIntersectContext rtc;  // first, so that Embree's context pointer is ours
   const CandidateSink* sink;
 };
 
@@ -26,24 +24,22 @@ void fat_bounds(const RTCBoundsFunctionArguments* args) {
   b->upper_x = round_up(hi.x), b->upper_y = round_up(hi.y), b->upper_z = round_up(hi.z);
 }
 
-// Records the primitive when the cone may touch its own (ungrown) box, for the caller's
-// quick in/out test; never reports a hit, so that Embree keeps traversing to the end of
-// the ray.
+// Records every primitive whose grown box the axis ray pierces, for the caller's quick
+// in/out test; never reports a hit, so that Embree keeps traversing to the end of the ray.
+// No exact-box test in between: measured on SPD, 99% of these primitives pass it, and the
+// in/out test that follows is about as cheap and strictly tighter.
 void fat_intersect(const RTCIntersectFunctionNArguments* args) {
   if (!args->valid[0]) return;
   const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
-  const uint32_t p = args->primID;
-  if (cone_may_touch_box(*ctx->cone, ctx->owner->prim_lo(p), ctx->owner->prim_hi(p))) (*ctx->sink)(p);
+  (*ctx->sink)(args->primID);
 }
 
 }  // namespace
 
 FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spread)
-    : scene_(scene), apex_(apex), tan_spread_(tan_spread) {
+    : apex_(apex), tan_spread_(tan_spread) {
   const Stopwatch clock;
   const uint32_t finite = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
-  lo_.resize(finite);
-  hi_.resize(finite);
   grown_lo_.resize(finite);
   grown_hi_.resize(finite);
   // The axis ray travels in float: its direction is off by up to ~1e-7 relative and its
@@ -62,8 +58,6 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
       const Polygon& poly = scene.polygons[scene.local_index(p)];
       for (uint32_t i = 0; i < poly.count; ++i) box.extend(scene.vertices[poly.first + i]);
     }
-    lo_[p] = box.lo;
-    hi_[p] = box.hi;
     // Farthest corner from the apex: the cone's radius there bounds it over the box.
     const Vec3 far{std::fmax(std::fabs(box.lo.x - apex.x), std::fabs(box.hi.x - apex.x)),
                    std::fmax(std::fabs(box.lo.y - apex.y), std::fabs(box.hi.y - apex.y)),
@@ -90,6 +84,9 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
   }
   rtcCommitScene(s);
   device.throw_on_error("building the fat-ray scene");
+  // Embree keeps its own copy of the boxes.
+  grown_lo_ = {};
+  grown_hi_ = {};
   rtc_scene_ = s;
   build_s_ = clock.seconds();
 }
@@ -105,8 +102,6 @@ bool FatRayCuller::serves(const ConeFrame& cone) const {
 void FatRayCuller::candidates(const ConeFrame& cone, const CandidateSink& sink) const {
   FatRayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
-  ctx.owner = this;
-  ctx.cone = &cone;
   ctx.sink = &sink;
   RTCRayHit rh;
   rh.ray.org_x = static_cast<float>(cone.apex.x);

@@ -24,23 +24,20 @@ class FatRayCuller {
 
   // True when the cone belongs to the family the boxes were grown for.
   bool serves(const ConeFrame& cone) const;
-  // Every finite primitive the cone may touch (planes are the caller's).
+  // Every finite primitive whose grown box the cone's axis pierces: a superset of those the
+  // cone may touch (planes are the caller's).
   void candidates(const ConeFrame& cone, const CandidateSink& sink) const;
 
   double build_seconds() const { return build_s_; }
 
-  // Used by the Embree callbacks.
-  const Scene& scene() const { return scene_; }
-  const Vec3& prim_lo(uint32_t p) const { return lo_[p]; }
-  const Vec3& prim_hi(uint32_t p) const { return hi_[p]; }
+  // Used by the Embree bounds callback while building.
   const Vec3& grown_lo(uint32_t p) const { return grown_lo_[p]; }
   const Vec3& grown_hi(uint32_t p) const { return grown_hi_[p]; }
 
  private:
-  const Scene& scene_;
   Vec3 apex_;
   double tan_spread_;
-  std::vector<Vec3> lo_, hi_, grown_lo_, grown_hi_;
+  std::vector<Vec3> grown_lo_, grown_hi_;  // during the build only
   RTCSceneTy* rtc_scene_ = nullptr;
   double build_s_ = 0;
 };
