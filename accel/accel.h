@@ -55,11 +55,11 @@ class Accel {
   virtual AccelKind kind() const = 0;
   const BuildInfo& build_info() const { return build_; }
 
-  // Culls, then runs the quick in/out test (cone_may_touch) on what culling kept, and calls
-  // `sink` once for every primitive that passes it: only those may touch the cone within
-  // its depth range. Adds to `counters` what it did, as DESIGN.md counts: `candidates` are
-  // the primitives culling handed to the in/out test (brute force: all of them), and
-  // `inout_tests` the tests run. Culling's own box tests are not counted (its time is).
+  // Calls `sink` once for every primitive that culling keeps for the cone: a superset of
+  // those that touch it within its depth range. Adds them to `counters.candidates`
+  // (DESIGN.md: what culling hands to the quick in/out test, brute force: every primitive).
+  // The caller runs the in/out test, lazily: front to back, it skips what is already hidden.
+  // Culling's own box tests are not counted (its time is).
   virtual void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                                ConeCounters& counters) const = 0;
   // Closest hit along the ray; counts the primitives it tested in *tests when known.

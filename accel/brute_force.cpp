@@ -15,13 +15,11 @@ class BruteForce final : public Accel {
   }
   AccelKind kind() const override { return AccelKind::brute; }
 
-  void cone_candidates(const ConeFrame& cone, ConeKind, const CandidateSink& sink,
+  void cone_candidates(const ConeFrame&, ConeKind, const CandidateSink& sink,
                        ConeCounters& counters) const override {
     const uint32_t n = scene_.prim_count();
     counters.candidates += n;
-    counters.inout_tests += n;
-    for (uint32_t p = 0; p < n; ++p)
-      if (cone_may_touch(scene_, cone, p)) sink(p);
+    for (uint32_t p = 0; p < n; ++p) sink(p);
   }
 
   bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const override {

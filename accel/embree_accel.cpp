@@ -11,7 +11,6 @@
 #include "accel/embree_device.h"
 #include "accel/embree_fatray.h"
 #include "accel/embree_ray_scene.h"
-#include "core/cone_hit.h"
 #include "core/stats.h"
 
 namespace ct {
@@ -49,18 +48,17 @@ class EmbreeAccel final : public Accel {
   void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                        ConeCounters& counters) const override {
     uint64_t handed = 0;
-    auto inout = [&](uint32_t p) {
+    auto keep = [&](uint32_t p) {
       ++handed;
-      if (cone_may_touch(scene_, cone, p)) sink(p);
+      sink(p);
     };
     if (fat_ && kind == ConeKind::primary && fat_->serves(cone)) {
-      fat_->candidates(cone, CandidateSink(inout));
+      fat_->candidates(cone, CandidateSink(keep));
     } else {
-      box_->traverse(cone, inout);
+      box_->traverse(cone, keep);
     }
-    for (uint32_t p = first_plane_; p < scene_.prim_count(); ++p) inout(p);
+    for (uint32_t p = first_plane_; p < scene_.prim_count(); ++p) keep(p);
     counters.candidates += handed;
-    counters.inout_tests += handed;
   }
 
   bool ray_closest(const Ray& ray, RayHit* hit, uint64_t*) const override { return rays_->closest(ray, hit); }

@@ -63,9 +63,7 @@ void WarnockDriver::process(int x0, int y0, int x1, int y1, int depth, std::span
   const ConeFrame frame = ConeFrame::from(cone);
   ++counters.blocks;
   std::vector<uint32_t> list;
-  // The root's list already passed the in/out test against this very cone (run()).
-  if (depth == 0) list.assign(parent.begin(), parent.end());
-  else filter(frame, parent, list, counters);
+  filter(frame, parent, list, counters);
   const uint64_t pixels = static_cast<uint64_t>(x1 - x0) * (y1 - y0);
   if (list.empty()) {
     ++counters.background_blocks;
@@ -123,13 +121,12 @@ WarnockCounters WarnockDriver::run(const std::function<void(const WarnockBlock&)
   WarnockCounters counters;
   const Cone root = camera_.block_cone(0, 0, camera_.width(), camera_.height());
   const ConeFrame frame = ConeFrame::from(root);
-  // The root list comes from the accelerator (brute force: every primitive passing the
-  // in/out test against the root cone), and so do the root's tests.
+  // The root list comes from the accelerator (brute force: every primitive); the root
+  // block filters it like any other.
   std::vector<uint32_t> roots;
   auto visit = [&](uint32_t p) { roots.push_back(p); };
-  ConeCounters root_tests;
-  root_accel_.cone_candidates(frame, ConeKind::block, CandidateSink(visit), root_tests);
-  counters.block_inout_tests += root_tests.inout_tests;
+  ConeCounters culled;
+  root_accel_.cone_candidates(frame, ConeKind::block, CandidateSink(visit), culled);
   std::sort(roots.begin(), roots.end());
   counters.root_candidates = roots.size();
   process(0, 0, camera_.width(), camera_.height(), 0, roots, 0, leaf, counters);

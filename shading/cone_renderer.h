@@ -22,8 +22,7 @@ class ConeRenderer final : public PixelRenderer {
   PixelResult background() const;
 
  private:
-  // gather(frame, visit, counters) calls visit(prim) for each candidate, counts what it did,
-  // and returns whether the candidates already passed the quick in/out test.
+  // gather(frame, visit, counters) calls visit(prim) for each candidate and counts them.
   template <class Gather>
   PixelResult render(int x, int y, Gather&& gather, RenderCounters& counters, PixelTrace* trace) const;
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;

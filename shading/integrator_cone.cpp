@@ -11,10 +11,8 @@ namespace ct {
 PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
-      // The accelerator runs the in/out test and counts it.
       [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
         accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
-        return true;
       },
       counters, trace);
 }
@@ -23,11 +21,9 @@ PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32
                                             RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
-      // The block's list: the in/out test is still to run (after occlusion culling).
       [&](const ConeFrame&, auto&& visit, ConeCounters& cc) {
         cc.candidates += candidates.size();
         for (uint32_t p : candidates) visit(p);
-        return false;
       },
       counters, trace);
 }
@@ -54,21 +50,30 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   candidates.clear();
   all.clear();
   auto collect = [&](uint32_t prim) { candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim); };
-  const bool inout_done = gather(frame, collect, cc);
+  gather(frame, collect, cc);
   std::sort(candidates.begin(), candidates.end());
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
   for (const auto& [near, prim] : candidates) {
     if (o_.occlusion_cull && near > cutoff) {
       // Hidden, unless it is a piece of a visible flat surface that it would merge into.
-      bool merges_into_visible = false;
-      for (const ConeHit& h : all) merges_into_visible |= h.depth <= cutoff && mergeable(scene_, h, prim);
+      // Only polygons merge; and once no visible hit is a polygon, neither this candidate
+      // nor any after it (all nearer bounds beyond the cutoff, which only decreases) can be
+      // kept, so the loop ends.
+      bool visible_polygon = false, merges_into_visible = false;
+      for (const ConeHit& h : all) {
+        if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
+        visible_polygon = true;
+        if (mergeable(scene_, h, prim)) {
+          merges_into_visible = true;
+          break;
+        }
+      }
+      if (!visible_polygon) break;
       if (!merges_into_visible) continue;
     }
-    if (!inout_done) {
-      ++cc.inout_tests;
-      if (!cone_may_touch(scene_, frame, prim)) continue;
-    }
+    ++cc.inout_tests;
+    if (!cone_may_touch(scene_, frame, prim)) continue;
     ConeHit h;
     if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
     all.push_back(h);

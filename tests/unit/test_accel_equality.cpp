@@ -93,8 +93,8 @@ TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
 }
 
 // Counts mean the same for every strategy (DESIGN.md): candidates are what culling hands to
-// the in/out test, every one of them is tested, and only survivors reach the sink.
-TEST(Counting, CandidatesAreInoutTestedAndOnlySurvivorsComeOut) {
+// the in/out test, one per primitive handed over; brute force hands over every primitive.
+TEST(Counting, CandidatesAreWhatCullingHandsOver) {
   const Scene scene = load_scene(std::string(CT_SHARED_DIR) + "/spd/teapot.nff");
   RenderOptions o;
   o.width = o.height = 24;
@@ -103,24 +103,27 @@ TEST(Counting, CandidatesAreInoutTestedAndOnlySurvivorsComeOut) {
   for (AccelKind k : {AccelKind::brute, AccelKind::embree_box, AccelKind::embree_fatray}) {
     const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);
     ConeCounters total;
-    uint64_t emitted = 0, not_touching = 0;
+    uint64_t emitted = 0, touching = 0;
     for (int y = 0; y < 24; ++y)
       for (int x = 0; x < 24; ++x) {
         const ConeFrame f = ConeFrame::from(cam.primary_cone(x, y));
         ConeCounters cc;
         auto visit = [&](uint32_t p) {
           ++emitted;
-          not_touching += !cone_may_touch(scene, f, p);
+          touching += cone_may_touch(scene, f, p);
         };
         accel->cone_candidates(f, ConeKind::primary, CandidateSink(visit), cc);
-        if (k == AccelKind::brute) EXPECT_EQ(cc.candidates, scene.prim_count());
+        if (k == AccelKind::brute) {
+          EXPECT_EQ(cc.candidates, scene.prim_count());
+        }
         total += cc;
       }
-    EXPECT_EQ(total.inout_tests, total.candidates) << accel_name(k);
-    EXPECT_LE(emitted, total.candidates) << accel_name(k);
-    EXPECT_GT(emitted, 0u) << accel_name(k);
-    EXPECT_EQ(not_touching, 0u) << accel_name(k);
-    if (k != AccelKind::brute) EXPECT_LT(total.candidates, 24u * 24u * scene.prim_count() / 10) << accel_name(k);
+    EXPECT_EQ(emitted, total.candidates) << accel_name(k);
+    EXPECT_EQ(total.inout_tests, 0u) << accel_name(k) << ": the caller runs the in/out tests";
+    EXPECT_GT(touching, 0u) << accel_name(k);
+    if (k != AccelKind::brute) {
+      EXPECT_LT(total.candidates, 24u * 24u * scene.prim_count() / 10) << accel_name(k);
+    }
   }
 }
 
