@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every benchmark behind BENCHMARKS.md into one log (build Release first: tools/demo or
-# tools/test). Takes about 5 minutes on 2 quiet cores.
+# tools/test). Takes about 15 minutes on 2 quiet cores.
 #   tools/bench/run_all.sh [LOG]
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -16,4 +16,6 @@ B="$ROOT/tools/bench"
   echo "## SPD"; python3 "$B/spd_table.py"
   echo "## scaling"; python3 "$B/scaling.py"
   echo "## warnock"; python3 "$B/warnock_table.py"
+  # SPD at 513x513 too: brute force per pixel makes it the longest part (~7 minutes).
+  echo "## warnock SPD 513"; python3 "$B/warnock_table.py" --res 1024 --spd-res 513 --min-blocks 4
 } 2>&1 | tee "$LOG"

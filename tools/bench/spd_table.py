@@ -32,20 +32,22 @@ def main():
     p.add_argument("--res", type=int, default=513)
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--accels", default="embree-box,embree-fatray")
+    p.add_argument("--repeat", type=int, default=3, help="best of N runs for the timed cone and ray runs")
     a = p.parse_args()
     grids = havran_tests_per_ray(SHARED / "spd" / "havran_stats_grids.txt")
     octrees = havran_tests_per_ray(SHARED / "spd" / "havran_stats_octrees.txt")
-    print(f"machine: {machine()}\nresolution {a.res}x{a.res}, threads {a.threads or 'all'}\n")
+    print(f"machine: {machine()}\nresolution {a.res}x{a.res}, threads {a.threads or 'all'}, best of {a.repeat}\n")
     rows = []
     for scene in SCENES:
         path = SHARED / "spd" / f"{scene}.nff"
-        ray = render(path, "--res", f"{a.res}x{a.res}", "--mode", "ray", "--accel", "embree-box", "--threads", a.threads)
+        best = lambda *args: min((render(path, *args) for _ in range(a.repeat)), key=lambda r: r["time"]["render_s"])
+        ray = best("--res", f"{a.res}x{a.res}", "--mode", "ray", "--accel", "embree-box", "--threads", a.threads)
         # Tightness from a run that tests every candidate (occlusion culling would stop
         # counting hits behind the list's end): candidates over the primitives cones touch.
         touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--no-occlusion-cull",
                                "--no-shadows", "--threads", a.threads) for acc in a.accels.split(",")}
         for accel in a.accels.split(","):
-            s = render(path, "--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
+            s = best("--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
             t = s["time"]["render_s"]
             # Tightness of the culling stage (candidates: handed to the in/out test) and of
             # culling plus the in/out test (kept: handed to exact coverage).
