@@ -41,16 +41,33 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   ConeCounters cc;
   cc.cones = 1;
   // Candidates front to back by a lower bound of their depth, so that once the hits found
-  // so far hide everything behind some depth (hidden_after), the candidates beyond it are
-  // never tested: they would end up behind the list's end anyway. What is kept does not
+  // so far hide everything behind some depth (hidden_after), the candidates beyond it get
+  // no coverage evaluation: they would end up behind the list's end anyway. What is kept does not
   // depend on the order the candidates arrived in, so brute force, every culling strategy
   // and the Warnock lists give the same hit lists.
   thread_local std::vector<std::pair<double, uint32_t>> candidates;
   thread_local std::vector<ConeHit> all, sorted;
   candidates.clear();
   all.clear();
-  auto collect = [&](uint32_t prim) { candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim); };
+  // When to run the quick in/out test. With a few candidates (Embree culling on most
+  // scenes) all of them are sorted and tested lazily, front to back, so that hidden ones
+  // are never tested; with many (brute force, rings' 181 per cone, big Warnock lists)
+  // they are tested as they arrive and only the survivors are sorted. Measured on SPD:
+  // lazy is 3-5% faster on the mesh scenes (7 candidates per cone), eager 9% faster on
+  // rings, and eager spares brute force sorting every primitive for every cone.
+  constexpr size_t kEagerInout = 32;
+  thread_local std::vector<uint32_t> arrived;
+  arrived.clear();
+  auto collect = [&](uint32_t prim) { arrived.push_back(prim); };
   gather(frame, collect, cc);
+  const bool lazy = arrived.size() <= kEagerInout;
+  for (uint32_t prim : arrived) {
+    if (!lazy) {
+      ++cc.inout_tests;
+      if (!cone_may_touch(scene_, frame, prim)) continue;
+    }
+    candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim);
+  }
   std::sort(candidates.begin(), candidates.end());
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
@@ -72,8 +89,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
       if (!visible_polygon) break;
       if (!merges_into_visible) continue;
     }
-    ++cc.inout_tests;
-    if (!cone_may_touch(scene_, frame, prim)) continue;
+    if (lazy) {
+      ++cc.inout_tests;
+      if (!cone_may_touch(scene_, frame, prim)) continue;
+    }
     ConeHit h;
     if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
     all.push_back(h);
