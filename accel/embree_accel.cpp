@@ -25,7 +25,7 @@ class EmbreeAccel final : public Accel {
     const Stopwatch clock;
     box_ = std::make_unique<ConeBVH>(scene);
     // `automatic`: fat rays for the primary cones. Measured (BENCHMARKS.md), they beat the
-    // cone BVH on every SPD scene (by 1.13x on tree to 1.48x on balls, rings included) and on
+    // cone BVH on every SPD scene (by 1.13x on tree to 1.83x on mount, rings included) and on
     // sphereflakes from 10 to 597,871 spheres; the cone BVH still serves every other kind.
     const std::string why = kind_ == AccelKind::automatic ? " (chosen by auto)" : "";
     if (kind_ == AccelKind::automatic) kind_ = AccelKind::embree_fatray;
