@@ -88,16 +88,7 @@ ConeBVH::ConeBVH(const Scene& scene) {
   prim_hi_.resize(finite);
   std::vector<RTCBuildPrimitive> prims(finite);
   for (uint32_t p = 0; p < finite; ++p) {
-    Box3 box;
-    if (scene.kind(p) == PrimKind::sphere) {
-      const Sphere& s = scene.spheres[p];
-      const Vec3 r{s.radius, s.radius, s.radius};
-      box.extend(s.center - r);
-      box.extend(s.center + r);
-    } else {
-      const Polygon& poly = scene.polygons[scene.local_index(p)];
-      for (uint32_t i = 0; i < poly.count; ++i) box.extend(scene.vertices[poly.first + i]);
-    }
+    const Box3 box = scene.prim_bounds(p);
     prim_lo_[p] = box.lo;
     prim_hi_[p] = box.hi;
     RTCBuildPrimitive& bp = prims[p];

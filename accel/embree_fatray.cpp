@@ -48,16 +48,7 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
   const double float_slack = 4e-7;
   const double origin_slack = 1e-6 * (std::fabs(apex.x) + std::fabs(apex.y) + std::fabs(apex.z));
   for (uint32_t p = 0; p < finite; ++p) {
-    Box3 box;
-    if (scene.kind(p) == PrimKind::sphere) {
-      const Sphere& s = scene.spheres[p];
-      const Vec3 r{s.radius, s.radius, s.radius};
-      box.extend(s.center - r);
-      box.extend(s.center + r);
-    } else {
-      const Polygon& poly = scene.polygons[scene.local_index(p)];
-      for (uint32_t i = 0; i < poly.count; ++i) box.extend(scene.vertices[poly.first + i]);
-    }
+    const Box3 box = scene.prim_bounds(p);
     // Farthest corner from the apex: the cone's radius there bounds it over the box.
     const Vec3 far{std::fmax(std::fabs(box.lo.x - apex.x), std::fabs(box.hi.x - apex.x)),
                    std::fmax(std::fabs(box.lo.y - apex.y), std::fabs(box.hi.y - apex.y)),

@@ -69,14 +69,25 @@ void Scene::finalize() {
   }
 }
 
+Box3 Scene::prim_bounds(uint32_t prim) const {
+  Box3 b;
+  if (kind(prim) == PrimKind::sphere) {
+    // Both corners extended: an inside-visible sphere (NFF) has a negative radius.
+    const Sphere& s = spheres[prim];
+    const Vec3 r{s.radius, s.radius, s.radius};
+    b.extend(s.center - r);
+    b.extend(s.center + r);
+  } else {
+    const Polygon& p = polygons[local_index(prim)];
+    for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
+  }
+  return b;
+}
+
 Box3 Scene::finite_bounds() const {
   Box3 b;
-  for (const Sphere& s : spheres) {
-    b.extend(s.center - Vec3{s.radius, s.radius, s.radius});
-    b.extend(s.center + Vec3{s.radius, s.radius, s.radius});
-  }
-  for (const Polygon& p : polygons)
-    for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
+  const uint32_t finite = static_cast<uint32_t>(spheres.size() + polygons.size());
+  for (uint32_t p = 0; p < finite; ++p) b.extend(prim_bounds(p));
   return b;
 }
 

@@ -109,6 +109,8 @@ struct Scene {
 
   // Computes polygon normals and bounding spheres. Loaders call it once at the end.
   void finalize();
+  // Bounds of one finite primitive (a sphere or a polygon; not a plane).
+  Box3 prim_bounds(uint32_t prim) const;
   // Bounds of everything finite (planes excluded).
   Box3 finite_bounds() const;
 };
