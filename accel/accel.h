@@ -58,7 +58,7 @@ class Accel {
   // Calls `sink` once for every primitive that culling keeps for the cone: a superset of
   // those that touch it within its depth range. Adds them to `counters.candidates`
   // (DESIGN.md: what culling hands to the quick in/out test, brute force: every primitive).
-  // The caller runs the in/out test, lazily: front to back, it skips what is already hidden.
+  // The caller runs the in/out test (see ConeRenderer::render for when).
   // Culling's own box tests are not counted (its time is).
   virtual void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                                ConeCounters& counters) const = 0;
