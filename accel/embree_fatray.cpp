@@ -26,7 +26,7 @@ void fat_bounds(const RTCBoundsFunctionArguments* args) {
 
 // Records every primitive whose grown box the axis ray pierces, for the caller's quick
 // in/out test; never reports a hit, so that Embree keeps traversing to the end of the ray.
-// No exact-box test in between: measured on SPD, 99% of these primitives pass it, and the
+// No exact-box test in between: measured on SPD, 97-99% of these primitives pass it, and the
 // in/out test that follows is about as cheap and strictly tighter.
 void fat_intersect(const RTCIntersectFunctionNArguments* args) {
   if (!args->valid[0]) return;

@@ -42,9 +42,9 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   cc.cones = 1;
   // Candidates front to back by a lower bound of their depth, so that once the hits found
   // so far hide everything behind some depth (hidden_after), the candidates beyond it get
-  // no coverage evaluation: they would end up behind the list's end anyway. What is kept does not
-  // depend on the order the candidates arrived in, so brute force, every culling strategy
-  // and the Warnock lists give the same hit lists.
+  // no coverage evaluation: they would end up behind the list's end anyway. What is kept
+  // does not depend on the order the candidates arrived in, so brute force, every culling
+  // strategy and the Warnock lists give the same hit lists.
   thread_local std::vector<std::pair<double, uint32_t>> candidates;
   thread_local std::vector<ConeHit> all, sorted;
   candidates.clear();
@@ -53,7 +53,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   // scenes) all of them are sorted and tested lazily, front to back, so that hidden ones
   // are never tested; with many (brute force, rings' 181 per cone, big Warnock lists)
   // they are tested as they arrive and only the survivors are sorted. Measured on SPD:
-  // lazy is 3-5% faster on the mesh scenes (7 candidates per cone), eager 9% faster on
+  // lazy is 3-5% faster on the mesh scenes (7 candidates per cone), eager 3-9% faster on
   // rings, and eager spares brute force sorting every primitive for every cone.
   constexpr size_t kEagerInout = 32;
   thread_local std::vector<uint32_t> arrived;
