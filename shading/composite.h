@@ -25,6 +25,12 @@ class HitList {
  public:
   explicit HitList(int capacity) : capacity_(capacity) {}
   void clear() { size_ = 0; }
+  // Empties the list for reuse with another capacity: constructing one initializes all
+  // kMaxHitList slots (5.6 KB), too much to do per cone.
+  void reset(int capacity) {
+    capacity_ = capacity;
+    size_ = 0;
+  }
   // Keeps the `capacity` closest hits by depth (ties by primitive id, for determinism).
   void insert(const ConeHit& hit);
   // Replaces the list with n hits already in depth order (n <= capacity).

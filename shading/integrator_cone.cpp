@@ -111,7 +111,8 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   }
   counters.of(ConeKind::primary) += cc;
   const uint64_t hit_count = all.size();
-  HitList hits(o_.hitlist);
+  thread_local HitList hits(kMaxHitList);
+  hits.reset(o_.hitlist);
   uint64_t merges = 0;
   build_hit_list(scene_, all, o_.composite, &hits, &merges);
   counters.merged_hits += merges;
