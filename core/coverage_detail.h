@@ -212,6 +212,20 @@ struct FanSum {
 };
 FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly);
 
+// A projected polygon edge oriented upward for the even-odd crossing test (the point
+// test below and the coverage masks): lower endpoint, upper y, and hi - lo. False for a
+// horizontal edge, which never straddles a sample's y.
+struct UpwardEdge {
+  double lo_x, lo_y, hi_y, dx, dy;
+};
+inline bool upward_edge(const TangentPoint& a, const TangentPoint& b, UpwardEdge* e) {
+  if (a.y == b.y) return false;
+  const TangentPoint& lo = a.y < b.y ? a : b;
+  const TangentPoint& hi = a.y < b.y ? b : a;
+  *e = {lo.x, lo.y, hi.y, hi.x - lo.x, hi.y - lo.y};
+  return true;
+}
+
 // Even-odd point test. Each edge is stored with its endpoints in a canonical order (lower y
 // first), so that two polygons sharing an edge compute the same side test for every point,
 // whatever their windings (crack-free masks). The loop over edges is branch-free.
@@ -232,9 +246,7 @@ class PolygonSampleTest {
   }
 
  private:
-  struct Edge {
-    double lo_x, lo_y, hi_y, dx, dy;  // lower endpoint, upper y, hi - lo
-  };
+  using Edge = UpwardEdge;
   static constexpr int kInline = 24;
   Edge inline_[kInline];
   std::vector<Edge> heap_;

@@ -352,12 +352,9 @@ int mask_edges(const MaskSampleSet& s, const ProjectedPolygon& poly, EdgeTest* o
   const int n = poly.size();
   int m = 0;
   for (int i = 0, j = n - 1; i < n; j = i++) {
-    const TangentPoint& a = poly[j];
-    const TangentPoint& b = poly[i];
-    if (a.y == b.y) continue;  // never straddles
-    const TangentPoint& lo = a.y < b.y ? a : b;
-    const TangentPoint& hi = a.y < b.y ? b : a;
-    const double lo_x = lo.x, lo_y = lo.y, hi_y = hi.y, dx = hi.x - lo.x, dy = hi.y - lo.y;
+    UpwardEdge e;
+    if (!upward_edge(poly[j], poly[i], &e)) continue;
+    const double lo_x = e.lo_x, lo_y = e.lo_y, hi_y = e.hi_y, dx = e.dx, dy = e.dy;
     if (!(hi_y > s.y_min && lo_y <= s.y_max)) continue;
     const double end_x = lo_x + dx;
     const double x_lo = std::min(lo_x, end_x), x_hi = std::max(lo_x, end_x);

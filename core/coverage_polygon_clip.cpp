@@ -214,14 +214,8 @@ PolygonSampleTest::PolygonSampleTest(const ProjectedPolygon& poly) {
     heap_.resize(n);
     edges_ = heap_.data();
   }
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const TangentPoint& a = poly[j];
-    const TangentPoint& b = poly[i];
-    if (a.y == b.y) continue;  // never straddles
-    const TangentPoint& lo = a.y < b.y ? a : b;
-    const TangentPoint& hi = a.y < b.y ? b : a;
-    edges_[n_++] = {lo.x, lo.y, hi.y, hi.x - lo.x, hi.y - lo.y};
-  }
+  for (int i = 0, j = n - 1; i < n; j = i++)
+    if (upward_edge(poly[j], poly[i], &edges_[n_])) ++n_;
 }
 
 }  // namespace ct::coverage_detail
