@@ -6,6 +6,7 @@ add_library(ct_accel STATIC
   embree_device.cpp
   embree_ray_scene.cpp
   embree_fatray.cpp
+  fat_prism.cpp
   embree_accel.cpp
   cone_bvh.cpp
   warnock.cpp)

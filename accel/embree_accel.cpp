@@ -37,7 +37,7 @@ class EmbreeAccel final : public Accel {
     build_.memory_bytes = static_cast<uint64_t>(std::max<int64_t>(embree_bytes, 0)) + box_->memory_bytes();
     build_.description = std::string(accel_name(kind_)) + why + " (Embree " + device.version() + "): cone BVH " +
                          std::to_string(box_->node_count()) + " nodes" +
-                         (fat_ ? ", fat-ray scene" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
+                         (fat_ ? ", fat rays over " + std::to_string(fat_->prism_quad_count()) + " prism quads" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
                          " float triangles + " + std::to_string(rays_->user_count()) + " exact primitives";
     first_plane_ = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
   }

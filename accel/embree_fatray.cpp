@@ -1,9 +1,12 @@
 #include "accel/embree_fatray.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "accel/cone_box.h"  // kCullSlack
 #include "accel/embree_device.h"
+#include "accel/fat_prism.h"
 #include "core/stats.h"
 
 namespace ct {
@@ -12,72 +15,143 @@ namespace {
 
 struct FatRayContext {
   RTCIntersectContext rtc;  // first, so that Embree's context pointer is ours
+  const FatRayCuller* owner;
+  const ConeFrame* cone;
   const CandidateSink* sink;
+  std::vector<uint32_t>* found;  // polygons, which a ray may meet on several faces
 };
 
-void fat_bounds(const RTCBoundsFunctionArguments* args) {
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
   const FatRayCuller* f = static_cast<const FatRayCuller*>(args->geometryUserPtr);
-  const Vec3& lo = f->grown_lo(args->primID);
-  const Vec3& hi = f->grown_hi(args->primID);
+  const Box3& box = f->sphere_box(args->primID);
   RTCBounds* b = args->bounds_o;
-  b->lower_x = round_down(lo.x), b->lower_y = round_down(lo.y), b->lower_z = round_down(lo.z);
-  b->upper_x = round_up(hi.x), b->upper_y = round_up(hi.y), b->upper_z = round_up(hi.z);
+  b->lower_x = round_down(box.lo.x), b->lower_y = round_down(box.lo.y), b->lower_z = round_down(box.lo.z);
+  b->upper_x = round_up(box.hi.x), b->upper_y = round_up(box.hi.y), b->upper_z = round_up(box.hi.z);
 }
 
-// Records every primitive whose grown box the axis ray pierces, for the caller's quick
-// in/out test; never reports a hit, so that Embree keeps traversing to the end of the ray.
-// No exact-box test in between: measured on SPD, 97-99% of these primitives pass it, and the
-// in/out test that follows is about as cheap and strictly tighter.
-void fat_intersect(const RTCIntersectFunctionNArguments* args) {
+// Embree found the sphere's grown box on the axis ray; keep the sphere if the axis, from
+// the apex to the far depth, passes within r + rho of its centre (in double). Never reports
+// a hit, so that Embree traverses to the end of the ray.
+void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
   if (!args->valid[0]) return;
   const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
-  (*ctx->sink)(args->primID);
+  const Sphere& s = ctx->owner->scene().spheres[args->primID];
+  const ConeFrame& cone = *ctx->cone;
+  const Vec3 oc = s.center - cone.apex;
+  const double t = std::clamp(dot(oc, cone.frame.w), 0.0, cone.z_far);
+  const Vec3 perp = oc - cone.frame.w * t;
+  const double reach = s.radius + ctx->owner->sphere_rho(s);
+  if (dot(perp, perp) <= reach * reach) (*ctx->sink)(args->primID);  // met once per ray
+}
+
+// The axis ray crossed a face of a polygon's prism: record the polygon, reject the hit.
+void prism_filter(const RTCFilterFunctionNArguments* args) {
+  const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
+  ctx->found->push_back(ctx->owner->prim_of_prism_quad(RTCHitN_primID(args->hit, args->N, 0)));
+  args->valid[0] = 0;
+}
+
+// A degenerate polygon (no area and no length in its plane) is fattened as its box.
+FatPrism box_prism(const Box3& b) {
+  FatPrism p;
+  p.ring = 4;
+  for (double z : {b.lo.z, b.hi.z})
+    for (const auto& [x, y] : {std::pair{b.lo.x, b.lo.y}, {b.hi.x, b.lo.y}, {b.hi.x, b.hi.y}, {b.lo.x, b.hi.y}})
+      p.points.push_back({x, y, z});
+  p.faces = {{{1, 0, 0}, b.hi.x}, {{-1, 0, 0}, -b.lo.x}, {{0, 1, 0}, b.hi.y},
+             {{0, -1, 0}, -b.lo.y}, {{0, 0, 1}, b.hi.z}, {{0, 0, -1}, -b.lo.z}};
+  return p;
+}
+
+double max_abs(const Box3& b) {
+  return std::fmax(std::fmax(std::fmax(std::fabs(b.lo.x), std::fabs(b.hi.x)), std::fmax(std::fabs(b.lo.y), std::fabs(b.hi.y))),
+                   std::fmax(std::fabs(b.lo.z), std::fabs(b.hi.z)));
 }
 
 }  // namespace
 
 FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spread)
-    : apex_(apex), tan_spread_(tan_spread) {
+    : scene_(scene), apex_(apex), tan_spread_(tan_spread) {
   const Stopwatch clock;
-  const uint32_t finite = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
-  grown_lo_.resize(finite);
-  grown_hi_.resize(finite);
-  // The axis ray travels in float: its direction is off by up to ~1e-7 relative and its
-  // origin by ~1e-7 of its magnitude, so the growth covers that too, or tiny cones would
-  // lose candidates to rounding.
-  const double float_slack = 4e-7;
-  const double origin_slack = 1e-6 * (std::fabs(apex.x) + std::fabs(apex.y) + std::fabs(apex.z));
-  for (uint32_t p = 0; p < finite; ++p) {
-    const Box3 box = scene.prim_bounds(p);
-    // Farthest corner from the apex: the cone's radius there bounds it over the box.
-    const Vec3 far{std::fmax(std::fabs(box.lo.x - apex.x), std::fabs(box.hi.x - apex.x)),
-                   std::fmax(std::fabs(box.lo.y - apex.y), std::fabs(box.hi.y - apex.y)),
-                   std::fmax(std::fabs(box.lo.z - apex.z), std::fabs(box.hi.z - apex.z))};
-    const double d = length(far);
-    const double rho = d * (tan_spread * (1 + kCullSlack) + float_slack) + origin_slack;
-    grown_lo_[p] = box.lo - Vec3{rho, rho, rho};
-    grown_hi_[p] = box.hi + Vec3{rho, rho, rho};
-  }
+  // The axis ray travels in float: its origin is off by up to ~1e-7 of its magnitude and
+  // its direction by ~1e-7 relative, so rho covers that too, or tiny cones would lose
+  // candidates to rounding (see rho_at).
+  origin_slack_ = 1e-6 * (std::fabs(apex.x) + std::fabs(apex.y) + std::fabs(apex.z));
   EmbreeDevice& device = EmbreeDevice::instance();
   RTCScene s = rtcNewScene(device.get());
   // Robust traversal: Embree's box tests then never lose a box to float rounding.
   rtcSetSceneFlags(s, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(s, RTC_BUILD_QUALITY_HIGH);
-  if (finite > 0) {
+
+  if (!scene.spheres.empty()) {
+    sphere_boxes_.reserve(scene.spheres.size());
+    for (const Sphere& sp : scene.spheres) {
+      const double reach = sp.radius + sphere_rho(sp);
+      sphere_boxes_.push_back({sp.center - Vec3{reach, reach, reach}, sp.center + Vec3{reach, reach, reach}});
+    }
     RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, finite);
+    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(scene.spheres.size()));
     rtcSetGeometryUserData(g, this);
-    rtcSetGeometryBoundsFunction(g, &fat_bounds, this);
-    rtcSetGeometryIntersectFunction(g, &fat_intersect);
+    rtcSetGeometryBoundsFunction(g, &sphere_bounds, this);
+    rtcSetGeometryOccludedFunction(g, &sphere_occluded);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(s, g);
+    rtcReleaseGeometry(g);
+  }
+
+  std::vector<float> verts;
+  std::vector<uint32_t> quads;
+  const uint32_t first_polygon = static_cast<uint32_t>(scene.spheres.size());
+  for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
+    const Polygon& poly = scene.polygons[i];
+    const uint32_t prim = first_polygon + i;
+    const Box3 box = scene.prim_bounds(prim);
+    // Farthest corner from the apex: the family's cone radius there bounds it over the
+    // polygon. The prism's corners are stored in float and Embree tests the ray against
+    // them in float: 1e-6 of the coordinates' magnitude covers both roundings.
+    const Vec3 far{std::fmax(std::fabs(box.lo.x - apex.x), std::fabs(box.hi.x - apex.x)),
+                   std::fmax(std::fabs(box.lo.y - apex.y), std::fabs(box.hi.y - apex.y)),
+                   std::fmax(std::fabs(box.lo.z - apex.z), std::fabs(box.hi.z - apex.z))};
+    const double vertex_slack = 1e-6 * max_abs(box);
+    const double rho = rho_at(length(far)) + vertex_slack;
+    FatPrism prism;
+    if (!make_fat_prism({scene.polygon_vertices(poly), poly.count}, poly.normal, rho, &prism)) {
+      prism = box_prism({box.lo - Vec3{rho, rho, rho}, box.hi + Vec3{rho, rho, rho}});
+      ++box_fallbacks_;
+    }
+    // An apex inside (or at rounding distance of) the prism may see no face before the
+    // far depth: such a polygon goes to every cone.
+    if (prism.contains(apex, 2 * (vertex_slack + origin_slack_))) always_.push_back(prim);
+    const uint32_t base = static_cast<uint32_t>(verts.size() / 3);
+    for (const Vec3& p : prism.points)
+      verts.insert(verts.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+    // Only the faces the apex sees: every axis ray enters the prism through one of them,
+    // and the others would only double Embree's filter calls (measured: the closed prism
+    // made mount and tetra 1.15x slower, these faces alone are as fast as grown boxes).
+    // Embree's robust mode intersects quads watertight, so a ray through an edge between two
+    // front faces hits one; a ray through an edge with a back face enters no deeper than
+    // that edge, and so cannot reach the polygon's rho-neighbourhood, which lies
+    // vertex_slack inside every face.
+    for (uint32_t t : prism.quads_facing(apex, 2 * (vertex_slack + origin_slack_))) quads.push_back(base + t);
+    prism_prim_.resize(quads.size() / 4, prim);
+  }
+  if (!quads.empty()) {
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_QUAD);
+    const size_t nv = verts.size() / 3, nt = quads.size() / 4;
+    void* vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv);
+    void* ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(uint32_t), nt);
+    device.throw_on_error("allocating the fat-ray prisms");
+    std::memcpy(vb, verts.data(), verts.size() * sizeof(float));
+    std::memcpy(ib, quads.data(), quads.size() * sizeof(uint32_t));
+    rtcSetGeometryUserData(g, this);
+    rtcSetGeometryOccludedFilterFunction(g, &prism_filter);
     rtcCommitGeometry(g);
     rtcAttachGeometry(s, g);
     rtcReleaseGeometry(g);
   }
   rtcCommitScene(s);
   device.throw_on_error("building the fat-ray scene");
-  // Embree keeps its own copy of the boxes.
-  grown_lo_ = {};
-  grown_hi_ = {};
+  sphere_boxes_ = {};  // Embree keeps its own copy of the boxes
   rtc_scene_ = s;
   build_s_ = clock.seconds();
 }
@@ -86,29 +160,44 @@ FatRayCuller::~FatRayCuller() {
   if (rtc_scene_) rtcReleaseScene(rtc_scene_);
 }
 
+double FatRayCuller::rho_at(double distance) const {
+  const double float_slack = 4e-7;  // the float axis direction's rounding, relative
+  return distance * (tan_spread_ * (1 + kCullSlack) + float_slack) + origin_slack_;
+}
+
+double FatRayCuller::sphere_rho(const Sphere& s) const { return rho_at(length(s.center - apex_) + s.radius); }
+
 bool FatRayCuller::serves(const ConeFrame& cone) const {
   return cone.apex.x == apex_.x && cone.apex.y == apex_.y && cone.apex.z == apex_.z && cone.tan_a <= tan_spread_;
 }
 
 void FatRayCuller::candidates(const ConeFrame& cone, const CandidateSink& sink) const {
+  thread_local std::vector<uint32_t> found;
+  found.assign(always_.begin(), always_.end());
   FatRayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
+  ctx.owner = this;
+  ctx.cone = &cone;
   ctx.sink = &sink;
-  RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(cone.apex.x);
-  rh.ray.org_y = static_cast<float>(cone.apex.y);
-  rh.ray.org_z = static_cast<float>(cone.apex.z);
-  rh.ray.dir_x = static_cast<float>(cone.frame.w.x);
-  rh.ray.dir_y = static_cast<float>(cone.frame.w.y);
-  rh.ray.dir_z = static_cast<float>(cone.frame.w.z);
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::isfinite(cone.z_far) ? round_up(cone.z_far * (1 + 1e-6)) : INFINITY;
-  rh.ray.time = 0;
-  rh.ray.mask = ~0u;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(rtc_scene_, &ctx.rtc, &rh);
+  ctx.found = &found;
+  RTCRay r;
+  r.org_x = static_cast<float>(cone.apex.x);
+  r.org_y = static_cast<float>(cone.apex.y);
+  r.org_z = static_cast<float>(cone.apex.z);
+  r.dir_x = static_cast<float>(cone.frame.w.x);
+  r.dir_y = static_cast<float>(cone.frame.w.y);
+  r.dir_z = static_cast<float>(cone.frame.w.z);
+  r.tnear = 0.0f;
+  r.tfar = std::isfinite(cone.z_far) ? round_up(cone.z_far * (1 + 1e-6)) : INFINITY;
+  r.time = 0;
+  r.mask = ~0u;
+  r.id = 0;
+  r.flags = 0;
+  rtcOccluded1(rtc_scene_, &ctx.rtc, &r);
+  // A ray may cross two faces of a prism at their common edge: hand each polygon over once.
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  for (uint32_t p : found) sink(p);
 }
 
 }  // namespace ct

@@ -1,8 +1,15 @@
 // Fat rays: culling for one family of cones that share an apex and a spread (every
-// primary cone of a pinhole camera). Each primitive's box is grown by the family's cone
-// radius at the box's farthest distance from the apex, so a cone can touch the primitive
-// only if its axis ray pierces the grown box; Embree's own traversal (rtcIntersect1 with a
-// user geometry that records every primitive and never reports a hit) then finds them all.
+// primary cone of a pinhole camera). A cone of the family can touch a primitive only if its
+// axis passes within rho of it, rho being the family's cone radius at the primitive's
+// farthest point from the apex. So each primitive is fattened by its rho, and one Embree
+// ray along the cone's axis finds every fattened primitive it pierces:
+//  - polygons as prisms (FatPrism) of which Embree holds the quads the apex sees, whose
+//    hits a filter records and rejects, so that Embree keeps traversing to the ray's end;
+//  - spheres as user geometry: the box grown by rho in the BVH, then the axis against the
+//    sphere of radius r + rho, in double.
+// Measured on SPD (BENCHMARKS.md), this hands 1.00-1.36 candidates per touched primitive to
+// the in/out test where grown boxes handed 1.35-6.43.
+// Each primitive is handed over once per cone however often the ray crosses it.
 #pragma once
 
 #include <cstdint>
@@ -22,22 +29,36 @@ class FatRayCuller {
   FatRayCuller(const FatRayCuller&) = delete;
   FatRayCuller& operator=(const FatRayCuller&) = delete;
 
-  // True when the cone belongs to the family the boxes were grown for.
+  // True when the cone belongs to the family the primitives were fattened for.
   bool serves(const ConeFrame& cone) const;
-  // Every finite primitive whose grown box the cone's axis pierces: a superset of those the
-  // cone may touch (planes are the caller's).
+  // Every finite primitive whose fattened solid the cone's axis pierces between the apex
+  // and the cone's far depth: a superset of those the cone may touch (planes are the
+  // caller's).
   void candidates(const ConeFrame& cone, const CandidateSink& sink) const;
 
   double build_seconds() const { return build_s_; }
+  size_t prism_quad_count() const { return prism_prim_.size(); }
+  size_t prism_fallback_count() const { return box_fallbacks_; }
 
-  // Used by the Embree bounds callback while building.
-  const Vec3& grown_lo(uint32_t p) const { return grown_lo_[p]; }
-  const Vec3& grown_hi(uint32_t p) const { return grown_hi_[p]; }
+  // Used by the Embree callbacks.
+  const Scene& scene() const { return scene_; }
+  const Vec3& apex() const { return apex_; }
+  // The family's cone radius over a sphere, grown for rounding (see the constructor).
+  double sphere_rho(const Sphere& s) const;
+  const Box3& sphere_box(uint32_t i) const { return sphere_boxes_[i]; }
+  uint32_t prim_of_prism_quad(uint32_t t) const { return prism_prim_[t]; }
 
  private:
+  double rho_at(double distance) const;
+
+  const Scene& scene_;
   Vec3 apex_;
   double tan_spread_;
-  std::vector<Vec3> grown_lo_, grown_hi_;  // during the build only
+  double origin_slack_;
+  std::vector<Box3> sphere_boxes_;   // grown boxes, during the build only
+  std::vector<uint32_t> prism_prim_;  // Embree quad -> primitive
+  std::vector<uint32_t> always_;      // polygons whose prism holds the apex: every cone's
+  size_t box_fallbacks_ = 0;          // degenerate polygons fattened as boxes
   RTCSceneTy* rtc_scene_ = nullptr;
   double build_s_ = 0;
 };

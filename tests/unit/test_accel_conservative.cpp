@@ -43,8 +43,21 @@ Cone random_cone(std::mt19937_64& rng, const Vec3& apex, double spread) {
 Cone aimed_cone(std::mt19937_64& rng, const Scene& s, const Vec3& apex, double spread) {
   std::normal_distribution<double> g;
   const uint32_t p = static_cast<uint32_t>(rng() % s.prim_count());
-  const Vec3 target = s.kind(p) == PrimKind::sphere ? s.spheres[p].center : s.polygons[s.local_index(p)].bound_center;
-  const double jitter = std::tan(spread) * length(target - apex) * 1.5;
+  Vec3 target;
+  double jitter_scale = 1.5;
+  if (s.kind(p) == PrimKind::sphere) {
+    target = s.spheres[p].center;
+  } else {
+    // At the centre, or at a vertex or an edge: fat rays cross prisms near their edges
+    // there, where a float ray test could slip between two faces.
+    const Polygon& poly = s.polygons[s.local_index(p)];
+    const Vec3* v = s.polygon_vertices(poly);
+    const uint32_t i = static_cast<uint32_t>(rng() % poly.count);
+    const int where = static_cast<int>(rng() % 3);
+    target = where == 0 ? poly.bound_center : where == 1 ? v[i] : (v[i] + v[(i + 1) % poly.count]) * 0.5;
+    if (where > 0) jitter_scale = 1.0 + (rng() % 2);
+  }
+  const double jitter = std::tan(spread) * length(target - apex) * jitter_scale;
   Cone c;
   c.origin = apex;
   c.dir = normalize(target + Vec3{g(rng), g(rng), g(rng)} * jitter - apex);
@@ -69,11 +82,14 @@ TEST(Conservative, NoTouchedPrimitiveIsMissing) {
     const Scene s = random_scene(rng, 300);
     const std::unique_ptr<Accel> brute = make_brute_force_accel(s);
     for (double spread : spreads) {
-      const Vec3 apex{6 * u(rng), 6 * u(rng), 6 * u(rng)};
+      // Some apexes sit on a polygon (inside its fat-ray prism, which then no face of it
+      // may reveal): the culler must still hand that polygon to every cone.
+      Vec3 apex{6 * u(rng), 6 * u(rng), 6 * u(rng)};
+      if (rng() % 3 == 0) apex = s.vertices[s.polygons[rng() % s.polygons.size()].first];
       const CullingHints hints{apex, std::tan(spread)};
       const std::unique_ptr<Accel> box = make_accel(AccelKind::embree_box, s, hints);
       const std::unique_ptr<Accel> fat = make_accel(AccelKind::embree_fatray, s, hints);
-      for (int k = 0; k < 150; ++k) {
+      for (int k = 0; k < 400; ++k) {
         const Cone cone = k % 2 ? random_cone(rng, apex, spread) : aimed_cone(rng, s, apex, spread);
         const ConeFrame f = ConeFrame::from(cone);
         const std::set<uint32_t> cb = candidates(*box, f, ConeKind::shadow);
