@@ -145,6 +145,66 @@ bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound
   return mw > -(cone.sin_a * (1.0 + 1e-9) + 1e-12);
 }
 
+namespace {
+
+// Below this many vertices projecting is as cheap as the test that would skip it.
+constexpr int kHoldsConeMinVertices = 8;
+
+double sqr(double x) { return x * x; }
+
+// Big polygons (a gear's 144-vertex face) often hold the whole cone, and the exact kernel
+// then projects and clips every vertex to find coverage 1. This finds that case in one
+// pass over the edges. The cone meets the polygon's plane in an ellipse when the plane is
+// steeper than the cone's rim (|n.w| > tan a |n x w|); its points lie at axial depths
+// between t_min and t_max and within t_max tan a of the axis, so within
+// R = sqrt((t_max - t_min)^2 + (t_max tan a)^2) of the axis point c. If c is inside the
+// polygon and every edge is farther than R from c, every direction of the cone hits it.
+// Anything near a limit (grazing planes, the near depth, an edge within R, a polygon not
+// flat to 1e-9) answers false, and the exact kernel decides.
+bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
+  const Vec3 o = v[0];
+  Vec3 nn;
+  double size = 0;
+  for (int i = 1; i + 1 < n; ++i) nn += cross(v[i] - o, v[i + 1] - o);
+  for (int i = 1; i < n; ++i) size = std::max(size, length_squared(v[i] - o));
+  const double len = length(nn);
+  if (!(len > 0)) return false;
+  const Vec3 normal = nn / len;
+  size = std::sqrt(size);
+  for (int i = 1; i < n; ++i)
+    if (std::fabs(dot(normal, v[i] - o)) > 1e-9 * size) return false;
+  const double h = dot(normal, o - cone.apex);
+  const double nw = dot(normal, cone.frame.w);
+  const double nr = std::hypot(dot(normal, cone.frame.u), dot(normal, cone.frame.v));
+  const double steep = std::fabs(nw) - cone.tan_a * nr;
+  if (!(h * nw > 0) || !(steep > 1e-6 * std::fabs(nw))) return false;
+  const double t_c = h / nw, t_min = std::fabs(h) / (std::fabs(nw) + cone.tan_a * nr), t_max = std::fabs(h) / steep;
+  if (cone.z_near > 0 && !(t_min > cone.z_near * (1 + 1e-9))) return false;
+  const double reach2 = (sqr(t_max - t_min) + sqr(t_max * cone.tan_a)) * (1 + 1e-6) + sqr(1e-9 * (size + t_max));
+  const Vec3 c = cone.apex + cone.frame.w * t_c;
+  // Crossing count in the plane's projection that drops the normal's largest axis.
+  const int drop = std::fabs(normal.x) > std::fabs(normal.y) ? (std::fabs(normal.x) > std::fabs(normal.z) ? 0 : 2)
+                                                              : (std::fabs(normal.y) > std::fabs(normal.z) ? 1 : 2);
+  const int ax = drop == 0 ? 1 : 0, ay = drop == 2 ? 1 : 2;
+  bool inside = false;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const Vec3& a = v[j];
+    const Vec3& b = v[i];
+    const Vec3 ab = b - a, ac = c - a;
+    const double l2 = length_squared(ab);
+    const double t = l2 > 0 ? std::clamp(dot(ac, ab) / l2, 0.0, 1.0) : 0.0;
+    if (length_squared(ac - ab * t) <= reach2) return false;
+    const double ay_ = a[ay], by_ = b[ay], cy = c[ay];
+    if ((ay_ > cy) != (by_ > cy)) {
+      const double x = a[ax] + (cy - ay_) / (by_ - ay_) * (b[ax] - a[ax]);
+      if (x > c[ax]) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+}  // namespace
+
 Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
                           CoverageMethod method, bool want_mask) {
   Coverage out;
@@ -152,6 +212,11 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
   if (!(cone.tan_a > 0)) {
     out.fraction = polygon_hits_axis(cone, vertices, n) ? 1.0 : 0.0;
     out.mask = want_mask && out.fraction > 0 ? kFullMask : 0;
+    return out;
+  }
+  if (n >= kHoldsConeMinVertices && method == CoverageMethod::exact && polygon_holds_cone(cone, vertices, n)) {
+    out.fraction = 1.0;
+    out.mask = want_mask ? kFullMask : 0;
     return out;
   }
   ProjectedPolygon poly;

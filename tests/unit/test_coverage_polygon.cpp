@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "core/coverage.h"
@@ -41,6 +42,50 @@ TEST(CoveragePolygon, MatchesOracleOverRandomConfigurations) {
         << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
   table.print("polygon, 4000 random configurations");
+}
+
+// Polygons of 8 to 144 vertices (regular, and gear-like with teeth: non-convex) take a
+// shortcut when they hold the whole cone: it must agree with the oracle there, near their
+// edges and at grazing angles, and report a full mask.
+TEST(CoveragePolygon, BigPolygonsHoldingTheConeMatchTheOracle) {
+  std::mt19937_64 rng(144);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g;
+  int full = 0, partial = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const int teeth = 4 + static_cast<int>(rng() % 33);  // 8 .. 144 vertices
+    const bool gear = i % 2;
+    const Vec3 centre{g(rng) * 10, g(rng) * 10, g(rng) * 10};
+    const Frame f = Frame::from_w(normalize(Vec3{g(rng), g(rng), g(rng)}));
+    const double radius = std::exp(std::log(1e-3) + std::log(1e6) * u(rng));
+    std::vector<Vec3> v;
+    for (int k = 0; k < 2 * teeth; ++k) {
+      const double phi = M_PI * k / teeth, r = radius * (gear && k % 2 ? 0.8 : 1.0);
+      v.push_back(centre + (f.u * std::cos(phi) + f.v * std::sin(phi)) * r);
+    }
+    // Aim at a point of the polygon's disk from a distance, some from nearly edge-on.
+    const double rr = radius * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
+    const Vec3 target = centre + (f.u * std::cos(phi) + f.v * std::sin(phi)) * rr;
+    const double elevation = i % 5 == 0 ? 1e-3 + 0.05 * u(rng) : 0.1 + 1.4 * u(rng);
+    const Vec3 out = normalize(f.u * std::cos(2 * M_PI * u(rng)) + f.v * std::sin(2 * M_PI * u(rng))) * std::cos(elevation) +
+                     f.w * (std::sin(elevation) * (i % 3 ? 1 : -1));
+    const Vec3 apex = target + out * radius * std::exp(std::log(0.1) + std::log(1e3) * u(rng));
+    const double a = std::exp(std::log(1e-6) + std::log(3e5) * u(rng));  // 1e-6 .. 0.3 rad
+    const ConeFrame cone = make_cone(a, apex, normalize(target - apex));
+    const int n = static_cast<int>(v.size());
+    const double ref = static_cast<double>(oracle::polygon(cone, v.data(), n).fraction);
+    const Coverage ex = coverage_polygon(cone, v.data(), n, CoverageMethod::exact, true);
+    EXPECT_LE(std::fabs(ex.fraction - ref), 1e-6) << "config " << i << " n=" << n << " a=" << a << " oracle " << ref;
+    if (ex.fraction == 1.0) {
+      ++full;
+      EXPECT_EQ(ex.mask, kFullMask) << i;
+    } else if (ex.fraction > 0) {
+      ++partial;
+    }
+  }
+  std::printf("big polygons: %d wholly covered cones, %d partly\n", full, partial);
+  EXPECT_GT(full, 400);
+  EXPECT_GT(partial, 200);
 }
 
 TEST(CoveragePolygon, WindingAndStartVertexDoNotMatter) {
