@@ -1,0 +1,76 @@
+// Culling alone: primary cones per second through each strategy's cone_candidates, and
+// the candidates each hands to the in/out test, on the SPD scenes at 513x513 (the cones of
+// every pixel in turn). Separates culling's time from the rest of a render.
+//   ./build/bin/bench_culling --benchmark_min_time=0.5      (SPD scenes from ../shared/spd,
+//                                                             or the directory CT_SPD_DIR)
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "accel/accel.h"
+#include "core/camera.h"
+#include "core/scene.h"
+
+namespace {
+
+using namespace ct;
+
+constexpr int kRes = 513;
+
+struct Setup {
+  Scene scene;
+  std::unique_ptr<CameraModel> camera;
+  std::map<AccelKind, std::unique_ptr<Accel>> accels;
+};
+
+std::filesystem::path spd_dir() {
+  if (const char* d = std::getenv("CT_SPD_DIR")) return d;
+  return std::filesystem::path(CT_SOURCE_DIR) / ".." / "shared" / "spd";
+}
+
+Setup& setup(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Setup>> cache;
+  auto& s = cache[name];
+  if (!s) {
+    s = std::make_unique<Setup>();
+    s->scene = load_scene((spd_dir() / (name + ".nff")).string());
+    s->camera = std::make_unique<CameraModel>(s->scene.camera, kRes, kRes, Footprint::paper);
+    const CullingHints hints{s->camera->eye(), s->camera->tan_spread()};
+    for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) s->accels[k] = make_accel(k, s->scene, hints);
+  }
+  return *s;
+}
+
+void cull(benchmark::State& state, const std::string& name, AccelKind kind) {
+  Setup& s = setup(name);
+  const Accel& accel = *s.accels.at(kind);
+  uint64_t handed = 0;
+  auto count = [&](uint32_t) { ++handed; };
+  ConeCounters counters;
+  int64_t pixel = 0;
+  for (auto _ : state) {
+    const int x = static_cast<int>(pixel % kRes), y = static_cast<int>(pixel / kRes % kRes);
+    ++pixel;
+    const ConeFrame f = ConeFrame::from(s.camera->primary_cone(x, y));
+    accel.cone_candidates(f, ConeKind::primary, CandidateSink(count), counters);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["cand/cone"] = static_cast<double>(handed) / static_cast<double>(state.iterations());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const char* name : {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"})
+    for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray})
+      benchmark::RegisterBenchmark((std::string(name) + "/" + accel_name(k)).c_str(),
+                                   [name, k](benchmark::State& st) { cull(st, name, k); });
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
