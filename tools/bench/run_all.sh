@@ -14,6 +14,7 @@ B="$ROOT/tools/bench"
   echo "## default scene"; python3 "$B/default_scene.py"
   echo "## threads"; python3 "$B/threads.py"
   echo "## SPD"; python3 "$B/spd_table.py"
+  echo "## culling alone"; "$ROOT/build/bin/bench_culling" --benchmark_min_time=0.5
   echo "## scaling"; python3 "$B/scaling.py"
   echo "## warnock"; python3 "$B/warnock_table.py"
   # SPD at 513x513 too: brute force per pixel makes it the longest part (~7 minutes).

@@ -27,6 +27,10 @@ def havran_tests_per_ray(path):
     return best
 
 
+def prims(stats):
+    return stats["scene"]["spheres"] + stats["scene"]["polygons"]
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--res", type=int, default=513)
@@ -57,9 +61,11 @@ def main():
                          f"{cand:.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
                          f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{kept / max(hits, 1e-9):.2f}",
                          f"{ray['time']['render_s']:.3f}", f"{t / ray['time']['render_s']:.1f}",
-                         grids.get(scene, "-"), octrees.get(scene, "-")])
+                         grids.get(scene, "-"), octrees.get(scene, "-"), f"{s['accel']['build_s']:.3f}",
+                         f"{s['accel']['memory_bytes'] / max(prims(s), 1):.0f}"])
     table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "cov/cone", "touched/cone",
-           "cand/touched", "kept/touched", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT"], rows)
+           "cand/touched", "kept/touched", "ray s", "cone/ray", "best grid N_IT", "best octree N_IT",
+           "build s", "accel B/prim"], rows)
 
 
 if __name__ == "__main__":
