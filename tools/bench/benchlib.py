@@ -32,11 +32,11 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem}, {platform.system()} {platform.release()}"
 
 
-def render(scene, *args, out_name="bench.exr", timeout=7200):
-    """Runs `conetrace render` and returns its stats JSON."""
+def render(scene, *args, out_name="bench.exr", timeout=7200, binary=None):
+    """Runs `conetrace render` (BIN, or `binary`) and returns its stats JSON."""
     with tempfile.TemporaryDirectory() as d:
         stats = Path(d) / "stats.json"
-        cmd = [str(BIN), "render", str(scene), "-o", str(Path(d) / out_name), "--stats", str(stats), "-q", *map(str, args)]
+        cmd = [str(binary or BIN), "render", str(scene), "-o", str(Path(d) / out_name), "--stats", str(stats), "-q", *map(str, args)]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         if proc.returncode != 0:
             sys.exit(f"failed: {' '.join(cmd)}\n{proc.stderr}")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every benchmark behind BENCHMARKS.md into one log (build Release first: tools/demo or
-# tools/test). Takes about 15 minutes on 2 quiet cores.
+# tools/test). Takes about 10 minutes on 2 quiet cores.
 #   tools/bench/run_all.sh [LOG]
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
