@@ -128,10 +128,12 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
     // Only the faces the apex sees: every axis ray enters the prism through one of them,
     // and the others would only double Embree's filter calls (measured: the closed prism
     // made mount and tetra 1.15x slower, these faces alone are as fast as grown boxes).
-    // Embree's robust mode intersects quads watertight, so a ray through an edge between two
-    // front faces hits one; a ray through an edge with a back face enters no deeper than
-    // that edge, and so cannot reach the polygon's rho-neighbourhood, which lies
-    // vertex_slack inside every face.
+    // A ray through an edge between two front faces must hit one of them: the faces share
+    // their float corners, and Embree's robust mode is meant for exactly that (rays through
+    // the shared edges of neighbours; the conservativeness test aims cones at polygon edges
+    // and vertices). A ray through an edge with a back face enters no deeper than that
+    // edge, so it cannot reach the polygon's rho-neighbourhood, vertex_slack inside every
+    // face.
     for (uint32_t t : prism.quads_facing(apex, 2 * (vertex_slack + origin_slack_))) quads.push_back(base + t);
     prism_prim_.resize(quads.size() / 4, prim);
   }
