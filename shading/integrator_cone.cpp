@@ -8,13 +8,45 @@
 
 namespace ct {
 
+// Every polygon a visible polygon hit could merge with (build_hit_list: same material,
+// normals within 1e-9 in cosine, offsets within 1e-9 of their size) lies within this
+// distance of the hit's plane: 4.5e-5 rad of tilt over at most twice the largest bounding
+// radius, plus the offset tolerance.
+double ConeRenderer::merge_slack(const Scene& scene) {
+  double r = 0;
+  for (const Polygon& p : scene.polygons) r = std::max(r, p.bound_radius);
+  return 1e-4 * r;
+}
+
+// The axial depth behind which nothing can change this cone's hit list, given the hits
+// found so far: a primitive that culling did not return for depths up to D has no point in
+// the cone nearer than D (axially, so its hits are farther than D), so with D >= cutoff it
+// ends up behind the list's end, and with D beyond the far end of each visible polygon's
+// plane (grown by merge_slack_) it cannot merge into one. Infinite while nothing hides the
+// rest, or when a visible polygon's plane is as steep as the cone's rim.
+double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const {
+  if (!std::isfinite(cutoff)) return INFINITY;
+  double settled = cutoff;
+  for (const ConeHit& h : all) {
+    if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
+    const Polygon& p = scene_.polygons[scene_.local_index(h.prim)];
+    const double off = dot(p.normal, scene_.vertices[p.first] - cone.apex);
+    const double nw = dot(p.normal, cone.frame.w);
+    const double nr = std::hypot(dot(p.normal, cone.frame.u), dot(p.normal, cone.frame.v));
+    const double steep = std::fabs(nw) - cone.tan_a * nr;
+    if (!(off * nw > 0) || !(steep > 1e-6 * std::fabs(nw))) return INFINITY;
+    settled = std::max(settled, (std::fabs(off) + merge_slack_) / steep * (1 + 1e-9));
+  }
+  return settled;
+}
+
 PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
       [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
         accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
       },
-      counters, trace);
+      true, counters, trace);
 }
 
 PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32_t> candidates,
@@ -25,7 +57,7 @@ PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32
         cc.candidates += candidates.size();
         for (uint32_t p : candidates) visit(p);
       },
-      counters, trace);
+      false, counters, trace);  // an inherited list knows no depth
 }
 
 PixelResult ConeRenderer::background() const {
@@ -35,7 +67,8 @@ PixelResult ConeRenderer::background() const {
 }
 
 template <class Gather>
-PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& counters, PixelTrace* trace) const {
+PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limited, RenderCounters& counters,
+                                 PixelTrace* trace) const {
   const Cone cone = camera_.primary_cone(x, y);
   const ConeFrame frame = ConeFrame::from(cone);
   ConeCounters cc;
@@ -56,59 +89,97 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, RenderCounters& 
   // lazy is 3-5% faster on the mesh scenes (7 candidates per cone), eager 3-9% faster on
   // rings, and eager spares brute force sorting every primitive for every cone.
   constexpr size_t kEagerInout = 32;
-  thread_local std::vector<uint32_t> arrived;
-  arrived.clear();
-  auto collect = [&](uint32_t prim) { arrived.push_back(prim); };
-  gather(frame, collect, cc);
-  const bool lazy = arrived.size() <= kEagerInout;
-  for (uint32_t prim : arrived) {
-    if (!lazy) {
-      ++cc.inout_tests;
-      if (!cone_may_touch(scene_, frame, prim)) continue;
-    }
-    candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim);
-  }
-  std::sort(candidates.begin(), candidates.end());
+  thread_local std::vector<uint32_t> arrived, seen;
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
-  for (const auto& [near, prim] : candidates) {
-    if (o_.occlusion_cull && near > cutoff) {
-      // Hidden, unless it is a piece of a visible flat surface that it would merge into.
-      // Only polygons merge; and once no visible hit is a polygon, neither this candidate
-      // nor any after it (all nearer bounds beyond the cutoff, which only decreases) can be
-      // kept, so the loop ends.
-      bool visible_polygon = false, merges_into_visible = false;
-      for (const ConeHit& h : all) {
-        if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
-        visible_polygon = true;
-        if (mergeable(scene_, h, prim)) {
-          merges_into_visible = true;
-          break;
-        }
+  // Tests one batch of arrived candidates; cutoff and opaque_union carry over to the next.
+  auto test_arrived = [&] {
+    candidates.clear();
+    const bool lazy = arrived.size() <= kEagerInout;
+    for (uint32_t prim : arrived) {
+      if (!lazy) {
+        ++cc.inout_tests;
+        if (!cone_may_touch(scene_, frame, prim)) continue;
       }
-      if (!visible_polygon) break;
-      if (!merges_into_visible) continue;
+      candidates.emplace_back(near_depth(scene_, prim, frame.apex), prim);
     }
-    if (lazy) {
-      ++cc.inout_tests;
-      if (!cone_may_touch(scene_, frame, prim)) continue;
+    std::sort(candidates.begin(), candidates.end());
+    for (const auto& [near, prim] : candidates) {
+      if (o_.occlusion_cull && near > cutoff) {
+        // Hidden, unless it is a piece of a visible flat surface that it would merge into.
+        // Only polygons merge; and once no visible hit is a polygon, neither this candidate
+        // nor any after it (all nearer bounds beyond the cutoff, which only decreases) can be
+        // kept, so the loop ends.
+        bool visible_polygon = false, merges_into_visible = false;
+        for (const ConeHit& h : all) {
+          if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
+          visible_polygon = true;
+          if (mergeable(scene_, h, prim)) {
+            merges_into_visible = true;
+            break;
+          }
+        }
+        if (!visible_polygon) break;
+        if (!merges_into_visible) continue;
+      }
+      if (lazy) {
+        ++cc.inout_tests;
+        if (!cone_may_touch(scene_, frame, prim)) continue;
+      }
+      ConeHit h;
+      if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
+      all.push_back(h);
+      if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
+      opaque_union |= h.mask;
+      const bool may_hide = o_.composite == CompositeMethod::mask ? opaque_union == kFullMask
+                                                                  : h.coverage >= kFullCoverage && h.mask == kFullMask;
+      if (may_hide) {
+        sorted.assign(all.begin(), all.end());
+        std::sort(sorted.begin(), sorted.end(), [](const ConeHit& a, const ConeHit& b) {
+          return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
+        });
+        // The union is full here, so at least one hit is visible and the list ends at one.
+        const size_t visible = hidden_after(scene_, sorted, o_.composite);
+        cutoff = std::min(cutoff, sorted[visible - 1].depth);
+      }
     }
-    ConeHit h;
-    if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
-    all.push_back(h);
-    if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
-    opaque_union |= h.mask;
-    const bool may_hide = o_.composite == CompositeMethod::mask ? opaque_union == kFullMask
-                                                                : h.coverage >= kFullCoverage && h.mask == kFullMask;
-    if (may_hide) {
-      sorted.assign(all.begin(), all.end());
-      std::sort(sorted.begin(), sorted.end(),
-                [](const ConeHit& a, const ConeHit& b) { return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim); });
-      // The union is full here, so at least one hit is visible and the list ends at one.
-      const size_t visible = hidden_after(scene_, sorted, o_.composite);
-      cutoff = std::min(cutoff, sorted[visible - 1].depth);
-    }
+  };
+  auto collect = [&](uint32_t prim) { arrived.push_back(prim); };
+  // Depth first: culling first stops at the depth that settled the cone of the pixel to
+  // the left, grown by kDepthFirstMargin. The hit list is final if what was found settles
+  // this cone before that depth (settled_depth); otherwise culling runs again over the whole
+  // depth range and the new candidates are tested too. Either way the list is the one a
+  // single pass would build (settled_depth says why). Only the left neighbour, rendered
+  // just before by the same thread within a tile, keeps the counts independent of how
+  // threads share the tiles.
+  struct Settled {
+    const ConeRenderer* owner = nullptr;
+    int x = -2, y = -2;
+    double depth = INFINITY;
+  };
+  thread_local Settled left;
+  constexpr double kDepthFirstMargin = 1.1;
+  const bool depth_first = depth_limited && o_.depth_first && o_.occlusion_cull;
+  const bool predicted = depth_first && left.owner == this && left.x == x - 1 && left.y == y && std::isfinite(left.depth);
+  ConeFrame first = frame;
+  if (predicted) first.z_far = std::min(frame.z_far, left.depth * kDepthFirstMargin);
+  arrived.clear();
+  gather(first, collect, cc);
+  test_arrived();
+  double settled = settled_depth(all, cutoff, frame);
+  if (first.z_far < frame.z_far && !(settled <= first.z_far)) {
+    seen.assign(arrived.begin(), arrived.end());
+    std::sort(seen.begin(), seen.end());
+    arrived.clear();
+    ConeCounters again;  // the repeats are not handed to the in/out test again
+    gather(frame, collect, again);
+    std::erase_if(arrived, [&](uint32_t p) { return std::binary_search(seen.begin(), seen.end(), p); });
+    cc.candidates += arrived.size();
+    ++counters.depth_first_repeats;
+    test_arrived();
+    settled = settled_depth(all, cutoff, frame);
   }
+  if (depth_first) left = {this, x, y, settled};
   counters.of(ConeKind::primary) += cc;
   const uint64_t hit_count = all.size();
   thread_local HitList hits(kMaxHitList);

@@ -53,9 +53,20 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
           if (d > max_diff) max_diff = d, worst_x = x, worst_y = y;
         }
     EXPECT_LE(max_diff, 1e-6) << name << " " << accel_name(k) << " at pixel " << worst_x << "," << worst_y;
-    const ConeCounters a = img.counters.of(ConeKind::primary), b = ref.counters.of(ConeKind::primary);
+    // Depth-first culling changes which hidden candidates get evaluated, not the image;
+    // culling over the whole depth at once evaluates exactly what brute force does.
+    RenderOptions whole = o;
+    whole.depth_first = false;
+    const RenderResult ref_whole = render(scene, *brute, whole, nullptr);
+    const RenderResult img_whole = render(scene, *accel, whole, nullptr);
+    const ConeCounters a = img_whole.counters.of(ConeKind::primary), b = ref_whole.counters.of(ConeKind::primary);
     EXPECT_EQ(a.hits, b.hits) << name << " " << accel_name(k);
     EXPECT_LE(a.candidates, b.candidates) << name << " " << accel_name(k);
+    EXPECT_LE(img.counters.of(ConeKind::primary).candidates, b.candidates) << name << " " << accel_name(k);
+    for (int y = 0; y < res; ++y)
+      for (int x = 0; x < res; ++x)
+        for (int c = 0; c < 4; ++c)
+          ASSERT_EQ(img_whole.film.pixel(x, y)[c], img.film.pixel(x, y)[c]) << name << " depth first at " << x << "," << y;
   }
 }
 
@@ -91,6 +102,77 @@ TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
     expect_same_as_brute(s, 24, "random");
   }
 }
+
+// Depth-first culling stops at the previous cone's settled depth, and must still find every
+// coplanar piece a visible hit merges with: a tilted floor of 1,152 abutting triangles
+// (cones on tile edges merge 2 to 4 of them), spheres above it and a wall behind.
+class DepthFirst : public ::testing::TestWithParam<double> {};
+
+TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
+  Scene s = test::empty_scene(64, 10.0, 40.0);
+  // GetParam(): the floor's slope along the view; small is grazing, where one cone's
+  // footprint spans a wide range of depths.
+  const Vec3 u = normalize(Vec3{1, 0, 0}), v = normalize(Vec3{0, GetParam(), -1}), origin{0, -1, 0};
+  const int n = 24;
+  const double side = 8.0 / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Vec3 a = origin + u * ((i - n / 2) * side) + v * ((j - n / 2) * side);
+      const Vec3 b = a + u * side, c = a + u * side + v * side, d = a + v * side;
+      test::add_polygon(s, {a, b, c});
+      test::add_polygon(s, {a, c, d});
+    }
+  for (int k = 0; k < 6; ++k) test::add_sphere(s, {-2.5 + k, 0.5 + 0.2 * k, 1.0 - 0.3 * k}, 0.3 + 0.05 * k);
+  // Spheres resting on the floor: at their feet a cone sees a visible floor tile in front
+  // and the sphere above it, while coplanar tiles behind the sphere would still merge into
+  // the visible one (settled_depth must reach past them).
+  const Vec3 up = normalize(cross(u, v)) * (cross(u, v).z > 0 ? 1.0 : -1.0);
+  for (int k = 0; k < 8; ++k) {
+    const double r = 0.15 + 0.05 * k;
+    test::add_sphere(s, origin + u * (-3.2 + 0.9 * k) + v * (-2.0 + 0.6 * k) + up * r, r);
+  }
+  // A wall through the floor: cones at its foot see floor tiles in front of it, and the
+  // coplanar tiles behind it would merge into the visible ones.
+  test::add_polygon(s, {{-6, -6, -2}, {6, -6, -2}, {6, 6, -2}, {-6, 6, -2}});
+  s.finalize();
+  RenderOptions o;
+  o.width = o.height = 64;
+  const CameraModel cam = make_camera(s, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
+    const std::unique_ptr<Accel> accel = make_accel(k, s, hints);
+    RenderOptions whole = o;
+    whole.depth_first = false;
+    const RenderResult a = render(s, *accel, o, nullptr), b = render(s, *accel, whole, nullptr);
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << accel_name(k) << " " << x << "," << y;
+    EXPECT_GT(a.counters.merged_hits, 100u) << accel_name(k);
+    // The hit lists themselves, pixel by pixel in row order (so that each cone but the
+    // first of a row is predicted from its left neighbour).
+    const std::unique_ptr<PixelRenderer> pa = make_cone_renderer(s, *accel, cam, o), pb = make_cone_renderer(s, *accel, cam, whole);
+    RenderCounters ca, cb;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        PixelTrace ta, tb;
+        pa->render_pixel(x, y, ca, &ta);
+        pb->render_pixel(x, y, cb, &tb);
+        ASSERT_EQ(ta.hits.size(), tb.hits.size()) << accel_name(k) << " " << x << "," << y;
+        for (size_t i = 0; i < ta.hits.size(); ++i) {
+          ASSERT_EQ(ta.hits[i].prim, tb.hits[i].prim) << accel_name(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].coverage, tb.hits[i].coverage) << accel_name(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].mask, tb.hits[i].mask) << accel_name(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].depth, tb.hits[i].depth) << accel_name(k) << " " << x << "," << y;
+        }
+      }
+    EXPECT_GT(ca.depth_first_repeats, 0u) << accel_name(k);
+    EXPECT_GT(a.counters.depth_first_repeats, 0u) << accel_name(k);
+    EXPECT_EQ(b.counters.depth_first_repeats, 0u) << accel_name(k);
+    EXPECT_LT(a.counters.of(ConeKind::primary).candidates, b.counters.of(ConeKind::primary).candidates) << accel_name(k);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Slopes, DepthFirst, ::testing::Values(1.33, 0.3, 0.08, 0.02));
 
 // Counts mean the same for every strategy (DESIGN.md): candidates are what culling hands to
 // the in/out test, one per primitive handed over; brute force hands over every primitive.

@@ -42,6 +42,7 @@ struct RenderArgs {
   int warnock_stop_unchanged = 0;
   bool no_warnock_opaque = false;
   bool no_occlusion_cull = false;
+  bool no_depth_first = false;
   bool quiet = false;
   CLI::Option* spp_option = nullptr;
 };

@@ -126,6 +126,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-occlusion-cull", a.no_occlusion_cull,
               "Test every candidate, also those hidden behind the hits found so far (same image, slower; "
               "counts every primitive each cone touches)");
+  r->add_flag("--no-depth-first", a.no_depth_first,
+              "Cull each primary cone over its whole depth at once (default: first up to the depth that "
+              "settled the previous cone, again over the whole depth only if that does not settle it; same image)");
   r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
@@ -146,6 +149,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.shadows = !a.no_shadows;
   o.phong_clamp = !a.no_phong_clamp;
   o.occlusion_cull = !a.no_occlusion_cull;
+  o.depth_first = !a.no_depth_first;
   o.warnock = a.warnock;
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;
