@@ -61,4 +61,28 @@ struct ConeFrame {
   }
 };
 
+// Where a cone meets the plane through `point` with unit `normal`. When the plane lies
+// ahead of the apex and is steeper than the cone's rim (|n.w| > tan a |n x w|, by a margin of
+// 1e-6 of |n.w|), the cone cuts an ellipse from it, whose points lie at axial depths from
+// `near` to `far`; the axis crosses it at `axis`. `distance` is the apex's distance from
+// the plane and `steep` the rate at which `far` grows with it (far = distance / steep).
+struct ConePlaneSpan {
+  bool bounded = false;
+  double axis = 0, near = 0, far = INFINITY, distance = 0, steep = 0;
+};
+inline ConePlaneSpan cone_plane_span(const ConeFrame& cone, const Vec3& normal, const Vec3& point) {
+  ConePlaneSpan s;
+  const double h = dot(normal, point - cone.apex);
+  const double nw = dot(normal, cone.frame.w);
+  const double nr = std::hypot(dot(normal, cone.frame.u), dot(normal, cone.frame.v));
+  s.steep = std::fabs(nw) - cone.tan_a * nr;
+  if (!(h * nw > 0) || !(s.steep > 1e-6 * std::fabs(nw))) return s;
+  s.bounded = true;
+  s.distance = std::fabs(h);
+  s.axis = h / nw;
+  s.near = s.distance / (std::fabs(nw) + cone.tan_a * nr);
+  s.far = s.distance / s.steep;
+  return s;
+}
+
 }  // namespace ct

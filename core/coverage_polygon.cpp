@@ -173,12 +173,9 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   size = std::sqrt(size);
   for (int i = 1; i < n; ++i)
     if (std::fabs(dot(normal, v[i] - o)) > 1e-9 * size) return false;
-  const double h = dot(normal, o - cone.apex);
-  const double nw = dot(normal, cone.frame.w);
-  const double nr = std::hypot(dot(normal, cone.frame.u), dot(normal, cone.frame.v));
-  const double steep = std::fabs(nw) - cone.tan_a * nr;
-  if (!(h * nw > 0) || !(steep > 1e-6 * std::fabs(nw))) return false;
-  const double t_c = h / nw, t_min = std::fabs(h) / (std::fabs(nw) + cone.tan_a * nr), t_max = std::fabs(h) / steep;
+  const ConePlaneSpan span = cone_plane_span(cone, normal, o);
+  if (!span.bounded) return false;
+  const double t_c = span.axis, t_min = span.near, t_max = span.far;
   if (cone.z_near > 0 && !(t_min > cone.z_near * (1 + 1e-9))) return false;
   const double reach2 = (sqr(t_max - t_min) + sqr(t_max * cone.tan_a)) * (1 + 1e-6) + sqr(1e-9 * (size + t_max));
   const Vec3 c = cone.apex + cone.frame.w * t_c;

@@ -30,12 +30,9 @@ double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutof
   for (const ConeHit& h : all) {
     if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
     const Polygon& p = scene_.polygons[scene_.local_index(h.prim)];
-    const double off = dot(p.normal, scene_.vertices[p.first] - cone.apex);
-    const double nw = dot(p.normal, cone.frame.w);
-    const double nr = std::hypot(dot(p.normal, cone.frame.u), dot(p.normal, cone.frame.v));
-    const double steep = std::fabs(nw) - cone.tan_a * nr;
-    if (!(off * nw > 0) || !(steep > 1e-6 * std::fabs(nw))) return INFINITY;
-    settled = std::max(settled, (std::fabs(off) + merge_slack_) / steep * (1 + 1e-9));
+    const ConePlaneSpan span = cone_plane_span(cone, p.normal, scene_.vertices[p.first]);
+    if (!span.bounded) return INFINITY;
+    settled = std::max(settled, (span.distance + merge_slack_) / span.steep * (1 + 1e-9));
   }
   return settled;
 }
