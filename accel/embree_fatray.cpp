@@ -51,18 +51,6 @@ void prism_filter(const RTCFilterFunctionNArguments* args) {
   args->valid[0] = 0;
 }
 
-// A degenerate polygon (no area and no length in its plane) is fattened as its box.
-FatPrism box_prism(const Box3& b) {
-  FatPrism p;
-  p.ring = 4;
-  for (double z : {b.lo.z, b.hi.z})
-    for (const auto& [x, y] : {std::pair{b.lo.x, b.lo.y}, {b.hi.x, b.lo.y}, {b.hi.x, b.hi.y}, {b.lo.x, b.hi.y}})
-      p.points.push_back({x, y, z});
-  p.faces = {{{1, 0, 0}, b.hi.x}, {{-1, 0, 0}, -b.lo.x}, {{0, 1, 0}, b.hi.y},
-             {{0, -1, 0}, -b.lo.y}, {{0, 0, 1}, b.hi.z}, {{0, 0, -1}, -b.lo.z}};
-  return p;
-}
-
 double max_abs(const Box3& b) {
   return std::fmax(std::fmax(std::fmax(std::fabs(b.lo.x), std::fabs(b.hi.x)), std::fmax(std::fabs(b.lo.y), std::fabs(b.hi.y))),
                    std::fmax(std::fabs(b.lo.z), std::fabs(b.hi.z)));
@@ -116,7 +104,7 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
     const double rho = rho_at(length(far)) + vertex_slack;
     FatPrism prism;
     if (!make_fat_prism({scene.polygon_vertices(poly), poly.count}, poly.normal, rho, &prism)) {
-      prism = box_prism({box.lo - Vec3{rho, rho, rho}, box.hi + Vec3{rho, rho, rho}});
+      prism = make_box_prism({box.lo - Vec3{rho, rho, rho}, box.hi + Vec3{rho, rho, rho}});
       ++box_fallbacks_;
     }
     // An apex inside (or at rounding distance of) the prism may see no face before the

@@ -101,6 +101,18 @@ bool make_fat_prism(std::span<const Vec3> vertices, const Vec3& normal, double r
   return true;
 }
 
+FatPrism make_box_prism(const Box3& b) {
+  FatPrism p;
+  p.ring = 4;
+  for (double z : {b.lo.z, b.hi.z})
+    for (const auto& [x, y] : {std::pair{b.lo.x, b.lo.y}, {b.hi.x, b.lo.y}, {b.hi.x, b.hi.y}, {b.lo.x, b.hi.y}})
+      p.points.push_back({x, y, z});
+  // The sides in ring order (the edges at y = lo, x = hi, y = hi, x = lo), top, bottom.
+  p.faces = {{{0, -1, 0}, -b.lo.y}, {{1, 0, 0}, b.hi.x}, {{0, 1, 0}, b.hi.y},
+             {{-1, 0, 0}, -b.lo.x}, {{0, 0, 1}, b.hi.z}, {{0, 0, -1}, -b.lo.z}};
+  return p;
+}
+
 std::vector<uint32_t> FatPrism::quads() const {
   std::vector<uint32_t> q;
   const uint32_t m = ring;

@@ -22,7 +22,9 @@ struct FatPrism {
   // Two rings of `ring` points each: the bottom cap, then the top cap, same order, convex.
   std::vector<Vec3> points;
   uint32_t ring = 0;
-  // Half-spaces whose intersection is the prism: dot(normal, p) <= offset.
+  // Half-spaces whose intersection is the prism: dot(normal, p) <= offset. The sides
+  // first, face i between ring points i and i + 1, then the top cap, then the bottom cap
+  // (quads_facing relies on this order).
   struct Face {
     Vec3 normal;
     double offset;
@@ -43,5 +45,8 @@ struct FatPrism {
 // rho > 0. False if the polygon is degenerate (its hull in the plane has no area and no
 // length): the caller falls back to a grown box.
 bool make_fat_prism(std::span<const Vec3> vertices, const Vec3& normal, double rho, FatPrism* out);
+
+// The same solid for a box, in the same layout (the fallback for degenerate polygons).
+FatPrism make_box_prism(const Box3& box);
 
 }  // namespace ct

@@ -128,6 +128,65 @@ TEST(FatPrism, QuadsCloseUp) {
   }
 }
 
+// Whether the segment from o to q crosses the quad (two triangles; a quad whose last two
+// indices are equal is one), in double with a hair of tolerance.
+bool segment_crosses_quad(const Vec3& o, const Vec3& q, const Vec3* c) {
+  auto triangle = [&](const Vec3& a, const Vec3& b, const Vec3& d) {
+    const Vec3 dir = q - o, e1 = b - a, e2 = d - a, pv = cross(dir, e2);
+    const double det = dot(e1, pv);
+    if (std::fabs(det) < 1e-300) return false;
+    const Vec3 tv = o - a;
+    const double u = dot(tv, pv) / det, qv_dot = dot(dir, cross(tv, e1)) / det, t = dot(e2, cross(tv, e1)) / det;
+    const double tol = 1e-9;
+    return u >= -tol && qv_dot >= -tol && u + qv_dot <= 1 + tol && t >= -tol && t <= 1 + tol;
+  };
+  return triangle(c[0], c[1], c[3]) || triangle(c[2], c[3], c[1]);
+}
+
+// A ray from an eye outside the prism to any point inside enters through a quad the eye
+// sees: quads_facing drops only faces no such ray can cross first. Polygon prisms and the
+// box fallback alike (it must list its faces in the same order).
+TEST(FatPrism, FacingQuadsCatchEveryRayFromTheEye) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> g;
+  int rays = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    FatPrism prism;
+    if (trial % 3 == 0) {
+      const Vec3 lo{g(rng), g(rng), g(rng)};
+      prism = make_box_prism({lo, lo + Vec3{0.1 + u01(rng), 0.1 + u01(rng), 0.1 + u01(rng)}});
+    } else {
+      const std::vector<Vec3> poly = random_polygon(rng, trial % 5);
+      ASSERT_TRUE(make_fat_prism(poly, newell_normal(poly), 0.05 * length(poly[1] - poly[0]) + 1e-6, &prism));
+    }
+    Vec3 centre;
+    for (const Vec3& p : prism.points) centre += p / static_cast<double>(prism.points.size());
+    double size = 0;
+    for (const Vec3& p : prism.points) size = std::max(size, length(p - centre));
+    Vec3 eye;
+    do eye = centre + normalize(Vec3{g(rng), g(rng), g(rng)}) * size * (1.01 + 5 * u01(rng));
+    while (prism.contains(eye, 0));
+    const std::vector<uint32_t> q = prism.quads_facing(eye, 0);
+    for (int k = 0; k < 50; ++k) {
+      // A point inside: a random convex combination of the corners.
+      Vec3 target;
+      double sum = 0;
+      std::vector<double> w(prism.points.size());
+      for (double& x : w) sum += x = -std::log(u01(rng));
+      for (size_t i = 0; i < w.size(); ++i) target += prism.points[i] * (w[i] / sum);
+      bool crossed = false;
+      for (size_t f = 0; f < q.size() && !crossed; f += 4) {
+        const Vec3 c[4] = {prism.points[q[f]], prism.points[q[f + 1]], prism.points[q[f + 2]], prism.points[q[f + 3]]};
+        crossed = segment_crosses_quad(eye, target, c);
+      }
+      ASSERT_TRUE(crossed) << "trial " << trial << " ray " << k << (trial % 3 == 0 ? " (box)" : "");
+      ++rays;
+    }
+  }
+  EXPECT_EQ(rays, 600 * 50);
+}
+
 TEST(FatPrism, RefusesAPointPolygon) {
   const Vec3 p{1, 2, 3};
   FatPrism prism;
