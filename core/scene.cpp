@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/plane_groups.h"
+
 namespace ct {
 
 uint32_t Scene::material_of(uint32_t prim) const {
@@ -67,6 +69,7 @@ void Scene::finalize() {
     for (uint32_t i = 0; i < p.count; ++i) r2 = std::fmax(r2, length_squared(v[i] - c));
     p.bound_radius = std::sqrt(r2);
   }
+  assign_plane_groups(*this);
 }
 
 Box3 Scene::prim_bounds(uint32_t prim) const {

@@ -53,6 +53,9 @@ struct Sphere {
   uint32_t material = 0;
 };
 
+// Polygon::plane_group of a polygon that merges with no other (core/plane_groups.h).
+constexpr uint32_t kNoPlaneGroup = UINT32_MAX;
+
 // A planar polygon (triangles included) over the scene's vertex pool.
 struct Polygon {
   uint32_t first = 0;  // index of the first vertex in Scene::vertices
@@ -63,6 +66,7 @@ struct Polygon {
   Vec3 bound_center;                // bounding sphere, set by finalize()
   double bound_radius = 0;
   bool convex = false;              // set by finalize(); enables the edge-plane in/out test
+  uint32_t plane_group = kNoPlaneGroup;  // set by finalize(): see core/plane_groups.h
 };
 
 struct Plane {
@@ -107,7 +111,8 @@ struct Scene {
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 
-  // Computes polygon normals and bounding spheres. Loaders call it once at the end.
+  // Computes polygon normals, bounding spheres and plane groups. Loaders call it once at
+  // the end.
   void finalize();
   // Bounds of one finite primitive (a sphere or a polygon; not a plane).
   Box3 prim_bounds(uint32_t prim) const;

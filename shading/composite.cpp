@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "core/plane_groups.h"
+
 namespace ct {
 
 const char* composite_name(CompositeMethod m) { return m == CompositeMethod::mask ? "mask" : "scalar"; }
@@ -14,18 +16,6 @@ namespace {
 // in which an accelerator delivered the candidates.
 bool closer(const ConeHit& a, const ConeHit& b) {
   return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
-}
-
-// Same plane (normals parallel, offsets equal to a relative tolerance) and same material.
-bool coplanar_same_material(const Scene& scene, uint32_t a, uint32_t b) {
-  if (scene.kind(a) != PrimKind::polygon || scene.kind(b) != PrimKind::polygon) return false;
-  const Polygon& pa = scene.polygons[scene.local_index(a)];
-  const Polygon& pb = scene.polygons[scene.local_index(b)];
-  if (pa.material != pb.material) return false;
-  if (std::fabs(dot(pa.normal, pb.normal)) < 1.0 - 1e-9) return false;
-  const double offset = dot(pa.normal, scene.vertices[pb.first] - scene.vertices[pa.first]);
-  const double scale = std::max(pa.bound_radius, pb.bound_radius);
-  return std::fabs(offset) <= 1e-9 * scale;
 }
 
 }  // namespace
@@ -66,23 +56,29 @@ size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, Comp
   return sorted.size();
 }
 
-bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim) { return coplanar_same_material(scene, a.prim, prim); }
+bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim) { return may_merge(scene, a.prim, prim); }
 
 void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, HitList* out,
                     uint64_t* merges) {
   std::sort(all.begin(), all.end(), closer);
   out->clear();
   // Merge in depth order into the nearest hit of each flat surface. A sample point on a
-  // shared edge may land in both masks, so a couple of common bits are allowed.
+  // shared edge may land in both masks, so a couple of common bits are allowed. Only hits
+  // of polygons with a plane group can merge (most hits on curved tessellations have none),
+  // so only those kept so far are compared.
+  thread_local std::vector<std::pair<uint32_t, size_t>> grouped;  // (plane group, index) of kept hits
+  grouped.clear();
   size_t kept = 0;
   bool any_merge = false;
   for (size_t i = 0; i < all.size(); ++i) {
     const ConeHit h = all[i];
+    const uint32_t group = plane_group_of(scene, h.prim);
     bool merged = false;
-    if (scene.kind(h.prim) == PrimKind::polygon) {
-      for (size_t j = 0; j < kept && !merged; ++j) {
+    if (group != kNoPlaneGroup) {
+      for (const auto& [kept_group, j] : grouped) {
         ConeHit& k = all[j];
-        if (!coplanar_same_material(scene, k.prim, h.prim) || std::popcount(k.mask & h.mask) > 2) continue;
+        if (kept_group != group || !coplanar_same_material(scene, k.prim, h.prim) || std::popcount(k.mask & h.mask) > 2)
+          continue;
         const double w = k.coverage + h.coverage;
         k.point = (k.point * k.coverage + h.point * h.coverage) / w;
         k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
@@ -92,10 +88,14 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
         k.mask |= h.mask;
         merged = true;
         if (merges) ++*merges;
+        break;
       }
     }
     any_merge |= merged;
-    if (!merged) all[kept++] = h;
+    if (!merged) {
+      if (group != kNoPlaneGroup) grouped.emplace_back(group, kept);
+      all[kept++] = h;
+    }
   }
   all.resize(kept);
   // A merged hit's depth moves within its surface: restore the order before truncating.
