@@ -10,6 +10,7 @@ add_library(ct_coverage STATIC
   coverage_polygon.cpp
   coverage_approx.cpp
   coverage_mask.cpp
+  coverage_mask_avx2.cpp
   coverage_cap.cpp
   coverage_disk.cpp
   coverage_polygon_clip.cpp)

@@ -315,6 +315,10 @@ void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]);
 CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& test);
 CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p);
 CoverageMask polygon_mask(const ConeFrame& cone, const ProjectedPolygon& poly);
+// The builders test four samples per instruction (AVX2) where the CPU can, else two (SSE2),
+// else one; the bits are the same. This turns the four-lane path off or back on (for the
+// tests, which check every path) and returns whether it is now on.
+bool use_avx2_masks(bool enable);
 
 // Any per-sample test, one sample at a time (the reference for the builders above).
 template <class Inside>

@@ -9,17 +9,20 @@
 // the last few spreads makes that once per spread rather than once per mask.
 //
 // The mask builders test two samples per instruction (SSE2, part of every x86-64; other
-// targets take the scalar loop), with exactly the arithmetic of the per-sample tests in
+// targets take the scalar loop), or four where the CPU has AVX2 (coverage_mask_avx2.cpp),
+// with exactly the arithmetic of the per-sample tests in
 // coverage_detail.h, so the bits are the same either way. Intrinsics rather than loops left
 // to the vectorizer: GCC 12 at -O3 does not vectorize these loops for plain x86-64 (under
 // the default -ftrapping-math it will not if-convert the comparisons; with vector-extension
 // types it normalizes each comparison's lanes through integer registers).
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
 #include "core/coverage_detail.h"
+#include "core/coverage_mask_avx2.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -257,6 +260,22 @@ void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]) {
   for (int i = 0; i < kMaskSamples; ++i) out[i] = {s.x[i], s.y[i]};
 }
 
+namespace {
+
+std::atomic<bool>& avx2_switch() {
+  static std::atomic<bool> on{avx2_masks_available()};
+  return on;
+}
+
+bool avx2_on() { return avx2_switch().load(std::memory_order_relaxed); }
+
+}  // namespace
+
+bool use_avx2_masks(bool enable) {
+  avx2_switch().store(enable && avx2_masks_available());
+  return avx2_on();
+}
+
 #if defined(__SSE2__)
 
 namespace {
@@ -289,6 +308,7 @@ inline CoverageMask pack_lanes(const D2 lanes[kPairs]) {
 
 CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& t) {
   const MaskSampleSet& s = mask_sample_set(cone);
+  if (avx2_on()) return sphere_mask_avx2(s, t);
   const D2 tx = _mm_set1_pd(t.tx), ty = _mm_set1_pd(t.ty), z = _mm_set1_pd(t.z), two_z = _mm_set1_pd(2.0 * t.z);
   const D2 c = _mm_set1_pd(t.c), tl2 = _mm_set1_pd(t.tl2), zero = _mm_setzero_pd();
   CoverageMask m = 0;
@@ -304,6 +324,7 @@ CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& t) {
 
 CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p) {
   const MaskSampleSet& s = mask_sample_set(cone);
+  if (avx2_on()) return plane_mask_avx2(s, p, cone.tan_a);
   const D2 mx = _mm_set1_pd(p.mx), my = _mm_set1_pd(p.my), mz = _mm_set1_pd(p.mz);
   const D2 tan_a = _mm_set1_pd(cone.tan_a), zero = _mm_setzero_pd();
   CoverageMask m = 0;
@@ -342,10 +363,7 @@ CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p) {
 // partly over the cone has one or two edges crossing the samples and the others beyond them.
 namespace {
 
-struct EdgeTest {
-  double lo_x, lo_y, hi_y, dx, dy;
-  bool straddle_only;
-};
+using EdgeTest = MaskEdge;
 
 // Classifies the polygon's edges; returns how many need testing (at most n, into `out`).
 int mask_edges(const MaskSampleSet& s, const ProjectedPolygon& poly, EdgeTest* out) {
@@ -427,6 +445,7 @@ CoverageMask polygon_mask(const ConeFrame& cone, const ProjectedPolygon& poly) {
   }
   const int m = mask_edges(s, poly, edges);
   if (m == 0) return 0;
+  if (avx2_on()) return polygon_mask_avx2(s, edges, m);
 #if defined(__SSE2__)
   D2 parity[kPairs];
   for (int e = 0; e < m; e += 2) {

@@ -147,77 +147,94 @@ TEST(CoverageMask, AbuttingTrianglesHaveDisjointMasksCoveringTheirUnion) {
 
 // The mask builders (two samples per instruction, edge by edge for polygons, with exact
 // shortcuts) against the per-sample tests they replace, bit for bit.
-TEST(CoverageMask, BuildersEqualThePerSampleTests) {
-  using namespace coverage_detail;
-  testcfg::Rng rng(45);
-  int spheres = 0, planes = 0, polygons = 0;
-  for (int i = 0; i < 6000; ++i) {
-    const double a_min = i % 3 == 0 ? 1e-9 : 1e-6;
-    const auto sc = testcfg::random_sphere(rng, a_min, 1.4);
-    const SphereView sv = view_sphere(sc.cone, sc.center, sc.radius);
-    if (!sv.apex_inside && sc.cone.tan_a > 0) {
-      const SphereSampleTest t(sc.cone, sv);
-      ASSERT_EQ(sphere_mask(sc.cone, t), build_mask(sc.cone, t)) << i;
-      ++spheres;
-    }
-    const auto pc = testcfg::random_plane(rng, a_min, 1.4);
-    const PlaneView pv = view_plane(pc.cone, pc.point, pc.normal);
-    if (!pv.on_plane && pc.cone.tan_a > 0) {
-      ASSERT_EQ(plane_mask(pc.cone, pv),
-                build_mask(pc.cone, [&](TangentPoint q) { return plane_contains(pc.cone, pv, q); })) << i;
-      ++planes;
-    }
-    const auto gc = testcfg::random_polygon(rng, a_min, 1.4);
-    ProjectedPolygon poly;
-    project_polygon(gc.cone, gc.v.data(), static_cast<int>(gc.v.size()), poly);
-    if (poly.size() >= 3) {
-      ASSERT_EQ(polygon_mask(gc.cone, poly), build_mask(gc.cone, PolygonSampleTest(poly))) << i << " " << gc.kind;
-      ++polygons;
-    }
+// Runs `body` once on each path of the mask builders this CPU has: two lanes (SSE2), and
+// four (AVX2) where available; restores the default afterwards.
+template <class Body>
+void on_every_mask_path(Body&& body) {
+  const bool default_avx2 = coverage_detail::use_avx2_masks(true);
+  for (bool avx2 : {false, true}) {
+    if (coverage_detail::use_avx2_masks(avx2) != avx2) continue;  // no AVX2 here
+    SCOPED_TRACE(avx2 ? "AVX2" : "SSE2");
+    body();
   }
-  EXPECT_GT(spheres, 5000);
-  EXPECT_GT(planes, 5000);
-  EXPECT_GT(polygons, 3000);
+  coverage_detail::use_avx2_masks(default_avx2);
+}
+
+TEST(CoverageMask, BuildersEqualThePerSampleTests) {
+  on_every_mask_path([] {
+    using namespace coverage_detail;
+    testcfg::Rng rng(45);
+    int spheres = 0, planes = 0, polygons = 0;
+    for (int i = 0; i < 6000; ++i) {
+      const double a_min = i % 3 == 0 ? 1e-9 : 1e-6;
+      const auto sc = testcfg::random_sphere(rng, a_min, 1.4);
+      const SphereView sv = view_sphere(sc.cone, sc.center, sc.radius);
+      if (!sv.apex_inside && sc.cone.tan_a > 0) {
+        const SphereSampleTest t(sc.cone, sv);
+        ASSERT_EQ(sphere_mask(sc.cone, t), build_mask(sc.cone, t)) << i;
+        ++spheres;
+      }
+      const auto pc = testcfg::random_plane(rng, a_min, 1.4);
+      const PlaneView pv = view_plane(pc.cone, pc.point, pc.normal);
+      if (!pv.on_plane && pc.cone.tan_a > 0) {
+        ASSERT_EQ(plane_mask(pc.cone, pv),
+                  build_mask(pc.cone, [&](TangentPoint q) { return plane_contains(pc.cone, pv, q); })) << i;
+        ++planes;
+      }
+      const auto gc = testcfg::random_polygon(rng, a_min, 1.4);
+      ProjectedPolygon poly;
+      project_polygon(gc.cone, gc.v.data(), static_cast<int>(gc.v.size()), poly);
+      if (poly.size() >= 3) {
+        ASSERT_EQ(polygon_mask(gc.cone, poly), build_mask(gc.cone, PolygonSampleTest(poly))) << i << " " << gc.kind;
+        ++polygons;
+      }
+    }
+    EXPECT_GT(spheres, 5000);
+    EXPECT_GT(planes, 5000);
+    EXPECT_GT(polygons, 3000);
+  });
 }
 
 // The polygon builder's shortcuts (edges beyond the samples' bounding box: skipped, or only
 // their straddle test) at and around their thresholds, and edges through samples.
 TEST(CoverageMask, PolygonShortcutsAreExactAtTheirThresholds) {
-  using namespace coverage_detail;
-  testcfg::Rng rng(46);
-  int tested = 0, nonempty = 0;
-  for (double a : {1e-9, 2e-4, 0.05, 0.3, 1.2}) {
-    const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
-    const MaskSampleSet& s = mask_sample_set(cone);
-    const MaskSampleSet box = s;  // (the reference may be evicted below)
-    for (int trial = 0; trial < 400; ++trial) {
-      // A quadrilateral with one near-vertical side just beyond (or just inside) the box's
-      // right or left side, or through a sample; the others far out or through the disk.
-      const double offs[] = {0.0, 1e-16, -1e-16, 1e-14, -1e-14, 1e-12, -1e-12, 1e-11, 1e-9, -1e-9, 1e-3};
-      const double off = offs[rng.integer(0, 10)] * (rng.chance(0.5) ? 1 : std::fabs(box.x_max) + 1);
-      const int pick = rng.integer(0, 3);
-      const int si = rng.integer(0, kMaskSamples - 1);
-      double x_side = pick == 0 ? box.x_max + off : pick == 1 ? box.x_min - off : box.x[si] + off;
-      const double tilt = rng.chance(0.5) ? 0.0 : rng.uniform(-1e-9, 1e-9);
-      const double y0 = rng.uniform(-1.5, 0.5), y1 = rng.uniform(y0, 1.5);
-      const double far = rng.chance(0.5) ? -1.2 : rng.uniform(-1.2, 1.2);
-      const double far2 = pick == 1 ? -far : far;
-      ProjectedPolygon poly;
-      TangentPoint* p = poly.resize(4);
-      const bool flip = rng.chance(0.5);
-      p[0] = {x_side, y0};
-      p[1] = {x_side + tilt, y1};
-      p[2] = {far2, y1 + rng.uniform(-0.3, 0.3)};
-      p[3] = {far2 * rng.uniform(0.5, 1.0), y0 + rng.uniform(-0.3, 0.3)};
-      if (flip) std::swap(p[1], p[3]);
-      const CoverageMask fast = polygon_mask(cone, poly), ref = build_mask(cone, PolygonSampleTest(poly));
-      ASSERT_EQ(fast, ref) << a << " " << trial;
-      ++tested;
-      nonempty += ref != 0;
+  on_every_mask_path([] {
+    using namespace coverage_detail;
+    testcfg::Rng rng(46);
+    int tested = 0, nonempty = 0;
+    for (double a : {1e-9, 2e-4, 0.05, 0.3, 1.2}) {
+      const ConeFrame cone = make_cone(a, {0, 0, 0}, {0, 0, 1});
+      const MaskSampleSet& s = mask_sample_set(cone);
+      const MaskSampleSet box = s;  // (the reference may be evicted below)
+      for (int trial = 0; trial < 400; ++trial) {
+        // A quadrilateral with one near-vertical side just beyond (or just inside) the box's
+        // right or left side, or through a sample; the others far out or through the disk.
+        const double offs[] = {0.0, 1e-16, -1e-16, 1e-14, -1e-14, 1e-12, -1e-12, 1e-11, 1e-9, -1e-9, 1e-3};
+        const double off = offs[rng.integer(0, 10)] * (rng.chance(0.5) ? 1 : std::fabs(box.x_max) + 1);
+        const int pick = rng.integer(0, 3);
+        const int si = rng.integer(0, kMaskSamples - 1);
+        double x_side = pick == 0 ? box.x_max + off : pick == 1 ? box.x_min - off : box.x[si] + off;
+        const double tilt = rng.chance(0.5) ? 0.0 : rng.uniform(-1e-9, 1e-9);
+        const double y0 = rng.uniform(-1.5, 0.5), y1 = rng.uniform(y0, 1.5);
+        const double far = rng.chance(0.5) ? -1.2 : rng.uniform(-1.2, 1.2);
+        const double far2 = pick == 1 ? -far : far;
+        ProjectedPolygon poly;
+        TangentPoint* p = poly.resize(4);
+        const bool flip = rng.chance(0.5);
+        p[0] = {x_side, y0};
+        p[1] = {x_side + tilt, y1};
+        p[2] = {far2, y1 + rng.uniform(-0.3, 0.3)};
+        p[3] = {far2 * rng.uniform(0.5, 1.0), y0 + rng.uniform(-0.3, 0.3)};
+        if (flip) std::swap(p[1], p[3]);
+        const CoverageMask fast = polygon_mask(cone, poly), ref = build_mask(cone, PolygonSampleTest(poly));
+        ASSERT_EQ(fast, ref) << a << " " << trial;
+        ++tested;
+        nonempty += ref != 0;
+      }
     }
-  }
-  EXPECT_EQ(tested, 2000);
-  EXPECT_GT(nonempty, 500);
+    EXPECT_EQ(tested, 2000);
+    EXPECT_GT(nonempty, 500);
+  });
 }
 
 // The cached positions (two samples at a time) equal the one-at-a-time reference bit for
