@@ -76,9 +76,21 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   // does not depend on the order the candidates arrived in, so brute force, every culling
   // strategy and the Warnock lists give the same hit lists.
   thread_local std::vector<std::pair<double, uint32_t>> candidates;
-  thread_local std::vector<ConeHit> all, sorted;
+  thread_local std::vector<ConeHit> all;
+  // The opaque hits so far in depth order (as build_hit_list orders them: depth, then id),
+  // with what hidden_after reads of them. Kept sorted as hits arrive, so that finding the
+  // cutoff costs one pass over them, not a sort of every hit per hit: a cone over a
+  // sub-pixel sphereflake has dozens of hits, and re-sorting them all was quadratic.
+  struct OpaqueHit {
+    double depth;
+    uint32_t prim;
+    CoverageMask mask;
+    bool full_cover;  // covers the whole cone (what scalar compositing hides behind)
+  };
+  thread_local std::vector<OpaqueHit> opaque;
   candidates.clear();
   all.clear();
+  opaque.clear();
   // When to run the quick in/out test. With a few candidates (Embree culling on most
   // scenes) all of them are sorted and tested lazily, front to back, so that hidden ones
   // are never tested; with many (brute force, rings' 181 per cone, big Warnock lists)
@@ -128,16 +140,28 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
       all.push_back(h);
       if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
       opaque_union |= h.mask;
-      const bool may_hide = o_.composite == CompositeMethod::mask ? opaque_union == kFullMask
-                                                                  : h.coverage >= kFullCoverage && h.mask == kFullMask;
-      if (may_hide) {
-        sorted.assign(all.begin(), all.end());
-        std::sort(sorted.begin(), sorted.end(), [](const ConeHit& a, const ConeHit& b) {
-          return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
-        });
-        // The union is full here, so at least one hit is visible and the list ends at one.
-        const size_t visible = hidden_after(scene_, sorted, o_.composite);
-        cutoff = std::min(cutoff, sorted[visible - 1].depth);
+      const OpaqueHit entry{h.depth, h.prim, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask};
+      opaque.insert(std::upper_bound(opaque.begin(), opaque.end(), entry,
+                                     [](const OpaqueHit& a, const OpaqueHit& b) {
+                                       return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
+                                     }),
+                    entry);
+      // The cutoff is where hidden_after would end the list of every hit so far: at the
+      // opaque hit that completes the union of masks (mask compositing) or at the first
+      // opaque full cover (scalar). A hit behind the cutoff leaves it where it is.
+      if (!(h.depth < cutoff)) continue;
+      if (o_.composite == CompositeMethod::mask) {
+        if (opaque_union != kFullMask) continue;
+        CoverageMask covered = 0;
+        for (const OpaqueHit& o : opaque) {
+          covered |= o.mask;
+          if (covered == kFullMask) {
+            cutoff = o.depth;
+            break;
+          }
+        }
+      } else if (entry.full_cover) {
+        cutoff = h.depth;
       }
     }
   };
