@@ -147,8 +147,13 @@ bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound
 
 namespace {
 
-// Below this many vertices projecting is as cheap as the test that would skip it.
+// Below this many vertices projecting is as cheap as the test that would skip it, unless
+// the polygon is far wider than the cone where it is (a floor under the scene, seen in
+// most pixels): projecting that one means clipping it to the wide pyramid. Its first two
+// edges both longer than kHoldsConeMinWidth cone radii at its first vertex say so (a long
+// thin facet, which cannot hold the cone, fails on its short edge).
 constexpr int kHoldsConeMinVertices = 8;
+constexpr double kHoldsConeMinWidth = 16.0;
 
 double sqr(double x) { return x * x; }
 
@@ -200,6 +205,12 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   return inside;
 }
 
+bool worth_testing_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
+  if (n >= kHoldsConeMinVertices) return true;
+  const double reach = kHoldsConeMinWidth * cone.tan_a * length(v[0] - cone.apex);
+  return length_squared(v[1] - v[0]) > sqr(reach) && length_squared(v[2] - v[1]) > sqr(reach);
+}
+
 }  // namespace
 
 Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
@@ -211,7 +222,8 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     out.mask = want_mask && out.fraction > 0 ? kFullMask : 0;
     return out;
   }
-  if (n >= kHoldsConeMinVertices && method == CoverageMethod::exact && polygon_holds_cone(cone, vertices, n)) {
+  if (method == CoverageMethod::exact && worth_testing_holds_cone(cone, vertices, n) &&
+      polygon_holds_cone(cone, vertices, n)) {
     out.fraction = 1.0;
     out.mask = want_mask ? kFullMask : 0;
     return out;

@@ -53,14 +53,17 @@ TEST(CoveragePolygon, BigPolygonsHoldingTheConeMatchTheOracle) {
   std::normal_distribution<double> g;
   int full = 0, partial = 0;
   for (int i = 0; i < 2000; ++i) {
-    const int teeth = 4 + static_cast<int>(rng() % 33);  // 8 .. 144 vertices
-    const bool gear = i % 2;
+    // 4 .. 144 vertices (the shortcut's size test for fewer than 8, its vertex count above),
+    // and some triangles.
+    const int teeth = 2 + static_cast<int>(rng() % 35);
+    const bool gear = i % 2 && teeth > 2, triangle = i % 7 == 3;
     const Vec3 centre{g(rng) * 10, g(rng) * 10, g(rng) * 10};
     const Frame f = Frame::from_w(normalize(Vec3{g(rng), g(rng), g(rng)}));
     const double radius = std::exp(std::log(1e-3) + std::log(1e6) * u(rng));
     std::vector<Vec3> v;
-    for (int k = 0; k < 2 * teeth; ++k) {
-      const double phi = M_PI * k / teeth, r = radius * (gear && k % 2 ? 0.8 : 1.0);
+    const int corners = triangle ? 3 : 2 * teeth;
+    for (int k = 0; k < corners; ++k) {
+      const double phi = 2 * M_PI * k / corners, r = radius * (gear && k % 2 ? 0.8 : 1.0);
       v.push_back(centre + (f.u * std::cos(phi) + f.v * std::sin(phi)) * r);
     }
     // Aim at a point of the polygon's disk from a distance, some from nearly edge-on.
