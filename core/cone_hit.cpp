@@ -35,9 +35,11 @@ bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Poly
   const Vec3 inside = mean / p.count - cone.apex;
   // Slack against rounding: never reject a cone that touches.
   const double sin_a = cone.sin_a + 1e-12;
+  Vec3 a = v[p.count - 1] - cone.apex;
   for (uint32_t i = 0; i < p.count; ++i) {
-    const Vec3 a = v[i] - cone.apex, b = v[(i + 1) % p.count] - cone.apex;
+    const Vec3 b = v[i] - cone.apex;
     Vec3 n = cross(a, b);
+    a = b;
     const double side = dot(n, inside);
     if (side == 0) continue;
     if (side < 0) n = -n;
@@ -117,12 +119,14 @@ Vec3 centroid_direction(const ConeFrame& cone, const Coverage& c) {
 // The representative point: where the ray from the apex through the covered part's
 // centroid meets the primitive. For a sphere the centroid ray can graze past the outline
 // (the centroid is a planar estimate), so fall back to the point of the outline nearest
-// to that ray, never a horizon point.
+// to that ray, never a horizon point. For a polygon or a plane it is where the ray meets
+// the plane: intersect_primitive would compute the same point and normal, after a
+// point-in-polygon test whose answer changes nothing here.
 bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t prim,
                           const Vec3& dir, ConeHit* hit) {
   Ray ray{cone.apex, dir, 0.0, INFINITY};
   RayHit rh;
-  if (intersect_primitive(scene, prim, ray, &rh)) {
+  if (scene.kind(prim) == PrimKind::sphere && intersect_primitive(scene, prim, ray, &rh)) {
     hit->point = rh.point;
     hit->normal = rh.normal;
     hit->depth = rh.t;
@@ -143,8 +147,8 @@ bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t pr
     }
     case PrimKind::polygon:
     case PrimKind::plane: {
-      // Non-convex polygons: the centroid ray can miss the polygon itself but still meets
-      // its plane, which is where the covered part lies.
+      // The centroid ray may miss a non-convex polygon itself but still meets its plane,
+      // which is where the covered part lies.
       const uint32_t i = scene.local_index(prim);
       const bool poly = scene.kind(prim) == PrimKind::polygon;
       const Vec3 n = poly ? scene.polygons[i].normal : scene.planes[i].normal;
