@@ -4,7 +4,9 @@
 // half angle, axis to boundary, as in the paper.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/vec3.h"
 
@@ -47,17 +49,41 @@ struct ConeFrame {
     ConeFrame f;
     f.apex = c.apex();
     f.frame = Frame::from_w(c.dir);
-    f.half_angle = std::atan(c.tan_spread);
+    const Spread& a = spread_of(c.tan_spread);
+    f.half_angle = a.half_angle;
     f.tan_a = c.tan_spread;
-    f.sin_a = std::sin(f.half_angle);
-    f.cos_a = std::cos(f.half_angle);
-    f.inv_cos_a = 1.0 / f.cos_a;
-    const double s = std::sin(0.5 * f.half_angle);
-    f.versin_a = 2.0 * s * s;
-    f.cap_area = 2.0 * M_PI * f.versin_a;
+    f.sin_a = a.sin_a;
+    f.cos_a = a.cos_a;
+    f.inv_cos_a = a.inv_cos_a;
+    f.versin_a = a.versin_a;
+    f.cap_area = a.cap_area;
     f.z_near = c.virtual_offset + c.t_min;
     f.z_far = c.virtual_offset + c.t_max;
     return f;
+  }
+
+ private:
+  // The trigonometry of a spread. Every primary cone of an image has the same one, so each
+  // thread keeps the last it computed (keyed by the bits of tan a: the same values as a
+  // recomputation) and a render takes four transcendental calls per thread, not per cone.
+  struct Spread {
+    uint64_t tan_bits = ~0ull;  // a NaN (whose trigonometry is NaN, as stored)
+    double half_angle = NAN, sin_a = NAN, cos_a = NAN, inv_cos_a = NAN, versin_a = NAN, cap_area = NAN;
+  };
+  static const Spread& spread_of(double tan_a) {
+    thread_local Spread last;
+    const uint64_t bits = std::bit_cast<uint64_t>(tan_a);
+    if (bits != last.tan_bits) {
+      last.tan_bits = bits;
+      last.half_angle = std::atan(tan_a);
+      last.sin_a = std::sin(last.half_angle);
+      last.cos_a = std::cos(last.half_angle);
+      last.inv_cos_a = 1.0 / last.cos_a;
+      const double s = std::sin(0.5 * last.half_angle);
+      last.versin_a = 2.0 * s * s;
+      last.cap_area = 2.0 * M_PI * last.versin_a;
+    }
+    return last;
   }
 };
 
@@ -74,7 +100,8 @@ inline ConePlaneSpan cone_plane_span(const ConeFrame& cone, const Vec3& normal, 
   ConePlaneSpan s;
   const double h = dot(normal, point - cone.apex);
   const double nw = dot(normal, cone.frame.w);
-  const double nr = std::hypot(dot(normal, cone.frame.u), dot(normal, cone.frame.v));
+  const double nu = dot(normal, cone.frame.u), nv = dot(normal, cone.frame.v);
+  const double nr = std::sqrt(nu * nu + nv * nv);  // |n| = 1: no overflow for hypot to guard
   s.steep = std::fabs(nw) - cone.tan_a * nr;
   if (!(h * nw > 0) || !(s.steep > 1e-6 * std::fabs(nw))) return s;
   s.bounded = true;
