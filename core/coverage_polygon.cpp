@@ -207,8 +207,8 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
 
 bool worth_testing_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   if (n >= kHoldsConeMinVertices) return true;
-  const double reach = kHoldsConeMinWidth * cone.tan_a * length(v[0] - cone.apex);
-  return length_squared(v[1] - v[0]) > sqr(reach) && length_squared(v[2] - v[1]) > sqr(reach);
+  const double reach2 = sqr(kHoldsConeMinWidth * cone.tan_a) * length_squared(v[0] - cone.apex);
+  return length_squared(v[1] - v[0]) > reach2 && length_squared(v[2] - v[1]) > reach2;
 }
 
 }  // namespace
