@@ -36,7 +36,7 @@ def main():
     p.add_argument("--res", type=int, default=513)
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--accels", default="embree-box,embree-fatray")
-    p.add_argument("--repeat", type=int, default=3, help="best of N runs for the timed cone and ray runs")
+    p.add_argument("--repeat", type=int, default=5, help="best of N runs for the timed cone and ray runs")
     a = p.parse_args()
     grids = havran_tests_per_ray(SHARED / "spd" / "havran_stats_grids.txt")
     octrees = havran_tests_per_ray(SHARED / "spd" / "havran_stats_octrees.txt")
@@ -44,14 +44,23 @@ def main():
     rows = []
     for scene in SCENES:
         path = SHARED / "spd" / f"{scene}.nff"
-        best = lambda *args: min((render(path, *args) for _ in range(a.repeat)), key=lambda r: r["time"]["render_s"])
-        ray = best("--res", f"{a.res}x{a.res}", "--mode", "ray", "--accel", "embree-box", "--threads", a.threads)
+        # Best of N for ray mode and for each strategy, the runs taking turns (ray, then each
+        # strategy, N rounds) so that the machine's noise falls on all of them alike.
+        configs = {"ray": ["--mode", "ray", "--accel", "embree-box"]}
+        configs.update({acc: ["--accel", acc] for acc in a.accels.split(",")})
+        timed = {}
+        for _ in range(a.repeat):
+            for name, args in configs.items():
+                r = render(path, "--res", f"{a.res}x{a.res}", "--threads", a.threads, *args)
+                if name not in timed or r["time"]["render_s"] < timed[name]["time"]["render_s"]:
+                    timed[name] = r
+        ray = timed["ray"]
         # Tightness from a run that tests every candidate (occlusion culling would stop
         # counting hits behind the list's end): candidates over the primitives cones touch.
         touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--no-occlusion-cull",
                                "--no-shadows", "--threads", a.threads) for acc in a.accels.split(",")}
         for accel in a.accels.split(","):
-            s = best("--res", f"{a.res}x{a.res}", "--accel", accel, "--threads", a.threads)
+            s = timed[accel]
             t = s["time"]["render_s"]
             # Tightness of the culling stage (candidates: handed to the in/out test) and of
             # culling plus the in/out test (kept: handed to exact coverage).
@@ -60,7 +69,7 @@ def main():
             rows.append([scene, accel, f"{t:.3f}", f"{s['throughput']['cones_per_s'] / 1e6:.2f}",
                          f"{cand:.2f}", f"{per_cone(s, 'coverage_evals'):.2f}",
                          f"{hits:.2f}", f"{cand / max(hits, 1e-9):.2f}", f"{kept / max(hits, 1e-9):.2f}",
-                         f"{ray['time']['render_s']:.3f}", f"{t / ray['time']['render_s']:.1f}",
+                         f"{ray['time']['render_s']:.3f}", f"{t / ray['time']['render_s']:.2f}",
                          grids.get(scene, "-"), octrees.get(scene, "-"), f"{s['accel']['build_s']:.3f}",
                          f"{s['accel']['memory_bytes'] / max(prims(s), 1):.0f}"])
     table(["scene", "accel", "cone s", "Mcones/s", "cand/cone", "cov/cone", "touched/cone",
