@@ -12,11 +12,7 @@ const char* composite_name(CompositeMethod m) { return m == CompositeMethod::mas
 
 namespace {
 
-// Depth order, ties broken by primitive id so that the order never depends on the order
-// in which an accelerator delivered the candidates.
-bool closer(const ConeHit& a, const ConeHit& b) {
-  return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
-}
+bool closer(const ConeHit& a, const ConeHit& b) { return depth_order(a.depth, a.prim, b.depth, b.prim); }
 
 }  // namespace
 
@@ -46,12 +42,7 @@ size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, Comp
   for (size_t i = 0; i < sorted.size(); ++i) {
     const ConeHit& h = sorted[i];
     if (!is_opaque(scene, h.prim)) continue;
-    if (method == CompositeMethod::mask) {
-      covered |= h.mask;
-      if (covered == kFullMask) return i + 1;
-    } else if (h.coverage >= kFullCoverage && h.mask == kFullMask) {
-      return i + 1;
-    }
+    if (list_ends_at(method, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask, &covered)) return i + 1;
   }
   return sorted.size();
 }

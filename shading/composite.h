@@ -62,6 +62,21 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
 // the whole cone.
 size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, CompositeMethod method);
 
+// hidden_after's rule, one opaque hit at a time in depth order: whether the list ends at
+// this hit (`covered` carries the union of the masks so far). `full_cover`: the hit covers
+// the whole cone (coverage >= kFullCoverage, full mask).
+inline bool list_ends_at(CompositeMethod method, CoverageMask mask, bool full_cover, CoverageMask* covered) {
+  if (method == CompositeMethod::scalar) return full_cover;
+  *covered |= mask;
+  return *covered == kFullMask;
+}
+
+// The order of hits: by depth, ties broken by primitive id so that it never depends on the
+// order in which an accelerator delivered the candidates.
+inline bool depth_order(double depth_a, uint32_t prim_a, double depth_b, uint32_t prim_b) {
+  return depth_a < depth_b || (depth_a == depth_b && prim_a < prim_b);
+}
+
 // Whether a primitive could merge into hit `a` (see build_hit_list).
 bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim);
 

@@ -143,25 +143,20 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
       const OpaqueHit entry{h.depth, h.prim, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask};
       opaque.insert(std::upper_bound(opaque.begin(), opaque.end(), entry,
                                      [](const OpaqueHit& a, const OpaqueHit& b) {
-                                       return a.depth < b.depth || (a.depth == b.depth && a.prim < b.prim);
+                                       return depth_order(a.depth, a.prim, b.depth, b.prim);
                                      }),
                     entry);
-      // The cutoff is where hidden_after would end the list of every hit so far: at the
-      // opaque hit that completes the union of masks (mask compositing) or at the first
-      // opaque full cover (scalar). A hit behind the cutoff leaves it where it is.
-      if (!(h.depth < cutoff)) continue;
-      if (o_.composite == CompositeMethod::mask) {
-        if (opaque_union != kFullMask) continue;
-        CoverageMask covered = 0;
-        for (const OpaqueHit& o : opaque) {
-          covered |= o.mask;
-          if (covered == kFullMask) {
-            cutoff = o.depth;
-            break;
-          }
+      // The cutoff is where hidden_after would end the list of every hit so far. Only a hit
+      // that completes the masks' union (or covers the cone, scalar) can end it, and a hit
+      // behind the cutoff leaves it where it is.
+      const bool may_hide = o_.composite == CompositeMethod::mask ? opaque_union == kFullMask : entry.full_cover;
+      if (!may_hide || !(h.depth < cutoff)) continue;
+      CoverageMask covered = 0;
+      for (const OpaqueHit& o : opaque) {
+        if (list_ends_at(o_.composite, o.mask, o.full_cover, &covered)) {
+          cutoff = std::min(cutoff, o.depth);
+          break;
         }
-      } else if (entry.full_cover) {
-        cutoff = h.depth;
       }
     }
   };
