@@ -8,10 +8,10 @@
 
 namespace ct {
 
-// Every polygon a visible polygon hit could merge with (build_hit_list: same material,
-// normals within 1e-9 in cosine, offsets within 1e-9 of their size) lies within this
-// distance of the hit's plane: 4.5e-5 rad of tilt over at most twice the largest bounding
-// radius, plus the offset tolerance.
+// Every polygon a visible polygon hit could merge with (coplanar_same_material in
+// core/plane_groups.h: same material, normals within 1e-9 in cosine, offsets within 1e-9
+// of their size) lies within this distance of the hit's plane: 4.5e-5 rad of tilt over at
+// most twice the largest bounding radius, plus the offset tolerance.
 double ConeRenderer::merge_slack(const Scene& scene) {
   double r = 0;
   for (const Polygon& p : scene.polygons) r = std::max(r, p.bound_radius);
