@@ -158,6 +158,7 @@ bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t pr
       const double t = dot(n, p0 - cone.apex) / denom;
       if (!(t > 0)) return false;
       hit->point = cone.apex + dir * t;
+      hit->faces_apex = denom < 0;
       Vec3 sn = poly ? polygon_shading_normal(scene, scene.polygons[i], hit->point) : n;
       if (dot(sn, dir) > 0) sn = -sn;
       hit->normal = sn;

@@ -19,6 +19,7 @@ constexpr double kFullCoverage = 1.0 - 1e-9;
 struct ConeHit {
   double depth = 0;       // distance from the apex to the representative point
   uint32_t prim = 0;
+  bool faces_apex = true;  // a polygon's geometric normal points to the apex's side
   double coverage = 0;    // fraction of the cone, (0, 1]
   CoverageMask mask = 0;  // sample directions covered (kFullMask when coverage is 1)
   Vec3 point;             // representative point: centroid direction of the covered part

@@ -4,7 +4,8 @@
 // the relation accepts shares a group, so a polygon alone in its group (kNoPlaneGroup)
 // merges with nothing and the hit list never compares it with the other hits. A group may
 // also hold pairs the relation rejects (parallel planes at other offsets); the exact test
-// still decides those.
+// still decides those. The second relation, same_surface, joins the facets of one
+// tessellated cylinder or cone.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,18 @@ inline uint32_t plane_group_of(const Scene& scene, uint32_t prim) {
 inline bool may_merge(const Scene& scene, uint32_t a, uint32_t b) {
   const uint32_t g = plane_group_of(scene, a);
   return g != kNoPlaneGroup && g == plane_group_of(scene, b) && coplanar_same_material(scene, a, b);
+}
+
+// The other merge: facets of one tessellated cylinder or cone are pieces of one object,
+// as the paper counts objects, so the hit list may hold them as one hit (see
+// build_hit_list). kNoSurface for spheres, planes and polygons of their own.
+inline uint32_t surface_of(const Scene& scene, uint32_t prim) {
+  return scene.kind(prim) == PrimKind::polygon ? scene.polygons[scene.local_index(prim)].surface : kNoSurface;
+}
+
+inline bool same_surface(const Scene& scene, uint32_t a, uint32_t b) {
+  const uint32_t s = surface_of(scene, a);
+  return s != kNoSurface && s == surface_of(scene, b);
 }
 
 }  // namespace ct

@@ -56,6 +56,9 @@ struct Sphere {
 // Polygon::plane_group of a polygon that merges with no other (core/plane_groups.h).
 constexpr uint32_t kNoPlaneGroup = UINT32_MAX;
 
+// Polygon::surface of a polygon that is an object of its own.
+constexpr uint32_t kNoSurface = UINT32_MAX;
+
 // A planar polygon (triangles included) over the scene's vertex pool.
 struct Polygon {
   uint32_t first = 0;  // index of the first vertex in Scene::vertices
@@ -67,6 +70,13 @@ struct Polygon {
   double bound_radius = 0;
   bool convex = false;              // set by finalize(); enables the edge-plane in/out test
   uint32_t plane_group = kNoPlaneGroup;  // set by finalize(): see core/plane_groups.h
+  uint32_t surface = kNoSurface;  // the tessellated cylinder or cone this is a facet of
+};
+
+// One tessellated cylinder or cone: the object its facets belong to (Scene::surfaces).
+struct Surface {
+  Vec3 bound_center;  // bounding sphere of all its facets, set by finalize()
+  double bound_radius = 0;
 };
 
 struct Plane {
@@ -91,6 +101,7 @@ struct Scene {
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
   int tessellated_cylinders = 0;  // cylinders and cones (NFF "c", JSON) turned into polygons
+  std::vector<Surface> surfaces;  // indexed by Polygon::surface; sized by finalize()
   std::vector<std::string> warnings;  // printed by the CLI after loading
 
   uint32_t prim_count() const {
@@ -111,8 +122,8 @@ struct Scene {
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 
-  // Computes polygon normals, bounding spheres and plane groups. Loaders call it once at
-  // the end.
+  // Computes polygon normals, bounding spheres, plane groups and surface bounds. Loaders
+  // call it once at the end.
   void finalize();
   // Bounds of one finite primitive (a sphere or a polygon; not a plane).
   Box3 prim_bounds(uint32_t prim) const;

@@ -47,44 +47,86 @@ size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, Comp
   return sorted.size();
 }
 
-bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim) { return may_merge(scene, a.prim, prim); }
+bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool merge_surfaces) {
+  return may_merge(scene, a.prim, prim) || (merge_surfaces && same_surface(scene, a.prim, prim));
+}
 
-void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, HitList* out,
-                    uint64_t* merges) {
+namespace {
+
+// Two pieces of one surface abut when their masks share at most this many samples: a
+// sample on a shared edge may land in both.
+constexpr int kSharedEdgeSamples = 2;
+
+bool abut(const ConeHit& a, const ConeHit& b) { return std::popcount(a.mask & b.mask) <= kSharedEdgeSamples; }
+
+void add_coverage(ConeHit& into, const ConeHit& piece) {
+  into.coverage = std::min(into.coverage + piece.coverage, 1.0);
+  into.mask |= piece.mask;
+}
+
+}  // namespace
+
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, bool merge_surfaces,
+                    HitList* out, MergeCounts* merges) {
   std::sort(all.begin(), all.end(), closer);
   out->clear();
-  // Merge in depth order into the nearest hit of each flat surface. A sample point on a
-  // shared edge may land in both masks, so a couple of common bits are allowed. Only hits
-  // of polygons with a plane group can merge (most hits on curved tessellations have none),
-  // so only those kept so far are compared.
+  // Merge in depth order into the nearest kept hit of each surface. Only hits of polygons
+  // with a plane group or a surface can merge (no curved primitive, and most polygons have
+  // neither), so only the kept hits listed here are compared.
   thread_local std::vector<std::pair<uint32_t, size_t>> grouped;  // (plane group, index) of kept hits
+  struct SurfaceHit {
+    uint32_t surface;
+    bool faces_apex;
+    size_t index;
+    double largest;  // coverage of the piece whose point the kept hit carries
+  };
+  thread_local std::vector<SurfaceHit> sheets;
   grouped.clear();
+  sheets.clear();
   size_t kept = 0;
   bool any_merge = false;
   for (size_t i = 0; i < all.size(); ++i) {
     const ConeHit h = all[i];
     const uint32_t group = plane_group_of(scene, h.prim);
+    const uint32_t surface = merge_surfaces ? surface_of(scene, h.prim) : kNoSurface;
     bool merged = false;
     if (group != kNoPlaneGroup) {
       for (const auto& [kept_group, j] : grouped) {
         ConeHit& k = all[j];
-        if (kept_group != group || !coplanar_same_material(scene, k.prim, h.prim) || std::popcount(k.mask & h.mask) > 2)
-          continue;
+        if (kept_group != group || !coplanar_same_material(scene, k.prim, h.prim) || !abut(k, h)) continue;
         const double w = k.coverage + h.coverage;
         k.point = (k.point * k.coverage + h.point * h.coverage) / w;
         k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
         k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
         k.footprint = std::max(k.footprint, h.footprint);
-        k.coverage = std::min(w, 1.0);
-        k.mask |= h.mask;
+        add_coverage(k, h);
         merged = true;
-        if (merges) ++*merges;
+        if (merges) ++merges->coplanar;
+        break;
+      }
+    }
+    if (!merged && surface != kNoSurface) {
+      for (SurfaceHit& sh : sheets) {
+        ConeHit& k = all[sh.index];
+        if (sh.surface != surface || sh.faces_apex != h.faces_apex || !abut(k, h)) continue;
+        if (h.coverage > sh.largest) {
+          sh.largest = h.coverage;
+          const double coverage = k.coverage;
+          const CoverageMask mask = k.mask;
+          k = h;  // point, normal, depth, footprint and the primitive shadow rays skip
+          k.coverage = coverage;
+          k.mask = mask;
+        }
+        add_coverage(k, h);
+        merged = true;
+        if (merges) ++merges->surface;
         break;
       }
     }
     any_merge |= merged;
     if (!merged) {
       if (group != kNoPlaneGroup) grouped.emplace_back(group, kept);
+      if (surface != kNoSurface) sheets.push_back({surface, h.faces_apex, kept, h.coverage});
       all[kept++] = h;
     }
   }

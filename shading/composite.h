@@ -48,14 +48,25 @@ class HitList {
   std::array<ConeHit, kMaxHitList> hits_;
 };
 
+// Hits merged into others by build_hit_list, by rule.
+struct MergeCounts {
+  uint64_t coplanar = 0, surface = 0;
+};
+
 // Builds a cone's hit list from all its hits, independent of the order they arrived in:
-// sorts them by depth, merges coplanar polygons of one material whose masks are disjoint
-// (abutting pieces of one flat surface: their coverages add exactly, so a tessellated disk
-// comes out solid however many triangles meet inside one cone), ends the list where
-// nothing behind can contribute (hidden_after), then keeps the closest K.
-// `merges` counts the merged hits.
-void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, HitList* out,
-                    uint64_t* merges);
+// sorts them by depth, merges abutting pieces of one surface, ends the list where nothing
+// behind can contribute (hidden_after), then keeps the closest K. Two merges, both only
+// of hits whose masks are (nearly) disjoint, so that their coverages add exactly:
+//  - coplanar polygons of one material (pieces of one flat surface: a tessellated disk
+//    comes out solid however many triangles meet inside one cone); the merged hit sits at
+//    their coverage-weighted point, which stays in the plane;
+//  - with `merge_surfaces`, facets of one tessellated cylinder or cone that face the apex
+//    the same way (one sheet of a convex surface, whose facets do not overlap as the apex
+//    sees them). This is the paper's one hit per object: the cylinder is shaded once, at
+//    its largest piece's representative point and normal. A weighted point would lie
+//    inside the cylinder, where its own facets shadow it.
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, bool merge_surfaces,
+                    HitList* out, MergeCounts* merges);
 
 // Number of depth-sorted hits that can contribute: in mask mode, up to the hit where the
 // union of opaque masks becomes full; in scalar mode, up to the first opaque hit covering
@@ -78,7 +89,7 @@ inline bool depth_order(double depth_a, uint32_t prim_a, double depth_b, uint32_
 }
 
 // Whether a primitive could merge into hit `a` (see build_hit_list).
-bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim);
+bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool merge_surfaces);
 
 // Visible weight of each hit, front to back; returns their sum, the pixel's alpha, in [0, 1].
 double composite_weights(const HitList& hits, CompositeMethod method, double* weights);

@@ -19,6 +19,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   ray_hits += o.ray_hits;
   hitlist_overflows += o.hitlist_overflows;
   merged_hits += o.merged_hits;
+  surface_merged_hits += o.surface_merged_hits;
   depth_first_repeats += o.depth_first_repeats;
   return *this;
 }

@@ -22,8 +22,9 @@ double ConeRenderer::merge_slack(const Scene& scene) {
 // found so far: a primitive that culling did not return for depths up to D has no point in
 // the cone nearer than D (axially, so its hits are farther than D), so with D >= cutoff it
 // ends up behind the list's end, and with D beyond the far end of each visible polygon's
-// plane (grown by merge_slack_) it cannot merge into one. Infinite while nothing hides the
-// rest, or when a visible polygon's plane is as steep as the cone's rim.
+// plane (grown by merge_slack_) and of its surface's bounding sphere (when facets of one
+// cylinder merge) it cannot merge into one. Infinite while nothing hides the rest, or when
+// a visible polygon's plane is as steep as the cone's rim.
 double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const {
   if (!std::isfinite(cutoff)) return INFINITY;
   double settled = cutoff;
@@ -33,6 +34,10 @@ double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutof
     const ConePlaneSpan span = cone_plane_span(cone, p.normal, scene_.vertices[p.first]);
     if (!span.bounded) return INFINITY;
     settled = std::max(settled, (span.distance + merge_slack_) / span.steep * (1 + 1e-9));
+    if (o_.surface_merge && p.surface != kNoSurface) {
+      const Surface& sf = scene_.surfaces[p.surface];
+      settled = std::max(settled, (dot(sf.bound_center - cone.apex, cone.frame.w) + sf.bound_radius) * (1 + 1e-9));
+    }
   }
   return settled;
 }
@@ -115,7 +120,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     std::sort(candidates.begin(), candidates.end());
     for (const auto& [near, prim] : candidates) {
       if (o_.occlusion_cull && near > cutoff) {
-        // Hidden, unless it is a piece of a visible flat surface that it would merge into.
+        // Hidden, unless it is a piece of a visible surface that it would merge into.
         // Only polygons merge; and once no visible hit is a polygon, neither this candidate
         // nor any after it (all nearer bounds beyond the cutoff, which only decreases) can be
         // kept, so the loop ends.
@@ -123,7 +128,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
         for (const ConeHit& h : all) {
           if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
           visible_polygon = true;
-          if (mergeable(scene_, h, prim)) {
+          if (mergeable(scene_, h, prim, o_.surface_merge)) {
             merges_into_visible = true;
             break;
           }
@@ -200,9 +205,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   const uint64_t hit_count = all.size();
   thread_local HitList hits(kMaxHitList);
   hits.reset(o_.hitlist);
-  uint64_t merges = 0;
-  build_hit_list(scene_, all, o_.composite, &hits, &merges);
-  counters.merged_hits += merges;
+  MergeCounts merges;
+  build_hit_list(scene_, all, o_.composite, o_.surface_merge, &hits, &merges);
+  counters.merged_hits += merges.coplanar;
+  counters.surface_merged_hits += merges.surface;
   if (all.size() > static_cast<size_t>(hits.capacity())) ++counters.hitlist_overflows;
 
   double weights[kMaxHitList];

@@ -1,3 +1,4 @@
 ct_test(test_render
   test_render_alpha.cpp
-  test_render_determinism.cpp)
+  test_render_determinism.cpp
+  test_render_surface_merge.cpp)

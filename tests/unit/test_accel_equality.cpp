@@ -174,6 +174,48 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
 
 INSTANTIATE_TEST_SUITE_P(Slopes, DepthFirst, ::testing::Values(1.33, 0.3, 0.08, 0.02));
 
+// The same for the facets of tessellated cylinders, which merge into one hit per sheet:
+// on SPD's rings (4,200 cylinders, 16 facets each), depth-first culling and occlusion
+// culling must still find every facet that merges into a visible one (mergeable, and
+// settled_depth reaching past the cylinder's bounding sphere), so that the hit lists equal
+// those of culling over the whole depth and of testing every candidate.
+TEST(CylinderMerges, SameHitsDepthFirstAndTestingEveryCandidate) {
+  const Scene s = load_scene(std::string(CT_SHARED_DIR) + "/spd/rings.nff");
+  constexpr int kRes = 32;
+  RenderOptions o;
+  o.width = o.height = kRes;
+  const CameraModel cam = make_camera(s, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  RenderOptions whole = o, every = o;
+  whole.depth_first = false;
+  every.occlusion_cull = false;
+  for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
+    const std::unique_ptr<Accel> accel = make_accel(k, s, hints);
+    const std::unique_ptr<PixelRenderer> pa = make_cone_renderer(s, *accel, cam, o),
+                                         pb = make_cone_renderer(s, *accel, cam, whole),
+                                         pc = make_cone_renderer(s, *accel, cam, every);
+    RenderCounters ca, cb, cc;
+    for (int y = 0; y < kRes; ++y)
+      for (int x = 0; x < kRes; ++x) {
+        PixelTrace ta, tb, tc;
+        pa->render_pixel(x, y, ca, &ta);
+        pb->render_pixel(x, y, cb, &tb);
+        pc->render_pixel(x, y, cc, &tc);
+        for (const PixelTrace* t : {&tb, &tc}) {
+          ASSERT_EQ(ta.hits.size(), t->hits.size()) << accel_name(k) << " " << x << "," << y;
+          for (size_t i = 0; i < ta.hits.size(); ++i) {
+            ASSERT_EQ(ta.hits[i].prim, t->hits[i].prim) << accel_name(k) << " " << x << "," << y;
+            ASSERT_EQ(ta.hits[i].coverage, t->hits[i].coverage) << accel_name(k) << " " << x << "," << y;
+            ASSERT_EQ(ta.hits[i].mask, t->hits[i].mask) << accel_name(k) << " " << x << "," << y;
+          }
+        }
+      }
+    EXPECT_GT(ca.surface_merged_hits, 500u) << accel_name(k);
+    EXPECT_GT(ca.depth_first_repeats, 0u) << accel_name(k);
+    EXPECT_LT(ca.of(ConeKind::primary).coverage_evals, cc.of(ConeKind::primary).coverage_evals) << accel_name(k);
+  }
+}
+
 // Counts mean the same for every strategy (DESIGN.md): candidates are what culling hands to
 // the in/out test, one per primitive handed over; brute force hands over every primitive.
 TEST(Counting, CandidatesAreWhatCullingHandsOver) {

@@ -82,11 +82,12 @@ TEST(BuildHitList, MergesCoplanarPiecesIndependentOfOrder) {
   std::vector<ConeHit> shuffled = hits;
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(11));
   HitList a(8), b(8);
-  uint64_t merges_a = 0, merges_b = 0;
-  build_hit_list(s, hits, CompositeMethod::mask, &a, &merges_a);
-  build_hit_list(s, shuffled, CompositeMethod::mask, &b, &merges_b);
-  EXPECT_EQ(merges_a, 31u);
-  EXPECT_EQ(merges_b, 31u);
+  MergeCounts merges_a, merges_b;
+  build_hit_list(s, hits, CompositeMethod::mask, true, &a, &merges_a);
+  build_hit_list(s, shuffled, CompositeMethod::mask, true, &b, &merges_b);
+  EXPECT_EQ(merges_a.coplanar, 31u);
+  EXPECT_EQ(merges_b.coplanar, 31u);
+  EXPECT_EQ(merges_a.surface, 0u);
   // The merged disk covers the whole cone: the sphere behind it can never show.
   ASSERT_EQ(a.size(), 1);
   ASSERT_EQ(b.size(), 1);
@@ -109,7 +110,7 @@ TEST(BuildHitList, KeepsWhatShowsThroughAPartialCover) {
   }
   hits.push_back(hit(0, 14.0, 1.0, kFullMask));
   HitList l(8);
-  build_hit_list(s, hits, CompositeMethod::mask, &l, nullptr);
+  build_hit_list(s, hits, CompositeMethod::mask, true, &l, nullptr);
   ASSERT_EQ(l.size(), 2);
   EXPECT_NEAR(l[0].coverage, 31.0 / 32, 1e-12);
   EXPECT_EQ(l[1].prim, 0u);

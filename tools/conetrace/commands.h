@@ -43,6 +43,7 @@ struct RenderArgs {
   bool no_warnock_opaque = false;
   bool no_occlusion_cull = false;
   bool no_depth_first = false;
+  bool no_surface_merge = false;
   bool quiet = false;
   CLI::Option* spp_option = nullptr;
 };

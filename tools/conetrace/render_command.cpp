@@ -129,6 +129,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-depth-first", a.no_depth_first,
               "Cull each primary cone over its whole depth at once (default: first up to the depth that "
               "settled the previous cone, again over the whole depth only if that does not settle it; same image)");
+  r->add_flag("--no-surface-merge", a.no_surface_merge,
+              "Keep each facet of a tessellated cylinder or cone as a hit of its own (default: the facets of "
+              "one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded once "
+              "at the largest piece's point)");
   r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
@@ -150,6 +154,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.phong_clamp = !a.no_phong_clamp;
   o.occlusion_cull = !a.no_occlusion_cull;
   o.depth_first = !a.no_depth_first;
+  o.surface_merge = !a.no_surface_merge;
   o.warnock = a.warnock;
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;

@@ -64,6 +64,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                    {"phong_clamp", o.phong_clamp},
                    {"occlusion_cull", o.occlusion_cull},
                    {"depth_first", o.depth_first},
+                   {"surface_merge", o.surface_merge},
                    {"ray_precision", r.float_triangles ? "float" : "exact"},
                    {"warnock", o.warnock}};
   if (o.warnock)
@@ -80,6 +81,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   c["rays"] = {{"primary", rc.primary_rays}, {"shadow", rc.shadow_rays}, {"tests", rc.ray_tests}, {"hits", rc.ray_hits}};
   c["hitlist_overflows"] = rc.hitlist_overflows;
   c["merged_hits"] = rc.merged_hits;
+  c["surface_merged_hits"] = rc.surface_merged_hits;
   c["depth_first_repeats"] = rc.depth_first_repeats;
   const ConeCounters& p = rc.of(ConeKind::primary);
   c["per_primary_cone"] = {{"candidates", per(p.candidates, p.cones)},
