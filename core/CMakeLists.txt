@@ -33,6 +33,7 @@ target_link_libraries(ct_scene_io PUBLIC ct_base PRIVATE CGAL::CGAL)
 add_library(ct_core STATIC
   camera.cpp
   cone_hit.cpp
+  surface_visibility.cpp
   ray_intersect.cpp
   film.cpp
   image_io_oiio.cpp

@@ -72,15 +72,13 @@ void Scene::finalize() {
   assign_plane_groups(*this);
   // Surface bounds: the box of the member facets' bounding spheres, then the sphere around
   // that box (a facet's bounding sphere lies inside it).
-  std::vector<Box3> boxes;
+  std::vector<Box3> boxes(surfaces.size());
   for (const Polygon& p : polygons) {
     if (p.surface == kNoSurface) continue;
-    if (p.surface >= boxes.size()) boxes.resize(p.surface + 1);
     const Vec3 r{p.bound_radius, p.bound_radius, p.bound_radius};
-    boxes[p.surface].extend(p.bound_center - r);
+    boxes.at(p.surface).extend(p.bound_center - r);
     boxes[p.surface].extend(p.bound_center + r);
   }
-  surfaces.assign(boxes.size(), Surface{});
   for (size_t i = 0; i < boxes.size(); ++i) {
     if (boxes[i].empty()) continue;
     surfaces[i].bound_center = boxes[i].center();

@@ -74,8 +74,12 @@ struct Polygon {
 };
 
 // One tessellated cylinder or cone: the object its facets belong to (Scene::surfaces).
+// Open at both ends, as in NFF; the ends are disks of the facets' circumradius.
 struct Surface {
-  Vec3 bound_center;  // bounding sphere of all its facets, set by finalize()
+  Vec3 base, top;                // centres of its two ends
+  double base_rho = 0, top_rho = 0;  // circumradius of the facets' ring there (0: a point)
+  bool outward = true;           // facets face outward (NFF's negative radii: inward)
+  Vec3 bound_center;             // bounding sphere of all its facets, set by finalize()
   double bound_radius = 0;
 };
 
@@ -101,7 +105,7 @@ struct Scene {
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
   int tessellated_cylinders = 0;  // cylinders and cones (NFF "c", JSON) turned into polygons
-  std::vector<Surface> surfaces;  // indexed by Polygon::surface; sized by finalize()
+  std::vector<Surface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
   std::vector<std::string> warnings;  // printed by the CLI after loading
 
   uint32_t prim_count() const {

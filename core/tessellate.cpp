@@ -62,12 +62,19 @@ void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint
     p.first = static_cast<uint32_t>(scene.vertices.size());
     p.count = static_cast<uint32_t>(n);
     p.material = material;
-    p.surface = static_cast<uint32_t>(scene.tessellated_cylinders);
+    p.surface = static_cast<uint32_t>(scene.surfaces.size());
     for (int k = 0; k < n; ++k) scene.vertices.push_back(inside ? quad[n - 1 - k] : quad[k]);
     if (with_normals) scene.normals.resize(scene.vertices.size());
     scene.polygons.push_back(p);
     scene.polygon_locs.push_back(loc);
   }
+  Surface surface;
+  surface.base = c.base;
+  surface.top = c.apex;
+  surface.base_rho = rho0;
+  surface.top_rho = rho1;
+  surface.outward = !inside;
+  scene.surfaces.push_back(surface);
   ++scene.tessellated_cylinders;
 }
 

@@ -20,6 +20,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   hitlist_overflows += o.hitlist_overflows;
   merged_hits += o.merged_hits;
   surface_merged_hits += o.surface_merged_hits;
+  hidden_back_facets += o.hidden_back_facets;
   depth_first_repeats += o.depth_first_repeats;
   return *this;
 }

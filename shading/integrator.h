@@ -34,7 +34,9 @@ struct RenderOptions {
   bool occlusion_cull = true;  // skip candidates hidden behind the hits found so far (exact)
   bool depth_first = true;     // cull up to the previous cone's settled depth first (exact)
   bool shadows = true;
-  bool surface_merge = true;  // facets of one tessellated cylinder facing one way: one hit
+  // Tessellated cylinders as objects: the facets of one that face the apex the same way are
+  // one hit, and back facets that only its own front could show are skipped.
+  bool surface_merge = true;
   int tile_size = 16;
   bool warnock = false;    // cone mode through the Warnock driver
   WarnockOptions warnock_options;
@@ -46,6 +48,7 @@ struct RenderCounters {
   uint64_t hitlist_overflows = 0;  // cones with more hits than K (the farthest dropped)
   uint64_t merged_hits = 0;        // coplanar abutting hits merged into one
   uint64_t surface_merged_hits = 0;  // facets merged into another of their cylinder's hit
+  uint64_t hidden_back_facets = 0;   // back facets skipped: hidden by their own cylinder
   uint64_t depth_first_repeats = 0;  // cones whose depth-first culling had to run again
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;

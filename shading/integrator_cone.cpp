@@ -2,6 +2,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/surface_visibility.h"
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
@@ -139,6 +140,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
       if (lazy) {
         ++cc.inout_tests;
         if (!cone_may_touch(scene_, frame, prim)) continue;
+      }
+      if (o_.surface_merge && hidden_by_own_front(scene_, frame, prim)) {
+        ++counters.hidden_back_facets;
+        continue;
       }
       ConeHit h;
       if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;

@@ -5,10 +5,14 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <vector>
 
 #include "core/cone_hit.h"
 #include "core/plane_groups.h"
+#include "core/ray_intersect.h"
+#include "core/surface_visibility.h"
 #include "core/tessellate.h"
 #include "scene_builders.h"
 #include "shading/composite.h"
@@ -178,6 +182,76 @@ TEST(SurfaceMerge, SurfaceBoundsHoldEveryFacet) {
     for (uint32_t i = 0; i < p.count; ++i)
       EXPECT_LE(length(s.vertices[p.first + i] - sf.bound_center), sf.bound_radius * (1 + 1e-12));
   }
+}
+
+// hidden_by_own_front against rays: wherever a ray inside the cone meets a facet the rule
+// calls hidden, a nearer facet of the same cylinder must meet the ray first. Random
+// cylinders and cones (pointed ends too), apexes beside them, beyond their ends (looking
+// in) and far away, spreads from a hair to wide.
+TEST(SurfaceVisibility, HiddenBackFacetsAreBehindTheirOwnFront) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+  int hidden = 0, looked_in = 0, checked_rays = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Scene s = test::empty_scene(8);
+    ConeSpec c;
+    c.base = {u(rng), u(rng), u(rng)};
+    c.apex = c.base + normalize(Vec3{u(rng), u(rng), u(rng)}) * (0.2 + 2 * u01(rng));
+    c.base_radius = 0.05 + u01(rng);
+    c.apex_radius = trial % 4 == 0 ? 0.0 : 0.05 + u01(rng);
+    append_tessellated_cone(s, c, 5 + trial % 12, 0, SourceLoc{});
+    s.finalize();
+    const Vec3 mid = (c.base + c.apex) * 0.5;
+    // Apexes: along the axis beyond either end (looking in), or anywhere around.
+    Vec3 eye;
+    const Vec3 axis = normalize(c.apex - c.base);
+    if (trial % 3 == 0) eye = (trial % 2 ? c.apex : c.base) + axis * ((trial % 2 ? 1 : -1) * (0.5 + 3 * u01(rng))) + Vec3{u(rng), u(rng), u(rng)} * 0.3;
+    else eye = mid + normalize(Vec3{u(rng), u(rng), u(rng)}) * (1.5 + 20 * u01(rng));
+    for (int k = 0; k < 20; ++k) {
+      const double tan_a = std::exp(std::log(1e-4) + std::log(1e4) * u01(rng)) * 0.3;
+      const Vec3 aim = mid + Vec3{u(rng), u(rng), u(rng)} * 0.8;
+      const ConeFrame f = cone_towards(eye, aim, tan_a);
+      for (uint32_t b = 0; b < s.prim_count(); ++b) {
+        if (!hidden_by_own_front(s, f, b)) continue;
+        ++hidden;
+        for (int r = 0; r < 64; ++r) {
+          // A direction inside the cone (uniform over its cross-section).
+          const double rad = tan_a * std::sqrt(u01(rng)) * (1 - 1e-9), phi = 6.283185307179586 * u01(rng);
+          Ray ray{f.apex, normalize(f.frame.to_world({rad * std::cos(phi), rad * std::sin(phi), 1.0})), 0, INFINITY};
+          RayHit hb;
+          if (!intersect_primitive(s, b, ray, &hb)) continue;
+          ++checked_rays;
+          bool front_first = false;
+          for (uint32_t q = 0; q < s.prim_count() && !front_first; ++q) {
+            RayHit hq;
+            front_first = q != b && intersect_primitive(s, q, ray, &hq) && hq.t < hb.t;
+          }
+          ASSERT_TRUE(front_first) << "trial " << trial << " facet " << b;
+        }
+      }
+      // Where the rule must not hide: some ray of the cone meets a back facet directly.
+      for (int r = 0; r < 16; ++r) {
+        const double rad = tan_a * std::sqrt(u01(rng)) * (1 - 1e-9), phi = 6.283185307179586 * u01(rng);
+        Ray ray{f.apex, normalize(f.frame.to_world({rad * std::cos(phi), rad * std::sin(phi), 1.0})), 0, INFINITY};
+        RayHit best;
+        uint32_t first = UINT32_MAX;
+        for (uint32_t q = 0; q < s.prim_count(); ++q) {
+          RayHit hq;
+          if (intersect_primitive(s, q, ray, &hq) && (first == UINT32_MAX || hq.t < best.t)) best = hq, first = q;
+        }
+        if (first == UINT32_MAX) continue;
+        const Polygon& p = s.polygons[s.local_index(first)];
+        if (dot(p.normal, ray.dir) > 0) {  // seen from behind: through an open end
+          ++looked_in;
+          EXPECT_FALSE(hidden_by_own_front(s, f, first)) << "trial " << trial;
+        }
+      }
+    }
+  }
+  std::printf("hidden_by_own_front: %d hidden facets, %d rays checked, %d rays seeing a back facet\n", hidden, checked_rays, looked_in);
+  EXPECT_GT(hidden, 5000);
+  EXPECT_GT(checked_rays, 20000);
+  EXPECT_GT(looked_in, 200);
 }
 
 }  // namespace

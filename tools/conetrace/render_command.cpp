@@ -130,9 +130,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
               "Cull each primary cone over its whole depth at once (default: first up to the depth that "
               "settled the previous cone, again over the whole depth only if that does not settle it; same image)");
   r->add_flag("--no-surface-merge", a.no_surface_merge,
-              "Keep each facet of a tessellated cylinder or cone as a hit of its own (default: the facets of "
-              "one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded once "
-              "at the largest piece's point)");
+              "Treat each facet of a tessellated cylinder or cone as a polygon of its own (default: the facets "
+              "of one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded "
+              "once at the largest piece's point, and back facets that only its own front could show are "
+              "skipped)");
   r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");

@@ -82,6 +82,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   c["hitlist_overflows"] = rc.hitlist_overflows;
   c["merged_hits"] = rc.merged_hits;
   c["surface_merged_hits"] = rc.surface_merged_hits;
+  c["hidden_back_facets"] = rc.hidden_back_facets;
   c["depth_first_repeats"] = rc.depth_first_repeats;
   const ConeCounters& p = rc.of(ConeKind::primary);
   c["per_primary_cone"] = {{"candidates", per(p.candidates, p.cones)},

@@ -1,0 +1,39 @@
+#include "core/surface_visibility.h"
+
+#include <cmath>
+
+#include "core/coverage.h"
+
+namespace ct {
+
+namespace {
+
+// Whether sight lines from the apex may enter the solid through the end disk at `center`
+// (radius rho) whose outward normal is `out`: the apex lies beyond the end's plane and the
+// cone touches the disk's bounding sphere. Slack keeps the answer conservative when the
+// apex lies in the plane to rounding.
+bool may_look_in(const ConeFrame& cone, const Vec3& center, double rho, const Vec3& out, double scale) {
+  if (rho <= 0) return false;  // the cylinder narrows to a point there: no opening
+  if (dot(cone.apex - center, out) < -1e-9 * scale) return false;
+  return inout_sphere(cone, center, rho * (1 + 1e-9));
+}
+
+}  // namespace
+
+bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
+  if (scene.kind(prim) != PrimKind::polygon) return false;
+  const Polygon& p = scene.polygons[scene.local_index(prim)];
+  if (p.surface == kNoSurface) return false;
+  const Surface& s = scene.surfaces[p.surface];
+  if (!s.outward || scene.materials[p.material].transmittance > 0) return false;
+  const double scale = s.bound_radius + length(s.bound_center - cone.apex);
+  // Facing away from the apex by more than rounding (edge-on facets are evaluated).
+  if (!(dot(p.normal, cone.apex - scene.vertices[p.first]) < -1e-9 * scale)) return false;
+  const Vec3 axis = s.top - s.base;
+  const double len = length(axis);
+  if (!(len > 0)) return false;
+  const Vec3 up = axis / len;
+  return !may_look_in(cone, s.base, s.base_rho, -up, scale) && !may_look_in(cone, s.top, s.top_rho, up, scale);
+}
+
+}  // namespace ct
