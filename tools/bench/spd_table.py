@@ -57,8 +57,11 @@ def main():
         ray = timed["ray"]
         # Tightness from a run that tests every candidate (occlusion culling would stop
         # counting hits behind the list's end): candidates over the primitives cones touch.
+        # Every facet counts, also the back facets of cylinders that the default skips as
+        # hidden (--no-surface-merge): what a cone touches does not depend on shading.
         touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--no-occlusion-cull",
-                               "--no-shadows", "--threads", a.threads) for acc in a.accels.split(",")}
+                               "--no-surface-merge", "--no-shadows", "--threads", a.threads)
+                   for acc in a.accels.split(",")}
         for accel in a.accels.split(","):
             s = timed[accel]
             t = s["time"]["render_s"]
