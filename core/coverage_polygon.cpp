@@ -49,7 +49,17 @@ struct ArgumentSum {
     if (!(std::fabs(re) + std::fabs(im) <= 0x1p256)) re *= 0x1p-256, im *= 0x1p-256;
     ++count;
   }
-  double value() const { return count == 0 ? 0.0 : std::atan2(im, re) + kTwoPi * turns; }
+  double value() const {
+    if (count == 0) return 0.0;
+    // Small arguments by atan's series, to x^7 (the next term is below 1.2e-25 relative at
+    // |x| <= 1e-3): the halves of a primary cone's triangles sum to a few 1e-6 rad, and
+    // libm's atan2 was a quarter of a triangle's coverage evaluation.
+    if (turns == 0 && re > 0 && std::fabs(im) <= 1e-3 * re) {
+      const double x = im / re, x2 = x * x;
+      return x * (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0))));
+    }
+    return std::atan2(im, re) + kTwoPi * turns;
+  }
 };
 
 struct FanAccumulator {
@@ -205,6 +215,29 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   return inside;
 }
 
+// After projection the cone is the unit disk. When the origin lies on one side of every
+// edge's line, farther than 1 (with slack against rounding), the disk lies in every edge's
+// half-plane, so in the polygon's kernel: the polygon covers the whole cone (for a polygon
+// wound more than once, the fan's sum would be larger and be clamped to 1 all the same).
+// That is a quarter of the triangles' evaluations on tetra, and it spares the fan's sector
+// sweeps and their atan2.
+bool projected_holds_disk(const ProjectedPolygon& poly) {
+  const int n = poly.size();
+  int sign = 0;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const TangentPoint& a = poly[j];
+    const TangentPoint& b = poly[i];
+    const double cr = a.x * b.y - a.y * b.x;  // twice the signed area of (origin, a, b)
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    // Distance of the origin from the line ab is |cr| / |b - a|.
+    if (!(cr * cr > (1 + 1e-9) * (ex * ex + ey * ey))) return false;
+    const int s = cr > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return sign != 0;
+}
+
 bool worth_testing_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   if (n >= kHoldsConeMinVertices) return true;
   const double reach2 = sqr(kHoldsConeMinWidth * cone.tan_a) * length_squared(v[0] - cone.apex);
@@ -231,6 +264,11 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
   ProjectedPolygon poly;
   project_polygon(cone, vertices, n, poly);
   if (poly.size() < 3) return out;
+  if (method == CoverageMethod::exact && projected_holds_disk(poly)) {
+    out.fraction = 1.0;
+    out.mask = want_mask ? kFullMask : 0;
+    return out;
+  }
   if (method == CoverageMethod::approx) {
     out = polygon_approx(cone, poly);
   } else {
