@@ -62,6 +62,14 @@ class Accel {
   // Culling's own box tests are not counted (its time is).
   virtual void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                                ConeCounters& counters) const = 0;
+  // Primary cones of up to kConeBatch neighbouring pixels at once: out[i] gets cone i's
+  // candidates, as cone_candidates would hand them (in another order), and none are
+  // counted. False when this accelerator has no faster way for them than one by one.
+  static constexpr int kConeBatch = 8;
+  virtual bool batches_primary_cones() const { return false; }
+  virtual bool primary_candidates(const ConeFrame* /*cones*/, int /*n*/, std::vector<uint32_t>* /*out*/) const {
+    return false;
+  }
   // Closest hit along the ray; counts the primitives it tested in *tests when known.
   virtual bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const = 0;
   // Any hit in (t_min, t_max), ignoring `self` where it cannot block (see occludes()).

@@ -61,6 +61,18 @@ class EmbreeAccel final : public Accel {
     counters.candidates += handed;
   }
 
+  bool batches_primary_cones() const override { return fat_ != nullptr; }
+  bool primary_candidates(const ConeFrame* cones, int n, std::vector<uint32_t>* out) const override {
+    static_assert(kConeBatch == FatRayCuller::kPacket);
+    if (!fat_ || n < 1 || n > kConeBatch) return false;
+    for (int i = 0; i < n; ++i)
+      if (!fat_->serves(cones[i])) return false;
+    fat_->candidates(cones, n, out);
+    for (int i = 0; i < n; ++i)
+      for (uint32_t p = first_plane_; p < scene_.prim_count(); ++p) out[i].push_back(p);
+    return true;
+  }
+
   bool ray_closest(const Ray& ray, RayHit* hit, uint64_t*) const override { return rays_->closest(ray, hit); }
   bool ray_occluded(const Ray& ray, uint32_t self, uint64_t*) const override { return rays_->occluded(ray, self); }
 

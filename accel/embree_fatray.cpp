@@ -13,12 +13,13 @@ namespace ct {
 
 namespace {
 
+// One axis ray or a packet of them: ray id i (RTCRay::id) belongs to cones[i] and
+// collects into found[i].
 struct FatRayContext {
   RTCIntersectContext rtc;  // first, so that Embree's context pointer is ours
   const FatRayCuller* owner;
-  const ConeFrame* cone;
-  const CandidateSink* sink;
-  std::vector<uint32_t>* found;  // polygons, which a ray may meet on several faces
+  const ConeFrame* cones;
+  std::vector<uint32_t>* found;  // a ray may cross several faces of a polygon's prism
 };
 
 void sphere_bounds(const RTCBoundsFunctionArguments* args) {
@@ -33,22 +34,36 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
 // the apex to the far depth, passes within r + rho of its centre (in double). Never reports
 // a hit, so that Embree traverses to the end of the ray.
 void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-  if (!args->valid[0]) return;
   const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
   const Sphere& s = ctx->owner->scene().spheres[args->primID];
-  const ConeFrame& cone = *ctx->cone;
-  const Vec3 oc = s.center - cone.apex;
-  const double t = std::clamp(dot(oc, cone.frame.w), 0.0, cone.z_far);
-  const Vec3 perp = oc - cone.frame.w * t;
   const double reach = s.radius + ctx->owner->sphere_rho(s);
-  if (dot(perp, perp) <= reach * reach) (*ctx->sink)(args->primID);  // met once per ray
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+    const ConeFrame& cone = ctx->cones[lane];
+    const Vec3 oc = s.center - cone.apex;
+    const double t = std::clamp(dot(oc, cone.frame.w), 0.0, cone.z_far);
+    const Vec3 perp = oc - cone.frame.w * t;
+    if (dot(perp, perp) <= reach * reach) ctx->found[lane].push_back(args->primID);
+  }
 }
 
-// The axis ray crossed a face of a polygon's prism: record the polygon, reject the hit.
+// An axis ray crossed a face of a polygon's prism: record the polygon, reject the hit.
 void prism_filter(const RTCFilterFunctionNArguments* args) {
   const FatRayContext* ctx = reinterpret_cast<const FatRayContext*>(args->context);
-  ctx->found->push_back(ctx->owner->prim_of_prism_quad(RTCHitN_primID(args->hit, args->N, 0)));
-  args->valid[0] = 0;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+    ctx->found[lane].push_back(ctx->owner->prim_of_prism_quad(RTCHitN_primID(args->hit, args->N, i)));
+    args->valid[i] = 0;
+  }
+}
+
+// Each polygon once (a ray may cross two faces of its prism at their common edge), in
+// primitive order.
+void sort_unique(std::vector<uint32_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 double max_abs(const Box3& b) {
@@ -167,8 +182,7 @@ void FatRayCuller::candidates(const ConeFrame& cone, const CandidateSink& sink) 
   FatRayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.owner = this;
-  ctx.cone = &cone;
-  ctx.sink = &sink;
+  ctx.cones = &cone;
   ctx.found = &found;
   RTCRay r;
   r.org_x = static_cast<float>(cone.apex.x);
@@ -178,16 +192,52 @@ void FatRayCuller::candidates(const ConeFrame& cone, const CandidateSink& sink) 
   r.dir_y = static_cast<float>(cone.frame.w.y);
   r.dir_z = static_cast<float>(cone.frame.w.z);
   r.tnear = 0.0f;
-  r.tfar = std::isfinite(cone.z_far) ? round_up(cone.z_far * (1 + 1e-6)) : INFINITY;
+  r.tfar = axis_tfar(cone);
   r.time = 0;
   r.mask = ~0u;
   r.id = 0;
   r.flags = 0;
   rtcOccluded1(rtc_scene_, &ctx.rtc, &r);
-  // A ray may cross two faces of a prism at their common edge: hand each polygon over once.
-  std::sort(found.begin(), found.end());
-  found.erase(std::unique(found.begin(), found.end()), found.end());
+  sort_unique(found);
   for (uint32_t p : found) sink(p);
+}
+
+void FatRayCuller::candidates(const ConeFrame* cones, int n, std::vector<uint32_t>* found) const {
+  // Neighbouring pixels' axis rays as one coherent packet: Embree traverses the BVH for
+  // all of them at once, 1.3-1.7x faster than ray by ray on the mesh scenes and balls
+  // (BENCHMARKS.md). The rays are the same floats as candidates()'s, so the robust
+  // traversal finds the same prisms.
+  FatRayContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  ctx.owner = this;
+  ctx.cones = cones;
+  ctx.found = found;
+  alignas(32) int valid[kPacket];
+  alignas(32) RTCRay8 r;
+  for (int i = 0; i < kPacket; ++i) {
+    const ConeFrame& cone = cones[i < n ? i : 0];
+    valid[i] = i < n ? -1 : 0;
+    if (i < n) found[i].assign(always_.begin(), always_.end());
+    r.org_x[i] = static_cast<float>(cone.apex.x);
+    r.org_y[i] = static_cast<float>(cone.apex.y);
+    r.org_z[i] = static_cast<float>(cone.apex.z);
+    r.dir_x[i] = static_cast<float>(cone.frame.w.x);
+    r.dir_y[i] = static_cast<float>(cone.frame.w.y);
+    r.dir_z[i] = static_cast<float>(cone.frame.w.z);
+    r.tnear[i] = 0.0f;
+    r.tfar[i] = axis_tfar(cone);
+    r.time[i] = 0;
+    r.mask[i] = ~0u;
+    r.id[i] = static_cast<unsigned>(i);
+    r.flags[i] = 0;
+  }
+  rtcOccluded8(valid, rtc_scene_, &ctx.rtc, &r);
+  for (int i = 0; i < n; ++i) sort_unique(found[i]);
+}
+
+float FatRayCuller::axis_tfar(const ConeFrame& cone) {
+  return std::isfinite(cone.z_far) ? round_up(cone.z_far * (1 + 1e-6)) : INFINITY;
 }
 
 }  // namespace ct

@@ -35,6 +35,10 @@ class FatRayCuller {
   // and the cone's far depth: a superset of those the cone may touch (planes are the
   // caller's).
   void candidates(const ConeFrame& cone, const CandidateSink& sink) const;
+  // The same for n <= kPacket cones at once (each served), into found[0 .. n), each in
+  // primitive order.
+  static constexpr int kPacket = 8;
+  void candidates(const ConeFrame* cones, int n, std::vector<uint32_t>* found) const;
 
   double build_seconds() const { return build_s_; }
   size_t prism_quad_count() const { return prism_prim_.size(); }
@@ -50,6 +54,7 @@ class FatRayCuller {
 
  private:
   double rho_at(double distance) const;
+  static float axis_tfar(const ConeFrame& cone);  // the far depth, rounded up to float
 
   const Scene& scene_;
   Vec3 apex_;

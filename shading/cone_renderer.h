@@ -3,6 +3,8 @@
 // shaded at their representative points and composited front to back over the background.
 #pragma once
 
+#include <atomic>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -13,7 +15,7 @@ namespace ct {
 class ConeRenderer final : public PixelRenderer {
  public:
   ConeRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
-      : scene_(scene), accel_(accel), camera_(camera), o_(o), merge_slack_(merge_slack(scene)) {}
+      : scene_(scene), accel_(accel), camera_(camera), o_(o), merge_slack_(merge_slack(scene)), id_(next_id_++) {}
 
   PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override;
   // The same pixel, testing exactly `candidates` instead of asking the accelerator.
@@ -23,11 +25,33 @@ class ConeRenderer final : public PixelRenderer {
   PixelResult background() const;
 
  private:
-  // gather(frame, visit, counters) calls visit(prim) for each candidate and counts them;
-  // depth_limited: it heeds frame.z_far (culling does, an inherited list does not).
+  // gather(frame, visit, counters, first_pass) calls visit(prim) for each candidate and
+  // counts them; depth_limited: it heeds frame.z_far (culling does, an inherited list does
+  // not), and the first pass then stops at first_depth.
   template <class Gather>
-  PixelResult render(int x, int y, Gather&& gather, bool depth_limited, RenderCounters& counters,
-                     PixelTrace* trace) const;
+  PixelResult render(int x, int y, Gather&& gather, bool depth_limited, double first_depth,
+                     RenderCounters& counters, PixelTrace* trace) const;
+  // The settled depth of the last pixel this thread rendered, by renderer id (a renderer
+  // made later at the same address must not read an earlier one's).
+  struct Settled {
+    uint64_t renderer = 0;
+    int x = -2, y = -2;
+    double depth = INFINITY;
+  };
+  static Settled& settled_left();
+  // Where the first culling pass of pixel (x, y) stops: its left neighbour's settled
+  // depth, grown by a margin; INFINITY when there is none.
+  double first_pass_depth(int x, int y) const;
+  // Per column, the settled depth of the last row this thread rendered there.
+  struct SettledRow {
+    uint64_t renderer = 0;
+    std::vector<int> row;
+    std::vector<double> depth;
+  };
+  static SettledRow& settled_above();
+  // The settled depth of the pixel above, grown by the margin, when this thread rendered it
+  // within the same tile; `fallback` otherwise.
+  double first_pass_depth_from_above(int x, int y, double fallback) const;
   double settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const;
   static double merge_slack(const Scene& scene);
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
@@ -37,6 +61,8 @@ class ConeRenderer final : public PixelRenderer {
   const CameraModel& camera_;
   RenderOptions o_;
   double merge_slack_;  // see merge_slack()
+  uint64_t id_;         // unique per renderer, for the per-thread caches
+  static std::atomic<uint64_t> next_id_;
 };
 
 }  // namespace ct

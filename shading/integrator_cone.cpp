@@ -43,24 +43,112 @@ double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutof
   return settled;
 }
 
+std::atomic<uint64_t> ConeRenderer::next_id_{1};
+
+// Depth first: culling first stops at the depth that settled the cone of the pixel to the
+// left, grown by kDepthFirstMargin (see render). Only the left neighbour, rendered just
+// before by the same thread within a tile, keeps the counts independent of how threads
+// share the tiles.
+ConeRenderer::Settled& ConeRenderer::settled_left() {
+  thread_local Settled left;
+  return left;
+}
+
+namespace {
+constexpr double kDepthFirstMargin = 1.1;
+}  // namespace
+
+double ConeRenderer::first_pass_depth(int x, int y) const {
+  const Settled& left = settled_left();
+  const bool predicted = o_.depth_first && o_.occlusion_cull && left.renderer == id_ && left.x == x - 1 &&
+                         left.y == y && std::isfinite(left.depth);
+  return predicted ? left.depth * kDepthFirstMargin : INFINITY;
+}
+
+// The settled depth of every column in the row this thread rendered last, for packets
+// (their cones are culled before the left neighbour of each is settled).
+ConeRenderer::SettledRow& ConeRenderer::settled_above() {
+  thread_local SettledRow row;
+  return row;
+}
+
+double ConeRenderer::first_pass_depth_from_above(int x, int y, double fallback) const {
+  // Only a row above within the same tile, which this thread rendered just before.
+  const int ts = std::max(1, o_.tile_size);
+  const SettledRow& above = settled_above();
+  if (!(o_.depth_first && o_.occlusion_cull) || y % ts == 0 || above.renderer != id_) return fallback;
+  const size_t i = static_cast<size_t>(x);
+  if (i >= above.row.size() || above.row[i] != y - 1 || !std::isfinite(above.depth[i])) return fallback;
+  return above.depth[i] * kDepthFirstMargin;
+}
+
 PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
+  auto cull = [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
+    accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
+  };
+  // Pixels in runs of kConeBatch along the row (from multiples of it, as tiles start):
+  // the first pixel of a run culls the whole run's cones at once, to the first-pass depth
+  // of its own, and each pixel takes its list from there. Passes after the first cull
+  // one cone at a time.
+  constexpr int kBatch = Accel::kConeBatch;
+  struct Batch {
+    uint64_t renderer = 0;
+    int x0 = 0, y = -1, n = 0;
+    double depth[kBatch];  // each cone's first-pass depth limit
+    std::vector<uint32_t> lists[kBatch];
+  };
+  thread_local Batch batch;
+  if (o_.batch_culling && accel_.batches_primary_cones()) {
+    if (!(batch.renderer == id_ && batch.y == y && x >= batch.x0 && x < batch.x0 + batch.n)) {
+      batch.renderer = 0;
+      // Within the tile (tiles start at multiples of tile_size; see render()).
+      const int ts = std::max(1, o_.tile_size);
+      const int tile_end = std::min((x / ts + 1) * ts, camera_.width());
+      const int n = std::min(kBatch - x % kBatch, tile_end - x);
+      // The first pass of each cone stops where the pixel above settled (in the tile's
+      // first row, where the left neighbour of the run's first pixel did).
+      const double left = first_pass_depth(x, y);
+      ConeFrame frames[kBatch];
+      double depth[kBatch];
+      for (int i = 0; i < n; ++i) {
+        depth[i] = first_pass_depth_from_above(x + i, y, left);
+        frames[i] = ConeFrame::from(camera_.primary_cone(x + i, y));
+        frames[i].z_far = std::min(frames[i].z_far, depth[i]);
+      }
+      if (accel_.primary_candidates(frames, n, batch.lists)) {
+        batch.renderer = id_;
+        batch.x0 = x;
+        batch.y = y;
+        batch.n = n;
+        std::copy(depth, depth + n, batch.depth);
+      }
+    }
+    if (batch.renderer == id_ && batch.y == y && x >= batch.x0 && x < batch.x0 + batch.n) {
+      const std::vector<uint32_t>& list = batch.lists[x - batch.x0];
+      return render(
+          x, y,
+          [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool first_pass) {
+            if (!first_pass) return cull(frame, visit, cc);
+            cc.candidates += list.size();
+            for (uint32_t p : list) visit(p);
+          },
+          true, batch.depth[x - batch.x0], counters, trace);
+    }
+  }
   return render(
-      x, y,
-      [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
-        accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
-      },
-      true, counters, trace);
+      x, y, [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool) { cull(frame, visit, cc); }, true,
+      first_pass_depth(x, y), counters, trace);
 }
 
 PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32_t> candidates,
                                             RenderCounters& counters, PixelTrace* trace) const {
   return render(
       x, y,
-      [&](const ConeFrame&, auto&& visit, ConeCounters& cc) {
+      [&](const ConeFrame&, auto&& visit, ConeCounters& cc, bool) {
         cc.candidates += candidates.size();
         for (uint32_t p : candidates) visit(p);
       },
-      false, counters, trace);  // an inherited list knows no depth
+      false, INFINITY, counters, trace);  // an inherited list knows no depth
 }
 
 PixelResult ConeRenderer::background() const {
@@ -70,8 +158,8 @@ PixelResult ConeRenderer::background() const {
 }
 
 template <class Gather>
-PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limited, RenderCounters& counters,
-                                 PixelTrace* trace) const {
+PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limited, double first_depth,
+                                 RenderCounters& counters, PixelTrace* trace) const {
   const Cone cone = camera_.primary_cone(x, y);
   const ConeFrame frame = ConeFrame::from(cone);
   ConeCounters cc;
@@ -171,26 +259,15 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     }
   };
   auto collect = [&](uint32_t prim) { arrived.push_back(prim); };
-  // Depth first: culling first stops at the depth that settled the cone of the pixel to
-  // the left, grown by kDepthFirstMargin. The hit list is final if what was found settles
-  // this cone before that depth (settled_depth); otherwise culling runs again over the whole
-  // depth range and the new candidates are tested too. Either way the list is the one a
-  // single pass would build (settled_depth says why). Only the left neighbour, rendered
-  // just before by the same thread within a tile, keeps the counts independent of how
-  // threads share the tiles.
-  struct Settled {
-    const ConeRenderer* owner = nullptr;
-    int x = -2, y = -2;
-    double depth = INFINITY;
-  };
-  thread_local Settled left;
-  constexpr double kDepthFirstMargin = 1.1;
+  // Depth first: culling first stops at first_depth (first_pass_depth). The hit list is
+  // final if what was found settles this cone before that depth (settled_depth); otherwise
+  // culling runs again over the whole depth range and the new candidates are tested too.
+  // Either way the list is the one a single pass would build (settled_depth says why).
   const bool depth_first = depth_limited && o_.depth_first && o_.occlusion_cull;
-  const bool predicted = depth_first && left.owner == this && left.x == x - 1 && left.y == y && std::isfinite(left.depth);
   ConeFrame first = frame;
-  if (predicted) first.z_far = std::min(frame.z_far, left.depth * kDepthFirstMargin);
+  if (depth_first) first.z_far = std::min(frame.z_far, first_depth);
   arrived.clear();
-  gather(first, collect, cc);
+  gather(first, collect, cc, true);
   test_arrived();
   double settled = settled_depth(all, cutoff, frame);
   if (first.z_far < frame.z_far && !(settled <= first.z_far)) {
@@ -198,14 +275,24 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     std::sort(seen.begin(), seen.end());
     arrived.clear();
     ConeCounters again;  // the repeats are not handed to the in/out test again
-    gather(frame, collect, again);
+    gather(frame, collect, again, false);
     std::erase_if(arrived, [&](uint32_t p) { return std::binary_search(seen.begin(), seen.end(), p); });
     cc.candidates += arrived.size();
     ++counters.depth_first_repeats;
     test_arrived();
     settled = settled_depth(all, cutoff, frame);
   }
-  if (depth_first) left = {this, x, y, settled};
+  if (depth_first) {
+    settled_left() = {id_, x, y, settled};
+    SettledRow& above = settled_above();
+    if (above.renderer != id_) above = {id_, {}, {}};
+    if (static_cast<size_t>(x) >= above.row.size()) {
+      above.row.resize(x + 1, -1);
+      above.depth.resize(x + 1, INFINITY);
+    }
+    above.row[x] = y;
+    above.depth[x] = settled;
+  }
   counters.of(ConeKind::primary) += cc;
   const uint64_t hit_count = all.size();
   thread_local HitList hits(kMaxHitList);

@@ -70,7 +70,53 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
   }
 }
 
+// Packets of neighbouring primary cones (Accel::primary_candidates) hand over the same
+// candidates as one cone at a time, and the image is the same with and without them.
+void expect_packets_match_single_cones(const Scene& scene, int res, const char* name) {
+  RenderOptions o;
+  o.width = o.height = res;
+  const CameraModel cam = make_camera(scene, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_fatray, scene, hints);
+  ASSERT_TRUE(accel->batches_primary_cones()) << name;
+  int lists = 0;
+  for (int y = 0; y < res; ++y)
+    for (int x0 = 0; x0 < res; x0 += Accel::kConeBatch) {
+      const int n = std::min(Accel::kConeBatch, res - x0);
+      ConeFrame frames[Accel::kConeBatch];
+      std::vector<uint32_t> batch[Accel::kConeBatch];
+      for (int i = 0; i < n; ++i) {
+        frames[i] = ConeFrame::from(cam.primary_cone(x0 + i, y));
+        if ((x0 + y) % 3 == 1) frames[i].z_far = 0.5 * (frames[i].z_far + frames[i].z_near) + 1.0;  // depth-limited
+      }
+      ASSERT_TRUE(accel->primary_candidates(frames, n, batch)) << name;
+      for (int i = 0; i < n; ++i) {
+        std::vector<uint32_t> single;
+        ConeCounters cc;
+        auto keep = [&](uint32_t p) { single.push_back(p); };
+        accel->cone_candidates(frames[i], ConeKind::primary, CandidateSink(keep), cc);
+        std::sort(single.begin(), single.end());
+        std::sort(batch[i].begin(), batch[i].end());
+        ASSERT_EQ(single, batch[i]) << name << " pixel " << x0 + i << "," << y;
+        lists += !single.empty();
+      }
+    }
+  EXPECT_GT(lists, res * res / 10) << name;
+  RenderOptions single = o;
+  single.batch_culling = false;
+  const RenderResult a = render(scene, *accel, o, nullptr), b = render(scene, *accel, single, nullptr);
+  for (int y = 0; y < res; ++y)
+    for (int x = 0; x < res; ++x)
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name << " " << x << "," << y;
+}
+
 class SpdScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SpdScenes, PacketsMatchSingleCones) {
+  const std::string path = std::string(CT_SHARED_DIR) + "/spd/" + GetParam() + ".nff";
+  const Scene scene = load_scene(path);
+  expect_packets_match_single_cones(scene, 37, GetParam());
+}
 
 TEST_P(SpdScenes, EmbreeStrategiesMatchBruteForce) {
   const std::string path = std::string(CT_SHARED_DIR) + "/spd/" + GetParam() + ".nff";
@@ -100,6 +146,7 @@ TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
     if (trial % 2) test::add_plane(s, {0, 0, -3}, {0.1, 0.2, 1});
     s.finalize();
     expect_same_as_brute(s, 24, "random");
+    expect_packets_match_single_cones(s, 24, "random");
   }
 }
 

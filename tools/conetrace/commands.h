@@ -44,6 +44,7 @@ struct RenderArgs {
   bool no_occlusion_cull = false;
   bool no_depth_first = false;
   bool no_surface_merge = false;
+  bool no_packets = false;
   bool quiet = false;
   CLI::Option* spp_option = nullptr;
 };

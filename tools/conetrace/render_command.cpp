@@ -129,6 +129,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-depth-first", a.no_depth_first,
               "Cull each primary cone over its whole depth at once (default: first up to the depth that "
               "settled the previous cone, again over the whole depth only if that does not settle it; same image)");
+  r->add_flag("--no-packets", a.no_packets,
+              "Cull each pixel's cone alone (default: with fat rays, the axis rays of 8 neighbouring pixels "
+              "traverse Embree's BVH as one packet; same image)");
   r->add_flag("--no-surface-merge", a.no_surface_merge,
               "Treat each facet of a tessellated cylinder or cone as a polygon of its own (default: the facets "
               "of one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded "
@@ -156,6 +159,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.occlusion_cull = !a.no_occlusion_cull;
   o.depth_first = !a.no_depth_first;
   o.surface_merge = !a.no_surface_merge;
+  o.batch_culling = !a.no_packets;
   o.warnock = a.warnock;
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;
