@@ -43,7 +43,9 @@ bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Poly
     const double side = dot(n, inside);
     if (side == 0) continue;
     if (side < 0) n = -n;
-    if (dot(n, cone.frame.w) < -sin_a * length(n)) return true;
+    // dot(n, w) < -sin_a |n|, squared (no square root): both sides negative.
+    const double d = dot(n, cone.frame.w);
+    if (d < 0 && d * d > sin_a * sin_a * length_squared(n)) return true;
   }
   return false;
 }

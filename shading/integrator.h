@@ -49,7 +49,7 @@ struct RenderCounters {
   uint64_t hitlist_overflows = 0;  // cones with more hits than K (the farthest dropped)
   uint64_t merged_hits = 0;        // coplanar abutting hits merged into one
   uint64_t surface_merged_hits = 0;  // facets merged into another of their cylinder's hit
-  uint64_t hidden_back_facets = 0;   // back facets skipped: hidden by their own cylinder
+  uint64_t hidden_back_facets = 0;   // candidates skipped as back facets their own cylinder hides
   uint64_t depth_first_repeats = 0;  // cones whose depth-first culling had to run again
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;

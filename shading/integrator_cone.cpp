@@ -200,6 +200,12 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     candidates.clear();
     const bool lazy = arrived.size() <= kEagerInout;
     for (uint32_t prim : arrived) {
+      // A back facet that its own cylinder's front hides contributes nothing, wherever it
+      // lies: skipped before anything else (cheaper than the in/out test).
+      if (o_.surface_merge && hidden_by_own_front(scene_, frame, prim)) {
+        ++counters.hidden_back_facets;
+        continue;
+      }
       if (!lazy) {
         ++cc.inout_tests;
         if (!cone_may_touch(scene_, frame, prim)) continue;
@@ -228,10 +234,6 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
       if (lazy) {
         ++cc.inout_tests;
         if (!cone_may_touch(scene_, frame, prim)) continue;
-      }
-      if (o_.surface_merge && hidden_by_own_front(scene_, frame, prim)) {
-        ++counters.hidden_back_facets;
-        continue;
       }
       ConeHit h;
       if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
