@@ -77,6 +77,7 @@ struct Polygon {
 // Open at both ends, as in NFF; the ends are disks of the facets' circumradius.
 struct Surface {
   Vec3 base, top;                // centres of its two ends
+  Vec3 axis;                     // unit, from base to top
   double base_rho = 0, top_rho = 0;  // circumradius of the facets' ring there (0: a point)
   bool outward = true;           // facets face outward (NFF's negative radii: inward)
   Vec3 bound_center;             // bounding sphere of all its facets, set by finalize()

@@ -25,15 +25,13 @@ bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t pri
   const Polygon& p = scene.polygons[scene.local_index(prim)];
   if (p.surface == kNoSurface) return false;
   const Surface& s = scene.surfaces[p.surface];
-  if (!s.outward || scene.materials[p.material].transmittance > 0) return false;
-  const double scale = s.bound_radius + length(s.bound_center - cone.apex);
+  // A scale for the slack, without a square root: at least the distances involved.
+  const Vec3 d = s.bound_center - cone.apex;
+  const double scale = s.bound_radius + std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
   // Facing away from the apex by more than rounding (edge-on facets are evaluated).
   if (!(dot(p.normal, cone.apex - scene.vertices[p.first]) < -1e-9 * scale)) return false;
-  const Vec3 axis = s.top - s.base;
-  const double len = length(axis);
-  if (!(len > 0)) return false;
-  const Vec3 up = axis / len;
-  return !may_look_in(cone, s.base, s.base_rho, -up, scale) && !may_look_in(cone, s.top, s.top_rho, up, scale);
+  if (!s.outward || scene.materials[p.material].transmittance > 0) return false;
+  return !may_look_in(cone, s.base, s.base_rho, -s.axis, scale) && !may_look_in(cone, s.top, s.top_rho, s.axis, scale);
 }
 
 }  // namespace ct

@@ -71,6 +71,7 @@ void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint
   Surface surface;
   surface.base = c.base;
   surface.top = c.apex;
+  surface.axis = frame.w;
   surface.base_rho = rho0;
   surface.top_rho = rho1;
   surface.outward = !inside;
