@@ -16,6 +16,7 @@ B="$ROOT/tools/bench"
   echo "## SPD"; python3 "$B/spd_table.py"
   echo "## culling alone"; "$ROOT/build/bin/bench_culling" --benchmark_min_time=0.5
   echo "## scaling"; python3 "$B/scaling.py"
+  echo "## accuracy"; python3 "$B/accuracy.py"
   echo "## warnock"; python3 "$B/warnock_table.py"
   # SPD at 513x513 too: brute force per pixel makes it the longest part (~7 minutes).
   echo "## warnock SPD 513"; python3 "$B/warnock_table.py" --res 1024 --spd-res 513 --min-blocks 4
