@@ -79,6 +79,7 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
     bool faces_apex;
     size_t index;
     double largest;  // coverage of the piece whose point the kept hit carries
+    Vec3 blended;    // the pieces' normals weighted by their coverage
   };
   thread_local std::vector<SurfaceHit> sheets;
   grouped.clear();
@@ -109,14 +110,19 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
       for (SurfaceHit& sh : sheets) {
         ConeHit& k = all[sh.index];
         if (sh.surface != surface || sh.faces_apex != h.faces_apex || !abut(k, h)) continue;
+        // The pieces' normals blended by coverage, as the facets' diffuse shading would
+        // blend (measured on rings against 256 rays per pixel: 0.011 mean error, against
+        // 0.015 with the largest piece's normal and 0.016 shading every facet, at K = 8).
+        sh.blended = sh.blended + h.normal * h.coverage;
         if (h.coverage > sh.largest) {
           sh.largest = h.coverage;
           const double coverage = k.coverage;
           const CoverageMask mask = k.mask;
-          k = h;  // point, normal, depth, footprint and the primitive shadow rays skip
+          k = h;  // point, depth, footprint and the primitive shadow rays skip
           k.coverage = coverage;
           k.mask = mask;
         }
+        k.normal = normalize(sh.blended);
         add_coverage(k, h);
         merged = true;
         if (merges) ++merges->surface;
@@ -126,7 +132,7 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
     any_merge |= merged;
     if (!merged) {
       if (group != kNoPlaneGroup) grouped.emplace_back(group, kept);
-      if (surface != kNoSurface) sheets.push_back({surface, h.faces_apex, kept, h.coverage});
+      if (surface != kNoSurface) sheets.push_back({surface, h.faces_apex, kept, h.coverage, h.normal * h.coverage});
       all[kept++] = h;
     }
   }

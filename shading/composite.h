@@ -63,8 +63,9 @@ struct MergeCounts {
 //  - with `merge_surfaces`, facets of one tessellated cylinder or cone that face the apex
 //    the same way (one sheet of a convex surface, whose facets do not overlap as the apex
 //    sees them). This is the paper's one hit per object: the cylinder is shaded once, at
-//    its largest piece's representative point and normal. A weighted point would lie
-//    inside the cylinder, where its own facets shadow it.
+//    its largest piece's representative point (a weighted point would lie inside the
+//    cylinder, where its own facets shadow it), with the pieces' normals blended by
+//    coverage.
 void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, bool merge_surfaces,
                     HitList* out, MergeCounts* merges);
 

@@ -68,9 +68,11 @@ TEST(SurfaceMerge, EachSheetOfACylinderIsOneHit) {
     CoverageMask front_mask = 0;
     int front_count = 0, back_count = 0;
     const ConeHit* largest = nullptr;
+    Vec3 blended;
     for (const ConeHit& h : hits) {
       (h.faces_apex ? front : back) += h.coverage;
       if (h.faces_apex) {
+        blended = blended + h.normal * h.coverage;
         front_mask |= h.mask;
         ++front_count;
         if (!largest || h.coverage > largest->coverage) largest = &h;
@@ -106,6 +108,7 @@ TEST(SurfaceMerge, EachSheetOfACylinderIsOneHit) {
       EXPECT_EQ(h.prim, largest_piece.prim) << i;
       EXPECT_EQ(h.depth, largest_piece.depth) << i;
       EXPECT_LT(distance_to_plane(s, h.prim, h.point), 1e-12) << i;
+      EXPECT_LT(length(h.normal - normalize(blended)), 1e-12) << i;
     }
     EXPECT_EQ(front_hits, 1) << i;
     EXPECT_EQ(back_hits, back_count > 0 ? 1 : 0) << i;
