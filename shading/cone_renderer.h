@@ -52,6 +52,10 @@ class ConeRenderer final : public PixelRenderer {
   // The settled depth of the pixel above, grown by the margin, when this thread rendered it
   // within the same tile; `fallback` otherwise.
   double first_pass_depth_from_above(int x, int y, double fallback) const;
+  // Pixel (x, y)'s candidates from its packet of neighbouring cones (culled when the
+  // packet's first pixel asks), and the depth its first pass stopped at; nullptr when the
+  // accelerator could not cull them as a packet.
+  const std::vector<uint32_t>* packet_candidates(int x, int y, double* first_depth) const;
   double settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const;
   static double merge_slack(const Scene& scene);
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;

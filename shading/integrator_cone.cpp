@@ -82,58 +82,60 @@ double ConeRenderer::first_pass_depth_from_above(int x, int y, double fallback) 
   return above.depth[i] * kDepthFirstMargin;
 }
 
-PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
-  auto cull = [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
-    accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
-  };
-  // Pixels in runs of kConeBatch along the row (from multiples of it, as tiles start):
-  // the first pixel of a run culls the whole run's cones at once, to the first-pass depth
-  // of its own, and each pixel takes its list from there. Passes after the first cull
-  // one cone at a time.
+// Pixels in runs of kConeBatch along the row (from multiples of it, as tiles start, and
+// within the tile): the first pixel of a run culls the whole run's cones at once, each to
+// its own first-pass depth, and every pixel of the run takes its list from there.
+const std::vector<uint32_t>* ConeRenderer::packet_candidates(int x, int y, double* first_depth) const {
   constexpr int kBatch = Accel::kConeBatch;
-  struct Batch {
+  struct Packet {
     uint64_t renderer = 0;
     int x0 = 0, y = -1, n = 0;
     double depth[kBatch];  // each cone's first-pass depth limit
     std::vector<uint32_t> lists[kBatch];
+    bool holds(uint64_t id, int px, int py) const { return renderer == id && y == py && px >= x0 && px < x0 + n; }
   };
-  thread_local Batch batch;
-  if (o_.batch_culling && accel_.batches_primary_cones()) {
-    if (!(batch.renderer == id_ && batch.y == y && x >= batch.x0 && x < batch.x0 + batch.n)) {
-      batch.renderer = 0;
-      // Within the tile (tiles start at multiples of tile_size; see render()).
-      const int ts = std::max(1, o_.tile_size);
-      const int tile_end = std::min((x / ts + 1) * ts, camera_.width());
-      const int n = std::min(kBatch - x % kBatch, tile_end - x);
-      // The first pass of each cone stops where the pixel above settled (in the tile's
-      // first row, where the left neighbour of the run's first pixel did).
-      const double left = first_pass_depth(x, y);
-      ConeFrame frames[kBatch];
-      double depth[kBatch];
-      for (int i = 0; i < n; ++i) {
-        depth[i] = first_pass_depth_from_above(x + i, y, left);
-        frames[i] = ConeFrame::from(camera_.primary_cone(x + i, y));
-        frames[i].z_far = std::min(frames[i].z_far, depth[i]);
-      }
-      if (accel_.primary_candidates(frames, n, batch.lists)) {
-        batch.renderer = id_;
-        batch.x0 = x;
-        batch.y = y;
-        batch.n = n;
-        std::copy(depth, depth + n, batch.depth);
-      }
+  thread_local Packet packet;
+  if (!packet.holds(id_, x, y)) {
+    packet.renderer = 0;
+    const int ts = std::max(1, o_.tile_size);
+    const int tile_end = std::min((x / ts + 1) * ts, camera_.width());
+    const int n = std::min(kBatch - x % kBatch, tile_end - x);
+    // The first pass of each cone stops where the pixel above settled (in the tile's
+    // first row, where the left neighbour of the run's first pixel did).
+    const double left = first_pass_depth(x, y);
+    ConeFrame frames[kBatch];
+    for (int i = 0; i < n; ++i) {
+      packet.depth[i] = first_pass_depth_from_above(x + i, y, left);
+      frames[i] = ConeFrame::from(camera_.primary_cone(x + i, y));
+      frames[i].z_far = std::min(frames[i].z_far, packet.depth[i]);
     }
-    if (batch.renderer == id_ && batch.y == y && x >= batch.x0 && x < batch.x0 + batch.n) {
-      const std::vector<uint32_t>& list = batch.lists[x - batch.x0];
-      return render(
-          x, y,
-          [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool first_pass) {
-            if (!first_pass) return cull(frame, visit, cc);
-            cc.candidates += list.size();
-            for (uint32_t p : list) visit(p);
-          },
-          true, batch.depth[x - batch.x0], counters, trace);
-    }
+    if (!accel_.primary_candidates(frames, n, packet.lists)) return nullptr;
+    packet.renderer = id_;
+    packet.x0 = x;
+    packet.y = y;
+    packet.n = n;
+  }
+  *first_depth = packet.depth[x - packet.x0];
+  return &packet.lists[x - packet.x0];
+}
+
+PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
+  auto cull = [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
+    accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
+  };
+  double first_depth = INFINITY;
+  const std::vector<uint32_t>* list =
+      o_.batch_culling && accel_.batches_primary_cones() ? packet_candidates(x, y, &first_depth) : nullptr;
+  if (list) {
+    // The first pass takes the packet's list; a second pass culls this cone alone.
+    return render(
+        x, y,
+        [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool first_pass) {
+          if (!first_pass) return cull(frame, visit, cc);
+          cc.candidates += list->size();
+          for (uint32_t p : *list) visit(p);
+        },
+        true, first_depth, counters, trace);
   }
   return render(
       x, y, [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool) { cull(frame, visit, cc); }, true,
