@@ -1,15 +1,18 @@
 // Culling alone: primary cones per second through each strategy's cone_candidates, and
 // the candidates each hands to the in/out test, on the SPD scenes at 513x513 (the cones of
-// every pixel in turn). Separates culling's time from the rest of a render.
+// every pixel in turn; fat rays also as renders send them, 8 neighbouring pixels per
+// packet). Separates culling's time from the rest of a render.
 //   ./build/bin/bench_culling --benchmark_min_time=0.5      (SPD scenes from ../shared/spd,
 //                                                             or the directory CT_SPD_DIR)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "accel/accel.h"
 #include "core/camera.h"
@@ -62,13 +65,41 @@ void cull(benchmark::State& state, const std::string& name, AccelKind kind) {
   state.counters["cand/cone"] = static_cast<double>(handed) / static_cast<double>(state.iterations());
 }
 
+// The fat rays of 8 neighbouring pixels of a row at a time, as renders cull them
+// (Accel::primary_candidates, one rtcOccluded8 packet), over the whole depth; time per cone.
+void cull_packets(benchmark::State& state, const std::string& name) {
+  Setup& s = setup(name);
+  const Accel& accel = *s.accels.at(AccelKind::embree_fatray);
+  constexpr int kBatch = Accel::kConeBatch;
+  std::vector<uint32_t> lists[kBatch];
+  ConeFrame frames[kBatch];
+  uint64_t handed = 0, cones = 0;
+  int64_t pixel = 0;
+  for (auto _ : state) {
+    const int y = static_cast<int>(pixel / kRes % kRes), x0 = static_cast<int>(pixel % kRes);
+    const int n = std::min(kBatch, kRes - x0);
+    for (int i = 0; i < n; ++i) frames[i] = ConeFrame::from(s.camera->primary_cone(x0 + i, y));
+    pixel += n;
+    if (!accel.primary_candidates(frames, n, lists)) state.SkipWithError("no packets for these cones");
+    for (int i = 0; i < n; ++i) handed += lists[i].size();
+    cones += n;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(cones));
+  state.counters["cand/cone"] = static_cast<double>(handed) / static_cast<double>(cones);
+  state.counters["ns/cone"] = benchmark::Counter(static_cast<double>(cones), benchmark::Counter::kIsRate |
+                                                                               benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const char* name : {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"})
+  for (const char* name : {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"}) {
     for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray})
       benchmark::RegisterBenchmark((std::string(name) + "/" + accel_name(k)).c_str(),
                                    [name, k](benchmark::State& st) { cull(st, name, k); });
+    benchmark::RegisterBenchmark((std::string(name) + "/embree-fatray-packets").c_str(),
+                                 [name](benchmark::State& st) { cull_packets(st, name); });
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
