@@ -105,10 +105,11 @@ struct Scene {
   std::vector<Vec3> normals;  // parallel to `vertices` (zero where a polygon has none)
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
-  int tessellated_cylinders = 0;  // cylinders and cones (NFF "c", JSON) turned into polygons
   std::vector<Surface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
   std::vector<std::string> warnings;  // printed by the CLI after loading
 
+  // Cylinders and cones (NFF "c", JSON) turned into polygons: one Surface each.
+  int tessellated_cylinders() const { return static_cast<int>(surfaces.size()); }
   uint32_t prim_count() const {
     return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size());
   }

@@ -76,7 +76,6 @@ void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint
   surface.top_rho = rho1;
   surface.outward = !inside;
   scene.surfaces.push_back(surface);
-  ++scene.tessellated_cylinders;
 }
 
 }  // namespace ct

@@ -71,7 +71,7 @@ TEST(JsonScene, AllShapesExample) {
   EXPECT_EQ(s.materials[s.spheres[0].material].name, "gold");
   ASSERT_EQ(s.planes.size(), 1u);
   EXPECT_EQ(s.planes[0].normal.z, 1);
-  EXPECT_EQ(s.tessellated_cylinders, 2);
+  EXPECT_EQ(s.tessellated_cylinders(), 2);
   // 1 polygon + 2 x 16 facets + 5 pyramid faces.
   EXPECT_EQ(s.polygons.size(), 1u + 32u + 5u);
   EXPECT_EQ(s.polygon_locs.size(), s.polygons.size());

@@ -41,7 +41,7 @@ TEST(NffSpd, EveryDatabaseLoadsWithItsCounts) {
     EXPECT_EQ(s.spheres.size(), e.spheres);
     EXPECT_EQ(s.polygons.size(), e.polygons + e.cylinders * size_t(o.cylinder_segments));
     EXPECT_EQ(count_patches(s), e.patches);
-    EXPECT_EQ(size_t(s.tessellated_cylinders), e.cylinders);
+    EXPECT_EQ(size_t(s.tessellated_cylinders()), e.cylinders);
     EXPECT_EQ(s.lights.size(), e.lights);
     EXPECT_EQ(s.sphere_locs.size(), s.spheres.size());
     EXPECT_EQ(s.polygon_locs.size(), s.polygons.size());
@@ -140,7 +140,7 @@ TEST(Nff, ConeTessellated) {
   o.cylinder_segments = 8;
   const std::string text = std::string(kView) + "c 0 0 0 1 0 0 2 0\nc 0 0 0 -1 0 0 1 -1\n";
   const Scene s = load_scene(write_file("cone.nff", text), o);
-  EXPECT_EQ(s.tessellated_cylinders, 2);
+  EXPECT_EQ(s.tessellated_cylinders(), 2);
   ASSERT_EQ(s.polygons.size(), 16u);
   EXPECT_EQ(s.polygons[0].count, 3u);  // apex radius 0: triangles
   EXPECT_EQ(s.polygons[8].count, 4u);

@@ -29,7 +29,7 @@ TEST(Tessellate, QuadsAtTheDocumentedRadius) {
   for (int n : {3, 4, 7, 16, 64}) {
     const Scene s = tessellate(c, n);
     ASSERT_EQ(s.polygons.size(), size_t(n));
-    EXPECT_EQ(s.tessellated_cylinders, 1);
+    EXPECT_EQ(s.tessellated_cylinders(), 1);
     const double rho = 0.5 * std::numbers::pi / (n * std::sin(std::numbers::pi / n));
     EXPECT_DOUBLE_EQ(facet_radius(0.5, n), rho);
     for (const Polygon& p : s.polygons) {

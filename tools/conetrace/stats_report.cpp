@@ -50,7 +50,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                 {"polygons", scene.polygons.size()},
                 {"planes", scene.planes.size()},
                 {"lights", scene.lights.size()},
-                {"tessellated_cylinders", scene.tessellated_cylinders}};
+                {"tessellated_cylinders", scene.tessellated_cylinders()}};
   j["settings"] = {{"mode", o.mode == RenderMode::cone ? "cone" : "ray"},
                    {"coverage", o.coverage == CoverageMethod::exact ? "exact" : "approx"},
                    {"composite", composite_name(o.composite)},
