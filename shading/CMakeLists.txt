@@ -1,6 +1,7 @@
 # shading/: compositing, materials, lights, integrators, colour.
 add_library(ct_shading STATIC
   composite.cpp
+  list_end.cpp
   phong.cpp
   integrator.cpp
   integrator_cone.cpp

@@ -18,6 +18,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   ray_tests += o.ray_tests;
   ray_hits += o.ray_hits;
   hitlist_overflows += o.hitlist_overflows;
+  behind_list_end += o.behind_list_end;
   merged_hits += o.merged_hits;
   surface_merged_hits += o.surface_merged_hits;
   hidden_back_facets += o.hidden_back_facets;

@@ -46,7 +46,8 @@ struct RenderOptions {
 struct RenderCounters {
   ConeCounters cones[static_cast<int>(ConeKind::count)];
   uint64_t primary_rays = 0, shadow_rays = 0, ray_tests = 0, ray_hits = 0;
-  uint64_t hitlist_overflows = 0;  // cones with more hits than K (the farthest dropped)
+  uint64_t hitlist_overflows = 0;  // cones with more hits than K, or candidates behind_list_end
+  uint64_t behind_list_end = 0;    // candidates skipped behind K nearer standalone hits
   uint64_t merged_hits = 0;        // coplanar abutting hits merged into one
   uint64_t surface_merged_hits = 0;  // facets merged into another of their cylinder's hit
   uint64_t hidden_back_facets = 0;   // candidates skipped as back facets their own cylinder hides

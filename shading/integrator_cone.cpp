@@ -4,6 +4,7 @@
 
 #include "core/surface_visibility.h"
 #include "shading/cone_renderer.h"
+#include "shading/list_end.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
 
@@ -184,9 +185,13 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     bool full_cover;  // covers the whole cone (what scalar compositing hides behind)
   };
   thread_local std::vector<OpaqueHit> opaque;
+  // What lies behind the list's K-th entry is skipped (shading/list_end.h).
+  thread_local ListEnd list_end;
   candidates.clear();
   all.clear();
   opaque.clear();
+  list_end.reset(o_.hitlist, o_.surface_merge);
+  uint64_t behind_list = 0;
   // When to run the quick in/out test. With a few candidates (Embree culling on most
   // scenes) all of them are sorted and tested lazily, front to back, so that hidden ones
   // are never tested; with many (brute force, rings' 181 per cone, big Warnock lists)
@@ -216,6 +221,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     }
     std::sort(candidates.begin(), candidates.end());
     for (const auto& [near, prim] : candidates) {
+      if (o_.occlusion_cull && list_end.skips(scene_, all, prim, near)) {
+        ++behind_list;
+        continue;
+      }
       if (o_.occlusion_cull && near > cutoff) {
         // Hidden, unless it is a piece of a visible surface that it would merge into.
         // Only polygons merge; and once no visible hit is a polygon, neither this candidate
@@ -240,6 +249,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
       ConeHit h;
       if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
       all.push_back(h);
+      list_end.add(scene_, h);
       if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
       opaque_union |= h.mask;
       const OpaqueHit entry{h.depth, h.prim, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask};
@@ -305,7 +315,8 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   build_hit_list(scene_, all, o_.composite, o_.surface_merge, &hits, &merges);
   counters.merged_hits += merges.coplanar;
   counters.surface_merged_hits += merges.surface;
-  if (all.size() > static_cast<size_t>(hits.capacity())) ++counters.hitlist_overflows;
+  counters.behind_list_end += behind_list;
+  if (all.size() > static_cast<size_t>(hits.capacity()) || behind_list > 0) ++counters.hitlist_overflows;
 
   double weights[kMaxHitList];
   PixelResult px;

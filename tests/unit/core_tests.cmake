@@ -4,5 +4,6 @@ ct_test(test_core
   test_composite.cpp
   test_plane_groups.cpp
   test_surface_merge.cpp
+  test_list_end.cpp
   test_cone_hit.cpp
   test_image_io.cpp)

@@ -124,8 +124,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-warnock-opaque", a.no_warnock_opaque,
               "Do not shrink a block's list to one opaque primitive covering it in front of the rest");
   r->add_flag("--no-occlusion-cull", a.no_occlusion_cull,
-              "Test every candidate, also those hidden behind the hits found so far (same image, slower; "
-              "with --no-surface-merge, counts every primitive each cone touches)");
+              "Test every candidate, also those hidden behind the hits found so far and those behind K "
+              "nearer hits (same image, slower; with --no-surface-merge, counts every primitive each cone "
+              "touches)");
   r->add_flag("--no-depth-first", a.no_depth_first,
               "Cull each primary cone over its whole depth at once (default: first up to the depth that "
               "settled the previous cone, again over the whole depth only if that does not settle it; same image)");

@@ -81,6 +81,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   c["by_kind"] = by_kind;
   c["rays"] = {{"primary", rc.primary_rays}, {"shadow", rc.shadow_rays}, {"tests", rc.ray_tests}, {"hits", rc.ray_hits}};
   c["hitlist_overflows"] = rc.hitlist_overflows;
+  c["behind_list_end"] = rc.behind_list_end;
   c["merged_hits"] = rc.merged_hits;
   c["surface_merged_hits"] = rc.surface_merged_hits;
   c["hidden_back_facets"] = rc.hidden_back_facets;
@@ -166,7 +167,8 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
     }
     if (rc.hitlist_overflows)
       out << "hitlist  " << rc.hitlist_overflows << " cones had more than K=" << o.hitlist
-          << " hits (the farthest were dropped; raise --hitlist)\n";
+          << " hits (the farthest were dropped; raise --hitlist); " << rc.behind_list_end
+          << " candidates behind a full list were skipped\n";
   } else {
     out << std::setprecision(2);
     out << "rays     " << rc.primary_rays << " primary (" << (r.render_s > 0 ? rc.primary_rays / r.render_s / 1e6 : 0)
