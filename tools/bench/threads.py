@@ -14,7 +14,9 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--res", type=int, default=1024)
     p.add_argument("--threads", type=int, default=2)
-    p.add_argument("--repeat", type=int, default=3, help="best of N runs per setting")
+    # Best of 5: any other process on the 2-core VM slows a 2-thread run (which needs both
+    # cores) far more than a 1-thread one, so single runs understate the speed-up.
+    p.add_argument("--repeat", type=int, default=5, help="best of N runs per setting")
     a = p.parse_args()
     print(f"machine: {machine()}\nresolution {a.res}x{a.res}, best of {a.repeat}, 1 and {a.threads} threads alternating\n")
     scenes = [ROOT / "scenes" / "six_spheres.json"] + [SHARED / "spd" / f"{s}.nff" for s in ("balls", "teapot", "tree")]
