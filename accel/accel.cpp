@@ -1,6 +1,9 @@
 #include "accel/accel.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 namespace ct {
 
@@ -14,12 +17,49 @@ const char* accel_name(AccelKind k) {
   return "?";
 }
 
-std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
+double median_polygon_fattening(const Scene& scene, const CullingHints& hints) {
+  std::vector<double> f;
+  f.reserve(scene.polygons.size());
+  for (const Polygon& p : scene.polygons)
+    if (p.bound_radius > 0) f.push_back(hints.primary_tan_spread * length(p.bound_center - hints.eye) / p.bound_radius);
+  if (f.empty()) return 0;
+  std::nth_element(f.begin(), f.begin() + f.size() / 2, f.end());
+  return f[f.size() / 2];
+}
+
+AccelChoice choose_accel(const Scene& scene, const CullingHints& hints) {
   // A handful of primitives: testing them all is as fast as any traversal (six_spheres at
   // 1024x1024: 0.156 s brute force, 0.147 s fat rays, BENCHMARKS.md) and needs no build.
-  if (kind == AccelKind::automatic && scene.prim_count() <= 16) kind = AccelKind::brute;
-  if (kind == AccelKind::brute) return make_brute_force_accel(scene);
-  return make_embree_accel(kind, scene, hints);
+  if (scene.prim_count() <= 16) return {AccelKind::brute, "at most 16 primitives"};
+  // Fat rays beat the cone BVH on every SPD scene and sphereflake at 257x257 and finer
+  // (1.01x on tree to 1.64x on mount), but not in thumbnails of mesh scenes, where the cone
+  // is wider than most polygons: each prism is then mostly fat, the axis crosses dozens of
+  // them, and the cone BVH was 1.05-1.45x faster (tetra, mount and tree at 33x33, tree up to
+  // 129x129). Measured (BENCHMARKS.md), fat rays never lost by more than 1% where the
+  // median fattening of mostly-polygon scenes was at most 1.5, and the cone BVH never lost
+  // above it. Spheres fatten cheaply (one test each): sphere scenes keep fat rays.
+  constexpr double kBoxAboveFattening = 1.5;
+  const bool mostly_polygons = 2 * scene.polygons.size() >= scene.prim_count();
+  const double f = median_polygon_fattening(scene, hints);
+  char why[160];
+  if (mostly_polygons && f > kBoxAboveFattening) {
+    std::snprintf(why, sizeof why, "median polygon fattening %.2f > %.1f", f, kBoxAboveFattening);
+    return {AccelKind::embree_box, why};
+  }
+  if (mostly_polygons) std::snprintf(why, sizeof why, "median polygon fattening %.2f <= %.1f", f, kBoxAboveFattening);
+  else std::snprintf(why, sizeof why, "mostly spheres and planes");
+  return {AccelKind::embree_fatray, why};
+}
+
+std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
+  std::string why;
+  if (kind == AccelKind::automatic) {
+    AccelChoice c = choose_accel(scene, hints);
+    kind = c.kind;
+    why = "chosen by auto: " + c.why;
+  }
+  if (kind == AccelKind::brute) return make_brute_force_accel(scene, why);
+  return make_embree_accel(kind, scene, hints, why);
 }
 
 }  // namespace ct

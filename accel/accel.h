@@ -79,10 +79,25 @@ class Accel {
   BuildInfo build_;
 };
 
-std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene);
-// kind: embree_box, embree_fatray, or automatic (the better of the two for this scene).
-std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
-// Builds the requested accelerator (`automatic` picks by scene statistics).
+// `chosen_by` (if any) says why, in the description.
+std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene, const std::string& chosen_by = "");
+// kind: embree_box or embree_fatray; `chosen_by` (if any) says why, in the description.
+std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints,
+                                         const std::string& chosen_by = "");
+
+// How much fat rays fatten the scene's polygons: the median over polygons of the primary
+// cones' radius at a polygon over the polygon's bounding radius (0 without polygons).
+// Small in a detailed image (0.06-0.13 on SPD's meshes at 513x513), 1-13 in a thumbnail.
+double median_polygon_fattening(const Scene& scene, const CullingHints& hints);
+
+// What `automatic` picks for this scene and these cones, and why.
+struct AccelChoice {
+  AccelKind kind;
+  std::string why;
+};
+AccelChoice choose_accel(const Scene& scene, const CullingHints& hints);
+
+// Builds the requested accelerator (`automatic` picks by scene statistics: choose_accel).
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
 
 }  // namespace ct

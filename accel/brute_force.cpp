@@ -10,8 +10,9 @@ namespace {
 
 class BruteForce final : public Accel {
  public:
-  explicit BruteForce(const Scene& scene) : scene_(scene) {
-    build_.description = "brute force over " + std::to_string(scene.prim_count()) + " primitives";
+  BruteForce(const Scene& scene, const std::string& chosen_by) : scene_(scene) {
+    build_.description = "brute force over " + std::to_string(scene.prim_count()) + " primitives" +
+                         (chosen_by.empty() ? "" : " (" + chosen_by + ")");
   }
   AccelKind kind() const override { return AccelKind::brute; }
 
@@ -48,8 +49,8 @@ class BruteForce final : public Accel {
 
 }  // namespace
 
-std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene) {
-  return std::make_unique<BruteForce>(scene);
+std::unique_ptr<Accel> make_brute_force_accel(const Scene& scene, const std::string& chosen_by) {
+  return std::make_unique<BruteForce>(scene, chosen_by);
 }
 
 }  // namespace ct

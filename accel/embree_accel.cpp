@@ -4,6 +4,7 @@
 // both trace rays (ray mode, hard shadows) through the Embree ray scene. Infinite planes
 // are outside every BVH and handed to every cone.
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "accel/accel.h"
@@ -19,16 +20,14 @@ namespace {
 
 class EmbreeAccel final : public Accel {
  public:
-  EmbreeAccel(AccelKind kind, const Scene& scene, const CullingHints& hints) : kind_(kind), scene_(scene) {
+  EmbreeAccel(AccelKind kind, const Scene& scene, const CullingHints& hints, const std::string& chosen_by)
+      : kind_(kind), scene_(scene) {
     EmbreeDevice& device = EmbreeDevice::instance();
     const int64_t before = device.bytes_in_use();
     const Stopwatch clock;
     box_ = std::make_unique<ConeBVH>(scene);
-    // `automatic`: fat rays for the primary cones. Measured (BENCHMARKS.md), they beat the
-    // cone BVH on every SPD scene (by 1.13x on tree to 1.83x on mount, rings included) and on
-    // sphereflakes from 10 to 597,871 spheres; the cone BVH still serves every other kind.
-    const std::string why = kind_ == AccelKind::automatic ? " (chosen by auto)" : "";
-    if (kind_ == AccelKind::automatic) kind_ = AccelKind::embree_fatray;
+    // Fat rays serve the primary cones only; the cone BVH serves every other kind.
+    const std::string why = chosen_by.empty() ? "" : " (" + chosen_by + ")";
     if (kind_ == AccelKind::embree_fatray)
       fat_ = std::make_unique<FatRayCuller>(scene, hints.eye, hints.primary_tan_spread);
     rays_ = std::make_unique<EmbreeRayScene>(scene, hints.float_triangles);
@@ -87,8 +86,11 @@ class EmbreeAccel final : public Accel {
 
 }  // namespace
 
-std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
-  return std::make_unique<EmbreeAccel>(kind, scene, hints);
+std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints,
+                                         const std::string& chosen_by) {
+  if (kind != AccelKind::embree_box && kind != AccelKind::embree_fatray)
+    throw std::invalid_argument(std::string("make_embree_accel: not an Embree strategy: ") + accel_name(kind));
+  return std::make_unique<EmbreeAccel>(kind, scene, hints, chosen_by);
 }
 
 }  // namespace ct
