@@ -56,7 +56,7 @@ class ConeRenderer final : public PixelRenderer {
   // packet's first pixel asks), and the depth its first pass stopped at; nullptr when the
   // accelerator could not cull them as a packet.
   const std::vector<uint32_t>* packet_candidates(int x, int y, double* first_depth) const;
-  double settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const;
+  double settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const;
   static double merge_slack(const Scene& scene);
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
 

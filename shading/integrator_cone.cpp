@@ -22,16 +22,17 @@ double ConeRenderer::merge_slack(const Scene& scene) {
 
 // The axial depth behind which nothing can change this cone's hit list, given the hits
 // found so far: a primitive that culling did not return for depths up to D has no point in
-// the cone nearer than D (axially, so its hits are farther than D), so with D >= cutoff it
-// ends up behind the list's end, and with D beyond the far end of each visible polygon's
-// plane (grown by merge_slack_) and of its surface's bounding sphere (when facets of one
-// cylinder merge) it cannot merge into one. Infinite while nothing hides the rest, or when
-// a visible polygon's plane is as steep as the cone's rim.
-double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double cutoff, const ConeFrame& cone) const {
-  if (!std::isfinite(cutoff)) return INFINITY;
-  double settled = cutoff;
+// the cone nearer than D (axially, so its hits are farther than D). So with D >= `end`
+// (where everything behind is hidden: the cutoff; or where the K-th standalone hit lies:
+// ListEnd::depth) it ends up behind the list's end, and with D beyond the far end of the
+// plane of each polygon hit in front of `end` (grown by merge_slack_) and of its surface's
+// bounding sphere (when facets of one cylinder merge) it cannot merge into one. Infinite
+// while nothing ends the list, or when such a polygon's plane is as steep as the cone's rim.
+double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const {
+  if (!std::isfinite(end)) return INFINITY;
+  double settled = end;
   for (const ConeHit& h : all) {
-    if (h.depth > cutoff || scene_.kind(h.prim) != PrimKind::polygon) continue;
+    if (h.depth > end || scene_.kind(h.prim) != PrimKind::polygon) continue;
     const Polygon& p = scene_.polygons[scene_.local_index(h.prim)];
     const ConePlaneSpan span = cone_plane_span(cone, p.normal, scene_.vertices[p.first]);
     if (!span.bounded) return INFINITY;
@@ -283,7 +284,12 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   arrived.clear();
   gather(first, collect, cc, true);
   test_arrived();
-  double settled = settled_depth(all, cutoff, frame);
+  // The nearer of the two ends (each settles the list alone); the K-th standalone hit's
+  // depth grown a hair, since a hit at exactly its depth may sort before it.
+  auto settled_now = [&] {
+    return std::min(settled_depth(all, cutoff, frame), settled_depth(all, list_end.depth() * (1 + 1e-9), frame));
+  };
+  double settled = settled_now();
   if (first.z_far < frame.z_far && !(settled <= first.z_far)) {
     seen.assign(arrived.begin(), arrived.end());
     std::sort(seen.begin(), seen.end());
@@ -294,7 +300,7 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
     cc.candidates += arrived.size();
     ++counters.depth_first_repeats;
     test_arrived();
-    settled = settled_depth(all, cutoff, frame);
+    settled = settled_now();
   }
   if (depth_first) {
     settled_left() = {id_, x, y, settled};

@@ -20,6 +20,7 @@
 // So the first K entries, and hidden_after's end among them, are the same.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,9 @@ class ListEnd {
     if (is_standalone(scene, hit.prim, merge_surfaces_)) add_standalone(hit.depth);
     else if (keys_ready_) add_keys(scene, hit.prim);
   }
+  // The K-th standalone hit's depth (infinite before there are K): nothing that merges
+  // with no hit found so far and lies beyond it can enter the list.
+  double depth() const { return count_ == k_ ? depths_[k_ - 1] : INFINITY; }
   // Whether a candidate with nearer depth bound `near` can be left out, given `all`, the
   // hits found so far. Inline up to the first test, which most cones never pass.
   bool skips(const Scene& scene, const std::vector<ConeHit>& all, uint32_t prim, double near) {

@@ -47,6 +47,26 @@ Scene mixed_scene() {
   return s;
 }
 
+// A floor of small coplanar tiles seen at a grazing angle, with small spheres standing on
+// it: a wide cone meets tiles in front of its nearest spheres and, in the same plane, far
+// behind them. Depth-first culling must not settle such a cone at the spheres, or the far
+// tiles that merge into the near ones would be missed.
+Scene grazing_floor() {
+  Scene s = test::empty_scene(16, 10, 40);
+  s.camera.from = {0, -10, 0.6};
+  s.camera.at = {0, 0, 0};
+  s.camera.up = {0, 0, 1};
+  test::add_triangle_grid(s, 24, 8, [](double, double) { return 0.0; });
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 150; ++k) {
+    const double r = 0.04 + 0.04 * (u(rng) + 1);
+    test::add_sphere(s, {7 * u(rng), 7 * u(rng), r}, r);
+  }
+  s.finalize();
+  return s;
+}
+
 struct Config {
   int k;
   CompositeMethod composite;
@@ -110,6 +130,8 @@ void check_scene(const Scene& s, int res, const std::string& name, bool few = fa
 }
 
 TEST(RenderListEnd, MixedSpheresCylindersAndPlaneGroups) { check_scene(mixed_scene(), 24, "mixed"); }
+
+TEST(RenderListEnd, GrazingFloorUnderSpheres) { check_scene(grazing_floor(), 16, "grazing floor"); }
 
 struct SpdCase {
   const char* name;
