@@ -34,10 +34,12 @@ AccelChoice choose_accel(const Scene& scene, const CullingHints& hints) {
   // Fat rays beat the cone BVH on every SPD scene and sphereflake at 257x257 and finer
   // (1.01x on tree to 1.64x on mount), but not in thumbnails of mesh scenes, where the cone
   // is wider than most polygons: each prism is then mostly fat, the axis crosses dozens of
-  // them, and the cone BVH was 1.05-1.45x faster (tetra, mount and tree at 33x33, tree up to
-  // 129x129). Measured (BENCHMARKS.md), fat rays never lost by more than 1% where the
-  // median fattening of mostly-polygon scenes was at most 1.5, and the cone BVH never lost
-  // above it. Spheres fatten cheaply (one test each): sphere scenes keep fat rays.
+  // them, and the cone BVH was up to 1.45x faster (tree at 33x33). Measured on SPD
+  // (BENCHMARKS.md), above a median fattening of 1.5 the cone BVH was never more than 1%
+  // slower (tree at 257x257); at or below it, fat rays were faster or within 2%, except
+  // tetra at 65x65 and 129x129 and rings at 33x33, where the cone BVH was 1.06-1.19x
+  // faster: the threshold errs towards fat rays. Spheres fatten cheaply (one test each):
+  // scenes of mostly spheres keep fat rays.
   constexpr double kBoxAboveFattening = 1.5;
   const bool mostly_polygons = 2 * scene.polygons.size() >= scene.prim_count();
   const double f = median_polygon_fattening(scene, hints);

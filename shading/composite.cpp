@@ -47,10 +47,6 @@ size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, Comp
   return sorted.size();
 }
 
-bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool merge_surfaces) {
-  return may_merge(scene, a.prim, prim) || (merge_surfaces && same_surface(scene, a.prim, prim));
-}
-
 namespace {
 
 // Two pieces of one surface abut when their masks share at most this many samples: a

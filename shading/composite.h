@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/cone_hit.h"
+#include "core/plane_groups.h"
 #include "core/scene.h"
 
 namespace ct {
@@ -90,7 +91,10 @@ inline bool depth_order(double depth_a, uint32_t prim_a, double depth_b, uint32_
 }
 
 // Whether a primitive could merge into hit `a` (see build_hit_list).
-bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool merge_surfaces);
+// Inline: the occlusion cutoff asks it of every visible hit for every candidate behind it.
+inline bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool merge_surfaces) {
+  return may_merge(scene, a.prim, prim) || (merge_surfaces && same_surface(scene, a.prim, prim));
+}
 
 // Visible weight of each hit, front to back; returns their sum, the pixel's alpha, in [0, 1].
 double composite_weights(const HitList& hits, CompositeMethod method, double* weights);
