@@ -169,8 +169,9 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   ConeCounters cc;
   cc.cones = 1;
   // Candidates front to back by a lower bound of their depth, so that once the hits found
-  // so far hide everything behind some depth (hidden_after), the candidates beyond it get
-  // no coverage evaluation: they would end up behind the list's end anyway. What is kept
+  // so far hide everything behind some depth (hidden_after), or K of them that merge with
+  // nothing lie in front of it (ListEnd), the candidates beyond it get no coverage
+  // evaluation: they would end up behind the list's end anyway. What is kept
   // does not depend on the order the candidates arrived in, so brute force, every culling
   // strategy and the Warnock lists give the same hit lists.
   thread_local std::vector<std::pair<double, uint32_t>> candidates;
@@ -284,11 +285,10 @@ PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limit
   arrived.clear();
   gather(first, collect, cc, true);
   test_arrived();
-  // The nearer of the two ends (each settles the list alone); the K-th standalone hit's
+  // The nearer of the two ends (each settles the list alone; settled_depth grows with its
+  // end, so this is the smaller of the two settled depths); the K-th standalone hit's
   // depth grown a hair, since a hit at exactly its depth may sort before it.
-  auto settled_now = [&] {
-    return std::min(settled_depth(all, cutoff, frame), settled_depth(all, list_end.depth() * (1 + 1e-9), frame));
-  };
+  auto settled_now = [&] { return settled_depth(all, std::min(cutoff, list_end.depth() * (1 + 1e-9)), frame); };
   double settled = settled_now();
   if (first.z_far < frame.z_far && !(settled <= first.z_far)) {
     seen.assign(arrived.begin(), arrived.end());
