@@ -28,9 +28,10 @@ class ConeRenderer final : public PixelRenderer {
   // gather(frame, visit, counters, first_pass) calls visit(prim) for each candidate and
   // counts them; depth_limited: it heeds frame.z_far (culling does, an inherited list does
   // not), and the first pass then stops at first_depth.
+  // `cone` is pixel (x, y)'s primary cone and `frame` its ConeFrame.
   template <class Gather>
-  PixelResult render(int x, int y, Gather&& gather, bool depth_limited, double first_depth,
-                     RenderCounters& counters, PixelTrace* trace) const;
+  PixelResult render(int x, int y, const Cone& cone, const ConeFrame& frame, Gather&& gather,
+                     bool depth_limited, double first_depth, RenderCounters& counters, PixelTrace* trace) const;
   // The settled depth of the last pixel this thread rendered, by renderer id (a renderer
   // made later at the same address must not read an earlier one's).
   struct Settled {
@@ -53,9 +54,16 @@ class ConeRenderer final : public PixelRenderer {
   // within the same tile; `fallback` otherwise.
   double first_pass_depth_from_above(int x, int y, double fallback) const;
   // Pixel (x, y)'s candidates from its packet of neighbouring cones (culled when the
-  // packet's first pixel asks), and the depth its first pass stopped at; nullptr when the
-  // accelerator could not cull them as a packet.
-  const std::vector<uint32_t>* packet_candidates(int x, int y, double* first_depth) const;
+  // packet's first pixel asks), the depth its first pass stopped at, and its cone and
+  // frame as the packet made them; nullptr when the accelerator could not cull them as a
+  // packet.
+  struct PacketCone {
+    const std::vector<uint32_t>* candidates;
+    double first_depth;
+    const Cone* cone;
+    const ConeFrame* frame;
+  };
+  PacketCone packet_candidates(int x, int y) const;
   double settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const;
   static double merge_slack(const Scene& scene);
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;

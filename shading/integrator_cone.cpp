@@ -87,13 +87,17 @@ double ConeRenderer::first_pass_depth_from_above(int x, int y, double fallback) 
 // Pixels in runs of kConeBatch along the row (from multiples of it, as tiles start, and
 // within the tile): the first pixel of a run culls the whole run's cones at once, each to
 // its own first-pass depth, and every pixel of the run takes its list from there.
-const std::vector<uint32_t>* ConeRenderer::packet_candidates(int x, int y, double* first_depth) const {
+ConeRenderer::PacketCone ConeRenderer::packet_candidates(int x, int y) const {
   constexpr int kBatch = Accel::kConeBatch;
   struct Packet {
     uint64_t renderer = 0;
     int x0 = 0, y = -1, n = 0;
     double depth[kBatch];  // each cone's first-pass depth limit
     std::vector<uint32_t> lists[kBatch];
+    // Each pixel's cone and frame (its z_far unclamped), which render takes from here
+    // rather than making them again.
+    Cone cones[kBatch];
+    ConeFrame frames[kBatch];
     bool holds(uint64_t id, int px, int py) const { return renderer == id && y == py && px >= x0 && px < x0 + n; }
   };
   thread_local Packet packet;
@@ -105,49 +109,54 @@ const std::vector<uint32_t>* ConeRenderer::packet_candidates(int x, int y, doubl
     // The first pass of each cone stops where the pixel above settled (in the tile's
     // first row, where the left neighbour of the run's first pixel did).
     const double left = first_pass_depth(x, y);
-    ConeFrame frames[kBatch];
+    ConeFrame limited[kBatch];
     for (int i = 0; i < n; ++i) {
       packet.depth[i] = first_pass_depth_from_above(x + i, y, left);
-      frames[i] = ConeFrame::from(camera_.primary_cone(x + i, y));
-      frames[i].z_far = std::min(frames[i].z_far, packet.depth[i]);
+      packet.cones[i] = camera_.primary_cone(x + i, y);
+      packet.frames[i] = ConeFrame::from(packet.cones[i]);
+      limited[i] = packet.frames[i];
+      limited[i].z_far = std::min(limited[i].z_far, packet.depth[i]);
     }
-    if (!accel_.primary_candidates(frames, n, packet.lists)) return nullptr;
+    if (!accel_.primary_candidates(limited, n, packet.lists)) return {nullptr, INFINITY, nullptr, nullptr};
     packet.renderer = id_;
     packet.x0 = x;
     packet.y = y;
     packet.n = n;
   }
-  *first_depth = packet.depth[x - packet.x0];
-  return &packet.lists[x - packet.x0];
+  const int i = x - packet.x0;
+  return {&packet.lists[i], packet.depth[i], &packet.cones[i], &packet.frames[i]};
 }
 
 PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
   auto cull = [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
     accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
   };
-  double first_depth = INFINITY;
-  const std::vector<uint32_t>* list =
-      o_.batch_culling && accel_.batches_primary_cones() ? packet_candidates(x, y, &first_depth) : nullptr;
-  if (list) {
+  const PacketCone packet = o_.batch_culling && accel_.batches_primary_cones()
+                                ? packet_candidates(x, y)
+                                : PacketCone{nullptr, INFINITY, nullptr, nullptr};
+  if (const std::vector<uint32_t>* list = packet.candidates) {
     // The first pass takes the packet's list; a second pass culls this cone alone.
     return render(
-        x, y,
+        x, y, *packet.cone, *packet.frame,
         [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool first_pass) {
           if (!first_pass) return cull(frame, visit, cc);
           cc.candidates += list->size();
           for (uint32_t p : *list) visit(p);
         },
-        true, first_depth, counters, trace);
+        true, packet.first_depth, counters, trace);
   }
+  const Cone cone = camera_.primary_cone(x, y);
   return render(
-      x, y, [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool) { cull(frame, visit, cc); }, true,
+      x, y, cone, ConeFrame::from(cone),
+      [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc, bool) { cull(frame, visit, cc); }, true,
       first_pass_depth(x, y), counters, trace);
 }
 
 PixelResult ConeRenderer::render_pixel_from(int x, int y, std::span<const uint32_t> candidates,
                                             RenderCounters& counters, PixelTrace* trace) const {
+  const Cone cone = camera_.primary_cone(x, y);
   return render(
-      x, y,
+      x, y, cone, ConeFrame::from(cone),
       [&](const ConeFrame&, auto&& visit, ConeCounters& cc, bool) {
         cc.candidates += candidates.size();
         for (uint32_t p : candidates) visit(p);
@@ -162,10 +171,9 @@ PixelResult ConeRenderer::background() const {
 }
 
 template <class Gather>
-PixelResult ConeRenderer::render(int x, int y, Gather&& gather, bool depth_limited, double first_depth,
-                                 RenderCounters& counters, PixelTrace* trace) const {
-  const Cone cone = camera_.primary_cone(x, y);
-  const ConeFrame frame = ConeFrame::from(cone);
+PixelResult ConeRenderer::render(int x, int y, const Cone& cone, const ConeFrame& frame, Gather&& gather,
+                                 bool depth_limited, double first_depth, RenderCounters& counters,
+                                 PixelTrace* trace) const {
   ConeCounters cc;
   cc.cones = 1;
   // Candidates front to back by a lower bound of their depth, so that once the hits found
