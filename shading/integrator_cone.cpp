@@ -213,13 +213,15 @@ PixelResult ConeRenderer::render(int x, int y, const Cone& cone, const ConeFrame
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
   // Tests one batch of arrived candidates; cutoff and opaque_union carry over to the next.
+  // Only the facets of tessellated cylinders have a front of their own to hide behind.
+  const bool back_facets_hide = o_.surface_merge && !scene_.surfaces.empty();
   auto test_arrived = [&] {
     candidates.clear();
     const bool lazy = arrived.size() <= kEagerInout;
     for (uint32_t prim : arrived) {
       // A back facet that its own cylinder's front hides contributes nothing, wherever it
       // lies: skipped before anything else (cheaper than the in/out test).
-      if (o_.surface_merge && hidden_by_own_front(scene_, frame, prim)) {
+      if (back_facets_hide && hidden_by_own_front(scene_, frame, prim)) {
         ++counters.hidden_back_facets;
         continue;
       }
