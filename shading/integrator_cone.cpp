@@ -324,6 +324,14 @@ PixelResult ConeRenderer::render(int x, int y, const Cone& cone, const ConeFrame
     above.depth[x] = settled;
   }
   counters.of(ConeKind::primary) += cc;
+  if (all.empty()) {
+    // Nothing touched the cone (most of a frame, often): the background, without building
+    // and compositing an empty list. Nothing was skipped either: that takes K hits.
+    PixelResult px = background();
+    px.primary = cc;
+    if (trace) trace->cone = cone;
+    return px;
+  }
   const uint64_t hit_count = all.size();
   thread_local HitList hits(kMaxHitList);
   hits.reset(o_.hitlist);
