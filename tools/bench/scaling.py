@@ -14,7 +14,7 @@ thread): per cone, and per candidate handed to the in/out test. The deeper flake
 spheres in every cone, so per-cone figures grow with the scene's density as well as with
 the accelerator's depth; per-candidate figures separate the two.
 
-    python3 tools/bench/scaling.py [--res 513,2049] [--max-depth 6] [--accels embree-fatray,embree-box]
+    python3 tools/bench/scaling.py [--res 513,2049] [--max-depth 6] [--accels embree-fatray,embree-box] [--repeat 3]
 """
 import argparse
 import json
@@ -63,9 +63,11 @@ def main():
     p.add_argument("--max-depth", type=int, default=6)
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--accels", default="embree-fatray,embree-box")
+    p.add_argument("--repeat", type=int, default=3,
+                   help="best of N renders per row (depth 1's short render sets every ratio)")
     a = p.parse_args()
     resolutions = [int(r) for r in a.res.split(",")]
-    print(f"machine: {machine()}\nthreads {a.threads or 'all'}\n")
+    print(f"machine: {machine()}\nthreads {a.threads or 'all'}, best of {a.repeat}\n")
     scenes = []
     with tempfile.TemporaryDirectory() as d:
         for depth in range(1, a.max_depth + 1):
@@ -78,7 +80,9 @@ def main():
             for depth, scene in enumerate(scenes, 1):
                 px = median_sphere_pixels(scene, res)
                 for accel in a.accels.split(","):
-                    s = render(scene, "--res", f"{res}x{res}", "--accel", accel, "--threads", a.threads)
+                    runs = [render(scene, "--res", f"{res}x{res}", "--accel", accel, "--threads", a.threads)
+                            for _ in range(a.repeat)]
+                    s = min(runs, key=lambda r: r["time"]["render_s"])
                     prims = s["scene"]["spheres"] + s["scene"]["polygons"]
                     cones = s["counters"]["by_kind"]["primary"]["cones"]
                     us = s["time"]["render_s"] / cones * 1e6
