@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark behind BENCHMARKS.md into one log (build Release first: tools/demo or
-# tools/test). Takes about 10 minutes on 2 quiet cores.
+# tools/test). Takes about 17 minutes on 2 cores (15 in a run of 2026-12-14 before scaling.py
+# took the best of 3).
 #   tools/bench/run_all.sh [LOG]
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
