@@ -41,6 +41,19 @@ def render_file(run, tmp_path, name, text, *extra):
                *extra), scene
 
 
+def test_scene_without_a_command_names_render(run, tmp_path):
+    scene = tmp_path / "scene.nff"
+    scene.write_text(GOOD_NFF_HEADER + "s 0 0 0 1\n")
+    r = run(scene, "-o", tmp_path / "out.exr")
+    assert_clean_failure(r, tmp_path, "Did you mean:", f"render {scene}")
+
+
+def test_flag_without_a_command_gets_no_render_hint(run):
+    r = run("--res", "64x64")
+    assert r.code == 2, r
+    assert "Did you mean" not in r.err, r
+
+
 def test_missing_file(run, tmp_path):
     r = run("render", tmp_path / "nope.nff", "-o", tmp_path / "out.exr")
     assert_clean_failure(r, tmp_path, "nope.nff")

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    // `conetrace scene.nff`: the commonest slip, so name the command that was meant.
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (!first.empty() && first[0] != '-' && first != "render" && first != "compare")
+      std::fprintf(stderr, "Did you mean: %s render %s ...?\n", argv[0], first.c_str());
     return 2;  // every bad input exits 2
   }
   try {
