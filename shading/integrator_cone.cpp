@@ -212,9 +212,9 @@ PixelResult ConeRenderer::render(int x, int y, const Cone& cone, const ConeFrame
   thread_local std::vector<uint32_t> arrived, seen;
   double cutoff = INFINITY;
   CoverageMask opaque_union = 0;
-  // Tests one batch of arrived candidates; cutoff and opaque_union carry over to the next.
   // Only the facets of tessellated cylinders have a front of their own to hide behind.
   const bool back_facets_hide = o_.surface_merge && !scene_.surfaces.empty();
+  // Tests one batch of arrived candidates; cutoff and opaque_union carry over to the next.
   auto test_arrived = [&] {
     candidates.clear();
     const bool lazy = arrived.size() <= kEagerInout;
