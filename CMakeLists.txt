@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(CONETRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CONETRACE_TESTS "Build the test suite (GoogleTest, CLI tests, fuzz targets)" ON)
 option(CONETRACE_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Kernels rely on IEEE semantics (no -ffast-math): the extremes tests would catch it.
@@ -24,7 +25,11 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(embree 3 REQUIRED)
-find_package(OpenImageIO REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config imports the command-line tools of
+# openimageio-tools (iconvert, iv, ...) and refuses to load where that package, which pulls
+# in Qt, is absent. We link only the library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 find_package(OpenEXR REQUIRED)
 # Debian installs its config at /usr/share/cmake directly, outside the default search.
 find_package(OpenColorIO REQUIRED HINTS /usr/share/cmake)
@@ -32,18 +37,22 @@ find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
+if(CONETRACE_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 if(CONETRACE_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
 include(cmake/debian_target_fixes.cmake)
 
-enable_testing()
-include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(accel)
 add_subdirectory(shading)
 add_subdirectory(tools)
-add_subdirectory(tests)
+if(CONETRACE_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,5 +1,5 @@
 # Debian 12's packaged CMake configs carry include paths that do not exist on a minimal
-# machine (OpenImageIO lists /usr/include/opencv4; OpenColorIO's config sits in
+# machine (OpenColorIO's config sits in
 # /usr/share/cmake and derives the prefix "/" from it). CMake refuses imported targets
 # with missing include paths, so keep only the ones that exist.
 function(ct_drop_missing_include_dirs target)
@@ -16,6 +16,4 @@ function(ct_drop_missing_include_dirs target)
   set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${kept}")
 endfunction()
 
-ct_drop_missing_include_dirs(OpenImageIO::OpenImageIO)
-ct_drop_missing_include_dirs(OpenImageIO::OpenImageIO_Util)
 ct_drop_missing_include_dirs(OpenColorIO::OpenColorIO)

@@ -40,4 +40,4 @@ add_library(ct_core STATIC
   stats.cpp
   progress.cpp)
 target_link_libraries(ct_core PUBLIC ct_base ct_coverage ct_scene_io
-  PRIVATE OpenImageIO::OpenImageIO)
+  PRIVATE PkgConfig::OpenImageIO)

@@ -7,18 +7,25 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 BUILD_TYPE="${BUILD_TYPE:-Release}"
 CMAKE_EXTRA_ARGS="${CMAKE_EXTRA_ARGS:-}"
 
-DEBIAN_PACKAGES=(
-  cmake ninja-build g++ pkg-config
+# What the renderer needs to build, on a minimal Debian 12 (apt and nothing else):
+# tools/check-fresh proves the list complete there.
+BUILD_PACKAGES=(
+  ca-certificates cmake ninja-build g++ pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libopencolorio-dev libcgal-dev libtbb-dev
-  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-  python3 python3-pip
+  nlohmann-json3-dev libcli11-dev
+)
+# What the tests and benchmarks add (tools/test only): GoogleTest, Google Benchmark, Python
+# for the CLI tests, clang's libFuzzer for the short fuzzing runs.
+TEST_PACKAGES=(
+  libgtest-dev libbenchmark-dev python3 python3-pip python3-venv clang libclang-rt-14-dev
 )
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
+# Installs those of the given Debian packages that are missing.
 install_missing_packages() {
   local missing=() p
-  for p in "${DEBIAN_PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if ((${#missing[@]} == 0)); then return 0; fi
@@ -41,10 +48,13 @@ install_python_test_packages() {
   fi
 }
 
+# configure_and_build [TARGET...]: configures $BUILD_DIR and builds the targets (all if none).
 configure_and_build() {
   say "configuring $BUILD_TYPE build in $BUILD_DIR"
   # shellcheck disable=SC2086
   cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" $CMAKE_EXTRA_ARGS >/dev/null
-  say "building"
-  cmake --build "$BUILD_DIR" -j "$(nproc)"
+  say "building${1:+ $*}"
+  local targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$BUILD_DIR" -j "$(nproc)" "${targets[@]}"
 }
