@@ -1,7 +1,7 @@
 # core/: math, cones, coverage kernels, shapes, scene model and loaders, camera, film,
 # image I/O, stats. No Embree here.
 
-add_library(ct_base STATIC source_loc.cpp scene.cpp plane_groups.cpp)
+add_library(ct_base STATIC source_loc.cpp scene.cpp plane_groups.cpp resource_limits.cpp)
 target_include_directories(ct_base PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(ct_coverage STATIC

@@ -15,13 +15,16 @@ void write_exr(const std::string& path, const Film& film);
 // 8-bit RGB PNG of already display-encoded bytes (width * height * 3).
 void write_png_rgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 
-// Reads an image's first channels as float (tests and `conetrace compare`).
+// Reads an image's channels as float (tests and `conetrace compare`).
 struct ImageData {
   int width = 0, height = 0;
   std::vector<std::string> channel_names;
   std::vector<float> pixels;  // interleaved
 };
-ImageData read_image(const std::string& path);
+// Bad input throws SceneError naming the file: not a regular file (checked before OIIO
+// opens it: /dev/zero would never end), not an image OIIO reads, truncated or corrupt, or
+// more than `max_bytes` (the run's memory limit) as float pixels.
+ImageData read_image(const std::string& path, uint64_t max_bytes);
 
 // Runs `write(tmp_path)` and renames tmp_path to `path`; removes the temporary file on
 // failure and rethrows.

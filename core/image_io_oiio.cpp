@@ -1,8 +1,12 @@
 // The OpenImageIO gateway: the only file that includes OIIO (EXR through OIIO's OpenEXR
 // plugin, PNG through its libpng plugin).
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -10,6 +14,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/image_io.h"
+#include "core/resource_limits.h"
+#include "core/source_loc.h"
 
 namespace ct {
 
@@ -67,17 +73,51 @@ void write_png_rgb8(const std::string& path, int width, int height, const std::v
   });
 }
 
-ImageData read_image(const std::string& path) {
+namespace {
+
+[[noreturn]] void bad_image(const std::string& path, const std::string& message) {
+  throw SceneError({Diagnostic{{std::make_shared<const std::string>(path), 0, 0}, message, {}}});
+}
+
+// OIIO's messages can span lines and repeat the path; one line is enough.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  if (s.size() > 300) s = s.substr(0, 300) + "...";
+  return s.empty() ? "no reason given" : s;
+}
+
+}  // namespace
+
+ImageData read_image(const std::string& path, uint64_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) bad_image(path, std::string("cannot open the image: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) bad_image(path, "cannot read the image: it is not a regular file");
+  if (static_cast<uint64_t>(st.st_size) > max_bytes)
+    bad_image(path, "the image file is " + format_bytes(static_cast<uint64_t>(st.st_size)) + ", " +
+                        "over the memory limit of " + format_bytes(max_bytes) + " (--max-memory raises it)");
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + OIIO::geterror());
+  if (!in) bad_image(path, "not an image conetrace can read (EXR, PNG...): " + one_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
+  // A corrupt header can claim any size: check it before allocating by it.
+  const uint64_t values = static_cast<uint64_t>(std::max(spec.width, 0)) *
+                          static_cast<uint64_t>(std::max(spec.height, 0)) *
+                          static_cast<uint64_t>(std::max(spec.nchannels, 0));
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+    bad_image(path, "the image has no pixels, or is a volume (" + std::to_string(spec.width) + "x" +
+                        std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+  if (values > max_bytes / sizeof(float))
+    bad_image(path, "the image (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+                        std::to_string(spec.nchannels) + " channels) " +
+                        over_memory_limit(values * sizeof(float), "its pixels as float", max_bytes));
   ImageData img;
   img.width = spec.width;
   img.height = spec.height;
   img.channel_names = spec.channelnames;
-  img.pixels.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  img.pixels.resize(static_cast<size_t>(values));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-    throw std::runtime_error("cannot read " + path + ": " + in->geterror());
+    bad_image(path, "the image is truncated or corrupt: " + one_line(in->geterror()));
   in->close();
   return img;
 }

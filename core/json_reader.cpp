@@ -188,7 +188,7 @@ class Parser {
     auto report = [&](const Member& first, const Member& again) {
       io::fail(again.key_loc, "duplicate key '" + again.key + "' (first at " +
                                     pos_str(first.key_loc) + ")",
-               io::line_number_text(text_, again.key_loc.line));
+               io::line_number_text(text_, again.key_loc.line, again.key_loc.col));
     };
     if (ms.size() <= 16) {
       for (size_t i = 1; i < ms.size(); ++i)

@@ -40,8 +40,9 @@ struct MeshTransform {
 // mesh file's line of that face as its SourceLoc (text formats), else `loc`. A transform with an odd
 // number of negative scale factors mirrors the mesh, so faces are reversed to keep their
 // orientation.
+// The file must fit `max_memory` (the run's --max-memory).
 void append_mesh(Scene& scene, const std::string& path, const MeshTransform& transform,
-                 uint32_t material, const SourceLoc& loc);
+                 uint32_t material, const SourceLoc& loc, uint64_t max_memory);
 
 constexpr double kMeshPlanarTolerance = 1e-6;  // of the face's bounding-box diagonal
 

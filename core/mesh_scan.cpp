@@ -310,7 +310,7 @@ void Scanner::ply() {
       throw Problem{{{f_.path, e.line, 0},
                      "element '" + e.name + "' declares " + std::to_string(e.count) +
                          " rows, more than the rest of the file can hold",
-                     io::line_number_text(f_.data, e.line)}};
+                     io::line_number_text(f_.data, e.line, 0)}};
   }
   if (!ascii) return ply_binary(data_start, big);
   for (const Element& e : elements_) {

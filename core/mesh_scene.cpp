@@ -24,8 +24,8 @@ Vec3 MeshTransform::apply(const Vec3& p) const {
 }
 
 void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
-                 uint32_t material, const SourceLoc& loc) {
-  const io::TextFile file = io::read_text_file(path);
+                 uint32_t material, const SourceLoc& loc, uint64_t max_memory) {
+  const io::TextFile file = io::read_text_file(path, max_memory);
   const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path));
   std::vector<Vec3> pts(soup.points.size());
   for (size_t i = 0; i < pts.size(); ++i) pts[i] = t.apply(soup.points[i]);
@@ -103,7 +103,7 @@ Scene load_mesh_scene(const std::string& path, const SceneLoadOptions& options) 
   m.name = "<default>";
   m.loc = where;
   scene.materials.push_back(m);
-  append_mesh(scene, path, MeshTransform{}, 0, where);
+  append_mesh(scene, path, MeshTransform{}, 0, where, options.max_memory);
   frame_default_view(scene);
   scene.camera.loc = where;
   scene.lights.back().loc = where;

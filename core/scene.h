@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "core/source_loc.h"
 #include "core/vec3.h"
 
@@ -140,6 +141,7 @@ struct Scene {
 struct SceneLoadOptions {
   int cylinder_segments = 16;  // facets around an NFF cylinder or cone
   std::map<std::string, std::string> defines;  // -D key=value
+  uint64_t max_memory = default_memory_limit();  // --max-memory: files and scene arrays
 };
 
 // Loads .json, .nff, .obj, .ply or .off by extension. Throws SceneError (file:line:col).

@@ -13,33 +13,65 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/resource_limits.h"
+
 namespace ct::io {
 
-[[noreturn]] void fail(const SourceLoc& loc, std::string message, std::string source_line) {
+[[noreturn]] void fail(const SourceLoc& loc, std::string message, SourceLine source_line) {
   throw SceneError({Diagnostic{loc, std::move(message), std::move(source_line)}});
 }
 
 static std::string os_reason(int err) { return std::strerror(err); }
 
-TextFile read_text_file(const std::string& path) {
+static const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// A byte-order mark says how the text is encoded. UTF-8's is dropped (editors on Windows
+// write it; it carries no meaning), so that line 1 reads, and counts columns, as shown.
+static void drop_utf8_bom(TextFile& f) {
+  const std::string_view d = f.data;
+  if (d.substr(0, 3) == "\xEF\xBB\xBF") {
+    f.data.erase(0, 3);
+  } else if (d.substr(0, 2) == "\xFF\xFE" || d.substr(0, 2) == "\xFE\xFF") {
+    fail({f.path, 1, 1}, "the file starts with a UTF-16 byte-order mark: scene and mesh files "
+                         "are read as UTF-8 (or ASCII); save it as UTF-8");
+  }
+}
+
+TextFile read_text_file(const std::string& path, uint64_t max_bytes) {
   TextFile f;
   f.path = std::make_shared<const std::string>(path);
   const SourceLoc where{f.path, 0, 0};
+  const std::string too_large = "the file is larger than the memory limit of " + format_bytes(max_bytes) +
+                                " that a file read whole must fit (--max-memory raises it)";
   // POSIX calls rather than iostreams: they give errno (the OS's reason), tell a
-  // directory apart, and let us size the buffer once.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(where, "cannot open the scene file: " + os_reason(errno));
+  // directory or a device apart, and let us size the buffer once. O_NONBLOCK: opening a
+  // FIFO nobody writes to must not wait; it is refused below anyway.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) fail(where, "cannot open the file: " + os_reason(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0) {
     const int err = errno;
     ::close(fd);
-    fail(where, "cannot read the scene file: " + os_reason(err));
+    fail(where, "cannot read the file: " + os_reason(err));
   }
-  if (S_ISDIR(st.st_mode)) {
+  // /dev/zero, /dev/urandom or a pipe never end, or end when they like: only regular files.
+  if (!S_ISREG(st.st_mode)) {
     ::close(fd);
-    fail(where, "cannot read the scene file: " + os_reason(EISDIR));
+    fail(where, std::string("cannot read the file: it is ") + file_kind(st.st_mode) +
+                    ", not a regular file");
   }
-  if (S_ISREG(st.st_mode) && st.st_size > 0) f.data.reserve(static_cast<size_t>(st.st_size));
+  if (static_cast<uint64_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    fail(where, too_large + "; it has " + format_bytes(static_cast<uint64_t>(st.st_size)));
+  }
+  if (st.st_size > 0) f.data.reserve(static_cast<size_t>(st.st_size));
   char buf[1 << 16];
   for (;;) {
     const ssize_t n = ::read(fd, buf, sizeof buf);
@@ -48,11 +80,17 @@ TextFile read_text_file(const std::string& path) {
       if (errno == EINTR) continue;
       const int err = errno;
       ::close(fd);
-      fail(where, "cannot read the scene file: " + os_reason(err));
+      fail(where, "cannot read the file: " + os_reason(err));
+    }
+    // The file may grow while it is read (or be a /proc file that claims size 0).
+    if (f.data.size() + static_cast<size_t>(n) > max_bytes) {
+      ::close(fd);
+      fail(where, too_large);
     }
     f.data.append(buf, static_cast<size_t>(n));
   }
   ::close(fd);
+  drop_utf8_bom(f);
   return f;
 }
 
@@ -122,26 +160,34 @@ std::string quote(std::string_view token) {
   return s;
 }
 
-std::string line_at(std::string_view data, size_t offset) {
+SourceLine line_at(std::string_view data, size_t offset) {
+  constexpr size_t kAround = 200;  // bytes kept on each side of `offset` in a long line
   offset = std::min(offset, data.size());
-  size_t begin = offset;
-  // Bounded backward scan: a megabyte-long line of garbage must not cost a megabyte.
-  while (begin > 0 && data[begin - 1] != '\n' && offset - begin < 4096) --begin;
-  size_t end = offset;
-  while (end < data.size() && data[end] != '\n' && end - begin < 200) ++end;
-  std::string s(data.substr(begin, end - begin));
-  if (!s.empty() && s.back() == '\r') s.pop_back();
+  // The line's start, for the column of the window's first byte (rfind is a fast scan, and
+  // this runs only for the few errors reported).
+  const size_t nl_before = offset == 0 ? std::string_view::npos : data.rfind('\n', offset - 1);
+  const size_t line_start = nl_before == std::string_view::npos ? 0 : nl_before + 1;
+  size_t line_end = data.find('\n', offset);
+  if (line_end == std::string_view::npos) line_end = data.size();
+  const size_t begin = offset - line_start > kAround ? offset - kAround : line_start;
+  const size_t end = line_end - offset > kAround ? offset + kAround : line_end;
+  SourceLine s(std::string(data.substr(begin, end - begin)));
+  s.first_col = static_cast<int>(std::min<size_t>(begin - line_start + 1, INT32_MAX));
+  s.continues = end < line_end;
+  if (!s.continues && !s.text.empty() && s.text.back() == '\r') s.text.pop_back();
   return s;
 }
 
-std::string line_number_text(std::string_view data, int line) {
+SourceLine line_number_text(std::string_view data, int line, int col) {
   size_t pos = 0;
   for (int l = 1; l < line && pos < data.size(); ++l) {
     const size_t nl = data.find('\n', pos);
     if (nl == std::string_view::npos) return {};
     pos = nl + 1;
   }
-  return line_at(data, pos);
+  size_t line_end = data.find('\n', pos);
+  if (line_end == std::string_view::npos) line_end = data.size();
+  return line_at(data, std::min(line_end, pos + static_cast<size_t>(std::max(col - 1, 0))));
 }
 
 std::string join_names(const std::vector<std::string>& names) {

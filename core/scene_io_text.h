@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -19,11 +20,14 @@ struct TextFile {
   std::string data;
 };
 
-// Reads the file in one go. Throws SceneError naming the path and the OS's reason.
-TextFile read_text_file(const std::string& path);
+// Reads the file in one go. Throws SceneError naming the path and the reason: the OS's,
+// not a regular file (a device or FIFO would never end, or block), or larger than
+// `max_bytes` (the run's memory limit). A UTF-8 byte-order mark is dropped; a UTF-16 one
+// is an error.
+TextFile read_text_file(const std::string& path, uint64_t max_bytes);
 
 // Throws a SceneError with one diagnostic.
-[[noreturn]] void fail(const SourceLoc& loc, std::string message, std::string source_line = {});
+[[noreturn]] void fail(const SourceLoc& loc, std::string message, SourceLine source_line = {});
 
 enum class NumberStatus { ok, not_a_number, non_finite, out_of_range };
 
@@ -40,10 +44,12 @@ std::string describe_bad_number(std::string_view token, NumberStatus status);
 // shown as \xNN so binary garbage cannot flood a terminal.
 std::string quote(std::string_view token);
 
-// The text of the line that contains `offset` (without its newline), at most 200 bytes.
-std::string line_at(std::string_view data, std::size_t offset);
-// Same, for a 1-based line number (scans from the start: error paths only).
-std::string line_number_text(std::string_view data, int line);
+// The line that contains `offset` (without its newline) for a caret display: the whole
+// line, or for a long one the 400 bytes around `offset`, with the column they start at.
+SourceLine line_at(std::string_view data, std::size_t offset);
+// Same, for a 1-based line number and column (0: the line's start); scans from the start
+// of the file: error paths only.
+SourceLine line_number_text(std::string_view data, int line, int col);
 
 // "a, b, c" for an error that lists the valid names.
 std::string join_names(const std::vector<std::string>& names);

@@ -38,7 +38,7 @@ Reader::Reader(const io::TextFile& file, const SceneLoadOptions& options)
 
 void Reader::fail(const SourceLoc& loc, std::string message) const {
   const bool ours = loc.file == file_.path;
-  throw FieldError{{loc, std::move(message), ours ? line_text(loc.line) : std::string()}};
+  throw FieldError{{loc, std::move(message), ours ? line_text(loc.line, loc.col) : SourceLine()}};
 }
 
 void Reader::check_keys(const Value& obj, const std::vector<std::string>& valid,
@@ -52,7 +52,7 @@ void Reader::check_keys(const Value& obj, const std::vector<std::string>& valid,
                 "unknown key " + io::quote(m.key) + " in " + what +
                     (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                     "; valid keys: " + io::join_names(valid),
-                line_text(m.key_loc.line));
+                line_text(m.key_loc.line, m.key_loc.col));
   }
 }
 
@@ -186,7 +186,7 @@ void Reader::read_params(const Value& root) {
       sink_.error(m.key_loc, "param name " + io::quote(m.key) +
                                  " is not an identifier (letters, digits, _; not starting "
                                  "with a digit; at most 64 characters)",
-                  line_text(m.key_loc.line));
+                  line_text(m.key_loc.line, m.key_loc.col));
       continue;
     }
     const Value& v = m.value;
@@ -199,7 +199,7 @@ void Reader::read_params(const Value& root) {
     if (!ok) {
       sink_.error(v.loc, "param '" + m.key + "' must be a number, a string (not a $reference), "
                              "a boolean or an array of numbers, got " + describe(v),
-                  line_text(v.loc.line));
+                  line_text(v.loc.line, v.loc.col));
       continue;
     }
     params_[m.key] = Param{&v, m.key_loc, std::nullopt, {}, false};
@@ -217,7 +217,7 @@ void Reader::apply_defines(const Value& root) {
       sink_.error(where, "-D " + key + "=" + text + " names no declared param" +
                              (names.empty() ? std::string("; the scene declares no params")
                                             : "; declared params: " + io::join_names(names)),
-                  line_text(where.line));
+                  line_text(where.line, where.col));
       continue;
     }
     // The text is JSON if it parses as JSON (2, [0,1,2], true, "s"), else a plain string.
@@ -237,7 +237,7 @@ void Reader::apply_defines(const Value& root) {
     }
     if (!ok) {
       sink_.error(where, "-D " + key + "=" + text + ": a param value must be a number, a "
-                             "string, a boolean or an array of numbers", line_text(where.line));
+                             "string, a boolean or an array of numbers", line_text(where.line, where.col));
       continue;
     }
     Param& p = it->second;
@@ -374,7 +374,7 @@ Scene Reader::read() {
   scene_.path = *file_.path;
   const Value root = json::parse(file_.data, file_.path);
   if (!root.is(Kind::object))
-    io::fail(root.loc, "a scene is a JSON object, got " + describe(root), line_text(root.loc.line));
+    io::fail(root.loc, "a scene is a JSON object, got " + describe(root), line_text(root.loc.line, root.loc.col));
   auto section = [&](auto&& body) {
     try {
       body();

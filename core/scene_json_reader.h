@@ -55,7 +55,7 @@ class Reader {
   Scene& scene() { return scene_; }
   const SceneLoadOptions& options() const { return options_; }
   const io::TextFile& file() const { return file_; }
-  std::string line_text(int line) const { return io::line_number_text(file_.data, line); }
+  SourceLine line_text(int line, int col) const { return io::line_number_text(file_.data, line, col); }
   DiagnosticSink& sink() { return sink_; }
 
  private:

@@ -183,7 +183,7 @@ void Reader::read_mesh(const Value& v, const std::string& what) {
   }
   const uint32_t material = material_key(v, what);
   try {
-    append_mesh(scene_, path, t, material, v.loc);
+    append_mesh(scene_, path, t, material, v.loc, options_.max_memory);
   } catch (const SceneError& e) {
     // The mesh file's own diagnostics, each pointing back at the scene entry.
     for (const Diagnostic& d : e.diagnostics())

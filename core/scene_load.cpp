@@ -18,7 +18,7 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
     io::fail(where, "cylinder_segments must be 3..4096, got " +
                         std::to_string(options.cylinder_segments));
   if (ext == "obj" || ext == "ply" || ext == "off") return load_mesh_scene(path, options);
-  const io::TextFile file = io::read_text_file(path);
+  const io::TextFile file = io::read_text_file(path, options.max_memory);
   if (ext == "nff") return load_nff_scene(file, options);
   return load_json_scene(file, options);
 }

@@ -17,10 +17,22 @@ struct SourceLoc {
   std::string str() const;  // "file:line:col", "file:line" or "file"
 };
 
+// The offending line for the caret display, or the part of a long line around the column
+// the caret points at (io::line_at cuts it).
+struct SourceLine {
+  std::string text;
+  int first_col = 1;       // the column of text[0] in its line
+  bool continues = false;  // the line goes on after `text`
+
+  SourceLine() = default;
+  SourceLine(std::string whole_line) : text(std::move(whole_line)) {}  // NOLINT: implicit
+  bool empty() const { return text.empty(); }
+};
+
 struct Diagnostic {
   SourceLoc loc;
   std::string message;
-  std::string source_line;  // the text of the line, for the caret display; may be empty
+  SourceLine source_line;  // may be empty
 };
 
 // Thrown by loaders and validators. what() is the full multi-line report.
@@ -38,7 +50,7 @@ class DiagnosticSink {
  public:
   explicit DiagnosticSink(int limit = 20) : limit_(limit) {}
   // Records an error; throws SceneError once `limit` errors have been recorded.
-  void error(const SourceLoc& loc, std::string message, std::string source_line = {});
+  void error(const SourceLoc& loc, std::string message, SourceLine source_line = {});
   bool any() const { return !diags_.empty(); }
   // Throws SceneError if any error was recorded.
   void throw_if_any() const;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/image_io.h"
+#include "core/resource_limits.h"
 
 namespace ct {
 namespace {
@@ -27,7 +28,7 @@ TEST(ImageIo, ExrKeepsEveryChannel) {
       for (int c = 0; c < film.channels(); ++c) film.pixel(x, y)[c] = static_cast<float>(x + 10 * y + 100 * c);
   const fs::path p = scratch("channels.exr");
   write_exr(p.string(), film);
-  const ImageData img = read_image(p.string());
+  const ImageData img = read_image(p.string(), default_memory_limit());
   ASSERT_EQ(img.width, 5);
   ASSERT_EQ(img.height, 3);
   ASSERT_EQ(img.channel_names.size(), film.channel_names().size());

@@ -281,7 +281,7 @@ TEST(NffErrors, EmptyGarbageAndMissingFiles) {
   EXPECT_CONTAINS(m, "No such file or directory");
   EXPECT_CONTAINS(load_error(test::temp_dir() + "/"), "extension");
   std::filesystem::create_directories(test::temp_dir() + "/dir.nff");
-  EXPECT_CONTAINS(load_error(test::temp_dir() + "/dir.nff"), "Is a directory");
+  EXPECT_CONTAINS(load_error(test::temp_dir() + "/dir.nff"), "it is a directory, not a regular file");
 }
 
 TEST(NffErrors, LongTokensAreQuotedShortly) {

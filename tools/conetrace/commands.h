@@ -46,6 +46,7 @@ struct RenderArgs {
   bool no_surface_merge = false;
   bool no_packets = false;
   bool quiet = false;
+  std::string max_memory;  // "" = default_memory_limit()
   CLI::Option* spp_option = nullptr;
 };
 
@@ -53,7 +54,13 @@ struct CompareArgs {
   std::string a, b;
   std::string channels = "RGBA";
   std::string json_path;
+  std::string max_memory;
 };
+
+// --max-memory SIZE on a command, and its value in bytes ("" = the default). Throws
+// UsageError for a malformed size.
+void add_max_memory_option(CLI::App* command, std::string& value);
+uint64_t max_memory_bytes(const std::string& value);
 
 void add_render_command(CLI::App& app, RenderArgs& args);
 void add_compare_command(CLI::App& app, CompareArgs& args);

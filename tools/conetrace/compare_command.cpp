@@ -18,10 +18,12 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   c->add_option("b", a.b, "Second image")->required()->check(CLI::ExistingFile);
   c->add_option("--channels", a.channels, "Channel names to compare, e.g. RGBA or A");
   c->add_option("--json", a.json_path, "Also write the metrics as JSON");
+  add_max_memory_option(c, a.max_memory);
 }
 
 int run_compare(const CompareArgs& a) {
-  const ImageData ia = read_image(a.a), ib = read_image(a.b);
+  const uint64_t max_memory = max_memory_bytes(a.max_memory);
+  const ImageData ia = read_image(a.a, max_memory), ib = read_image(a.b, max_memory);
   if (ia.width != ib.width || ia.height != ib.height)
     throw UsageError("image sizes differ: " + std::to_string(ia.width) + "x" + std::to_string(ia.height) + " vs " +
                      std::to_string(ib.width) + "x" + std::to_string(ib.height));

@@ -142,6 +142,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
   r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
+  add_max_memory_option(r, a.max_memory);
 }
 
 int run_render(const RenderArgs& a, const char* argv0) {
@@ -167,6 +168,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.warnock_options.opaque_cover = !a.no_warnock_opaque;
   if (a.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
   if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
+  const uint64_t max_memory = max_memory_bytes(a.max_memory);
   if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
     throw UsageError("--spp applies to --mode ray only");
 
@@ -178,6 +180,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
 
   SceneLoadOptions lo;
   lo.cylinder_segments = a.cylinder_segments;
+  lo.max_memory = max_memory;
   for (const std::string& d : a.defines) {
     const size_t eq = d.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("-D " + d + ": expected name=value");
