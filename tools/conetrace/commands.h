@@ -50,9 +50,13 @@ struct RenderArgs {
   CLI::Option* spp_option = nullptr;
 };
 
+// `conetrace compare` exits 3 when a compared channel holds NaN or inf.
+constexpr int kExitNonFinite = 3;
+
 struct CompareArgs {
   std::string a, b;
-  std::string channels = "RGBA";
+  std::string channels;
+  CLI::Option* channels_option = nullptr;
   std::string json_path;
   std::string max_memory;
 };

@@ -1,5 +1,8 @@
 // `conetrace compare A B`: per-channel error metrics between two images of equal size
-// (RMSE, mean and max absolute difference), as a table or JSON.
+// (RMSE, mean and max absolute difference over the pixels finite in both, and the NaN and
+// inf counts of each image), as a table and optionally JSON. Exit 3 when a compared
+// channel holds NaN or inf (kExitNonFinite), 2 for bad input.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +12,7 @@
 
 #include "core/image_io.h"
 #include "tools/conetrace/commands.h"
+#include "tools/conetrace/image_metrics.h"
 
 namespace ct::cli {
 
@@ -16,7 +20,10 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   CLI::App* c = app.add_subcommand("compare", "Error metrics between two images (EXR or PNG)");
   c->add_option("a", a.a, "First image")->required()->check(CLI::ExistingFile);
   c->add_option("b", a.b, "Second image")->required()->check(CLI::ExistingFile);
-  c->add_option("--channels", a.channels, "Channel names to compare, e.g. RGBA or A");
+  a.channels_option = c->add_option(
+      "--channels", a.channels,
+      "Channels to compare: one letter each (RGBA, A) or a comma-separated list (Z,count.hits). "
+      "Default: those of R, G, B, A that both images have");
   c->add_option("--json", a.json_path, "Also write the metrics as JSON");
   add_max_memory_option(c, a.max_memory);
 }
@@ -27,33 +34,37 @@ int run_compare(const CompareArgs& a) {
   if (ia.width != ib.width || ia.height != ib.height)
     throw UsageError("image sizes differ: " + std::to_string(ia.width) + "x" + std::to_string(ia.height) + " vs " +
                      std::to_string(ib.width) + "x" + std::to_string(ib.height));
-  auto index_of = [](const ImageData& im, const std::string& name) {
-    for (size_t i = 0; i < im.channel_names.size(); ++i)
-      if (im.channel_names[i] == name) return static_cast<int>(i);
-    return -1;
-  };
+  std::string note;
+  const std::vector<std::string> channels =
+      select_channels(a.channels, a.channels_option->count() > 0, ia, a.a, ib, a.b, &note);
+  if (!note.empty()) std::fprintf(stderr, "conetrace: note: %s\n", note.c_str());
+  int width = 8;
+  for (const std::string& name : channels) width = std::max(width, static_cast<int>(name.size()));
   nlohmann::json out = nlohmann::json::object();
-  std::printf("%-8s %12s %12s %12s\n", "channel", "rmse", "mean_abs", "max_abs");
-  for (char ch : a.channels) {
-    const std::string name(1, ch);
-    const int ca = index_of(ia, name), cb = index_of(ib, name);
-    if (ca < 0 || cb < 0) throw UsageError("channel " + name + " is missing from one of the images");
-    const size_t na = ia.channel_names.size(), nb = ib.channel_names.size();
-    const size_t n = static_cast<size_t>(ia.width) * ia.height;
-    double se = 0, sa = 0, mx = 0;
-    for (size_t i = 0; i < n; ++i) {
-      const double d = std::fabs(static_cast<double>(ia.pixels[i * na + ca]) - ib.pixels[i * nb + cb]);
-      se += d * d;
-      sa += d;
-      mx = std::fmax(mx, d);
-    }
-    const double rmse = std::sqrt(se / n), mae = sa / n;
-    std::printf("%-8s %12.6g %12.6g %12.6g\n", name.c_str(), rmse, mae, mx);
-    out[name] = {{"rmse", rmse}, {"mean_abs", mae}, {"max_abs", mx}};
+  std::printf("%-*s %12s %12s %12s %10s %10s %10s %10s\n", width, "channel", "rmse", "mean_abs", "max_abs", "nan_a",
+              "nan_b", "inf_a", "inf_b");
+  std::string non_finite;
+  for (const std::string& name : channels) {
+    const ChannelMetrics m = measure_channel(ia, ib, name);
+    std::printf("%-*s %12.6g %12.6g %12.6g %10llu %10llu %10llu %10llu\n", width, name.c_str(), m.rmse, m.mean_abs,
+                m.max_abs, static_cast<unsigned long long>(m.nan_a), static_cast<unsigned long long>(m.nan_b),
+                static_cast<unsigned long long>(m.inf_a), static_cast<unsigned long long>(m.inf_b));
+    // NaN metrics (no pixel finite in both) become null.
+    out[name] = {{"rmse", m.rmse},   {"mean_abs", m.mean_abs}, {"max_abs", m.max_abs},
+                 {"nan_a", m.nan_a}, {"nan_b", m.nan_b},       {"inf_a", m.inf_a},
+                 {"inf_b", m.inf_b}, {"pixels_compared", m.compared}};
+    if (!m.all_finite()) non_finite += (non_finite.empty() ? "" : ", ") + name;
   }
   if (!a.json_path.empty()) {
     std::ofstream f(a.json_path);
     f << out.dump(2) << "\n";
+  }
+  if (!non_finite.empty()) {
+    std::fprintf(stderr,
+                 "conetrace: compare: NaN or inf in %s (counts above; the metrics are over the pixels "
+                 "finite in both images): exit %d\n",
+                 non_finite.c_str(), kExitNonFinite);
+    return kExitNonFinite;
   }
   return 0;
 }
