@@ -37,6 +37,7 @@ add_library(ct_core STATIC
   ray_intersect.cpp
   film.cpp
   image_io_oiio.cpp
+  atomic_file.cpp
   stats.cpp
   progress.cpp)
 target_link_libraries(ct_core PUBLIC ct_base ct_coverage ct_scene_io

@@ -11,47 +11,40 @@
 #include <memory>
 #include <stdexcept>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/resource_limits.h"
 #include "core/source_loc.h"
 
 namespace ct {
 
-std::string temporary_path_for(const std::string& path) {
-  // Same directory (rename must not cross file systems), hidden, unique per process.
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  return (dir / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
-}
-
-void commit_temporary(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot move " + tmp + " to " + path + ": " + ec.message());
-}
-
-void discard_temporary(const std::string& tmp) {
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-}
-
 namespace {
 
-void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels,
-                     OIIO::TypeDesc type) {
-  // The temporary name ends with the real extension, so OIIO picks the right plugin.
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+// Encodes one image into memory through OIIO's IOProxy (both the PNG and the OpenEXR
+// plugins of OIIO 2.4 support it), so that core/atomic_file does every write to disk.
+std::vector<unsigned char> encode(const char* format, const std::string& path, OIIO::ImageSpec spec,
+                                  const void* pixels, OIIO::TypeDesc type) {
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(format);
   if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
-  if (!out->open(path, spec)) throw std::runtime_error("cannot open " + path + ": " + out->geterror());
-  if (!out->write_image(type, pixels)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  if (!out->close()) throw std::runtime_error("cannot close " + path + ": " + out->geterror());
+  if (!out->supports("ioproxy"))
+    throw std::runtime_error("cannot write " + path + ": this OpenImageIO cannot encode " + format + " into memory");
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  void* proxy = &memory;
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  // The name only labels OIIO's messages: nothing is opened by it.
+  if (!out->open(path, spec)) throw std::runtime_error("cannot encode " + path + ": " + out->geterror());
+  if (!out->write_image(type, pixels)) throw std::runtime_error("cannot encode " + path + ": " + out->geterror());
+  if (!out->close()) throw std::runtime_error("cannot encode " + path + ": " + out->geterror());
+  return bytes;
 }
 
 }  // namespace
 
-void write_exr(const std::string& path, const Film& film) {
+void write_exr(const std::string& path, const Film& film, const std::map<std::string, int>& int_attributes) {
   OIIO::ImageSpec spec(film.width(), film.height(), film.channels(), OIIO::TypeDesc::FLOAT);
   spec.channelnames = film.channel_names();
   spec.alpha_channel = 3;
@@ -59,18 +52,17 @@ void write_exr(const std::string& path, const Film& film) {
   spec.attribute("compression", "zip");
   spec.attribute("oiio:ColorSpace", "Linear");
   spec.attribute("Software", "conetrace");
-  write_atomically(path, [&](const std::string& tmp) {
-    write_with_oiio(tmp, spec, film.data().data(), OIIO::TypeDesc::FLOAT);
-  });
+  for (const auto& [name, value] : int_attributes) spec.attribute(name, value);
+  const std::vector<unsigned char> bytes = encode("openexr", path, spec, film.data().data(), OIIO::TypeDesc::FLOAT);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 void write_png_rgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
   OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("Software", "conetrace");
-  write_atomically(path, [&](const std::string& tmp) {
-    write_with_oiio(tmp, spec, rgb.data(), OIIO::TypeDesc::UINT8);
-  });
+  const std::vector<unsigned char> bytes = encode("png", path, spec, rgb.data(), OIIO::TypeDesc::UINT8);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 namespace {

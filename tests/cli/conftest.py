@@ -16,7 +16,7 @@ def pytest_addoption(parser):
 
 @pytest.fixture(scope="session")
 def conetrace(request):
-    path = Path(request.config.getoption("--conetrace"))
+    path = Path(request.config.getoption("--conetrace")).resolve()
     if not path.exists():
         pytest.fail(f"conetrace binary not found at {path}")
     return path

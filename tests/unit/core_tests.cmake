@@ -6,4 +6,5 @@ ct_test(test_core
   test_surface_merge.cpp
   test_list_end.cpp
   test_cone_hit.cpp
-  test_image_io.cpp)
+  test_image_io.cpp
+  test_atomic_file.cpp)

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/image_metrics.h"
@@ -56,8 +56,7 @@ int run_compare(const CompareArgs& a) {
     if (!m.all_finite()) non_finite += (non_finite.empty() ? "" : ", ") + name;
   }
   if (!a.json_path.empty()) {
-    std::ofstream f(a.json_path);
-    f << out.dump(2) << "\n";
+    write_file_atomically(a.json_path, out.dump(2) + "\n");
   }
   if (!non_finite.empty()) {
     std::fprintf(stderr,

@@ -2,13 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 
 #include <nlohmann/json.hpp>
 #include <tbb/info.h>
 
-#include "core/image_io.h"
+#include "core/atomic_file.h"
 #include "tools/conetrace/commands.h"
 
 namespace ct::cli {
@@ -130,12 +129,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
                      {"rays_per_s", r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays) / r.render_s : 0.0}};
   const std::string text = j.dump(2) + "\n";
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  });
+  write_file_atomically(path, text);
 }
 
 void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result) {
