@@ -25,6 +25,7 @@ Vec3 MeshTransform::apply(const Vec3& p) const {
 
 void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
                  uint32_t material, const SourceLoc& loc, uint64_t max_memory) {
+  scene.mesh_files.push_back(path);
   const io::TextFile file = io::read_text_file(path, max_memory);
   const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path));
   std::vector<Vec3> pts(soup.points.size());

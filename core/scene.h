@@ -108,6 +108,7 @@ struct Scene {
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
   std::vector<Surface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
   std::vector<std::string> warnings;  // printed by the CLI after loading
+  std::vector<std::string> mesh_files;  // every mesh file read (the CLI's outputs must not overwrite one)
 
   // Cylinders and cones (NFF "c", JSON) turned into polygons: one Surface each.
   int tessellated_cylinders() const { return static_cast<int>(surfaces.size()); }

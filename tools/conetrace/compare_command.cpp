@@ -13,6 +13,7 @@
 #include "core/image_io.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/image_metrics.h"
+#include "tools/conetrace/output_paths.h"
 
 namespace ct::cli {
 
@@ -29,6 +30,10 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
 }
 
 int run_compare(const CompareArgs& a) {
+  if (!a.json_path.empty()) {
+    check_output_path({"--json", a.json_path});
+    check_no_aliases({{"image A", a.a}, {"image B", a.b}}, {{"--json", a.json_path}});
+  }
   const uint64_t max_memory = max_memory_bytes(a.max_memory);
   const ImageData ia = read_image(a.a, max_memory), ib = read_image(a.b, max_memory);
   if (ia.width != ib.width || ia.height != ib.height)

@@ -1,6 +1,4 @@
 // `conetrace render`: load, build the accelerator, render, write EXR/PNG and stats.
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include "core/stats.h"
 #include "shading/color.h"
 #include "tools/conetrace/commands.h"
+#include "tools/conetrace/output_paths.h"
 #include "tools/conetrace/stats_report.h"
 
 namespace ct::cli {
@@ -63,21 +62,6 @@ void parse_pixel(const std::string& s, int* x, int* y) {
   } catch (const std::exception&) {
     throw UsageError("--pixel " + s + ": expected X,Y, e.g. 256,128");
   }
-}
-
-// Output paths are checked before any work: a typo must not cost a long render.
-void check_output_path(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext != ".exr" && ext != ".png")
-    throw UsageError("-o " + path + ": the output must end in .exr or .png");
-  const std::filesystem::path dir = std::filesystem::path(path).has_parent_path()
-                                        ? std::filesystem::path(path).parent_path()
-                                        : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw UsageError("-o " + path + ": directory '" + dir.string() + "' does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError("-o " + path + ": directory '" + dir.string() + "' is not writable");
 }
 
 }  // namespace
@@ -175,8 +159,16 @@ int run_render(const RenderArgs& a, const char* argv0) {
   std::vector<std::string> outputs = a.outputs;
   const bool pixel_mode = !a.pixel.empty();
   if (outputs.empty() && !pixel_mode) outputs.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
-  for (const std::string& out : outputs) check_output_path(out);
-  if (!a.stats_path.empty()) check_output_path_json(a.stats_path);
+  // Output paths are checked before any work: a typo must not cost a long render.
+  std::vector<NamedPath> output_paths;
+  for (const std::string& out : outputs) {
+    const std::string ext = lower_extension(out);
+    if (ext != ".exr" && ext != ".png") throw UsageError("-o " + out + ": the output must end in .exr or .png");
+    output_paths.push_back({"-o", out});
+  }
+  if (!a.stats_path.empty()) output_paths.push_back({"--stats", a.stats_path});
+  for (const NamedPath& out : output_paths) check_output_path(out);
+  check_no_aliases({{"the scene", a.scene}}, output_paths);
 
   SceneLoadOptions lo;
   lo.cylinder_segments = a.cylinder_segments;
@@ -197,6 +189,10 @@ int run_render(const RenderArgs& a, const char* argv0) {
   Stopwatch load_clock;
   const Scene scene = load_scene(a.scene, lo);
   report.load_s = load_clock.seconds();
+  // The meshes a scene names are known only now: still before the expensive part.
+  std::vector<NamedPath> inputs = {{"the scene", a.scene}};
+  for (const std::string& mesh : scene.mesh_files) inputs.push_back({"the scene's mesh", mesh});
+  if (inputs.size() > 1) check_no_aliases(inputs, output_paths);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
   const CameraModel camera = make_camera(scene, o);
   if (static_cast<long long>(camera.width()) * camera.height() > kMaxPixels)

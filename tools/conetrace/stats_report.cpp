@@ -30,14 +30,6 @@ int threads_used(const RenderOptions& o) {
 
 }  // namespace
 
-void check_output_path_json(const std::string& path) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw UsageError("--stats " + path + ": directory '" + dir.string() + "' does not exist");
-}
-
 void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
   const RenderOptions& o = r.options;
   const RenderCounters& rc = result.counters;

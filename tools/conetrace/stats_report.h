@@ -22,7 +22,6 @@ struct RunReport {
   double peak_rss_mib = 0;
 };
 
-void check_output_path_json(const std::string& path);
 void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result);
 void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result);
 
