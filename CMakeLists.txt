@@ -12,13 +12,26 @@ endif()
 option(CONETRACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CONETRACE_TESTS "Build the test suite (GoogleTest, CLI tests, fuzz targets)" ON)
 option(CONETRACE_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The libFuzzer targets need clang: tools/test builds them in build-fuzz/ beside the g++ build.
+option(CONETRACE_FUZZ "Build the libFuzzer targets and their short runs (clang only: tests/fuzz)" OFF)
 
 # Kernels rely on IEEE semantics (no -ffast-math): the extremes tests would catch it.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
-add_compile_options(-Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(CONETRACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CONETRACE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CONETRACE_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Every library gets libFuzzer's coverage instrumentation; only the fuzz targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -55,4 +68,7 @@ if(CONETRACE_TESTS)
   enable_testing()
   include(GoogleTest)
   add_subdirectory(tests)
+elseif(CONETRACE_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -13,3 +13,6 @@ add_subdirectory(unit)
 add_test(NAME cli
   COMMAND python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli --conetrace $<TARGET_FILE:conetrace>)
 set_tests_properties(cli PROPERTIES TIMEOUT 1800)
+
+# The fuzz targets' seeds and regressions, replayed without libFuzzer (tests/fuzz).
+add_subdirectory(fuzz)
