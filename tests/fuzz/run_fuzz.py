@@ -6,7 +6,8 @@
 NAME is the target's name (json, nff, obj, ply, off, scene_accel, coverage). The seeds are
 made afresh in WORK/seeds-NAME from scenes/, tests/data/ and ../shared/spd/ (the SPD scenes
 cut to their first few kilobytes, at a line end), beside the hand-written ones in
-tests/fuzz/seeds/NAME/ and the regressions in tests/fuzz/regressions/NAME/. What the fuzzer
+tests/fuzz/seeds/NAME/ and the regressions in tests/fuzz/regressions/NAME/, with the words of
+tests/fuzz/dict/ (the format's keywords, numbers at the edges) to splice in. What the fuzzer
 adds goes to WORK/corpus-NAME (kept between runs); a crash, a failed check, a timeout or an
 out-of-memory goes to WORK/findings-NAME/ and the run exits non-zero. tests/fuzz/README.md
 says how to turn a finding into a regression test.
@@ -25,6 +26,20 @@ SHARED = ROOT.parent / "shared"
 # Longest input each target is given: enough for a scene with a few dozen entities.
 MAX_LEN = {"json": 16384, "nff": 8192, "obj": 4096, "ply": 4096, "off": 4096,
            "scene_accel": 2048, "coverage": 160}
+
+
+# libFuzzer's dictionaries (dict/): the format's words, and the numbers at the edges.
+DICTS = {"json": ["json", "numbers"], "nff": ["nff", "numbers"], "obj": ["mesh", "numbers"],
+         "ply": ["mesh", "numbers"], "off": ["mesh", "numbers"], "scene_accel": ["nff", "json", "numbers"],
+         "coverage": []}
+
+
+def make_dict(name, path):
+    """The target's dictionaries joined in one file (libFuzzer takes one -dict), or None."""
+    if not DICTS[name]:
+        return None
+    path.write_text("".join((HERE / "dict" / f"{d}.dict").read_text() for d in DICTS[name]))
+    return path
 
 
 def head(data, limit):
@@ -77,10 +92,13 @@ def main():
     findings = a.work / f"findings-{a.name}"
     corpus.mkdir(parents=True, exist_ok=True)
     findings.mkdir(parents=True, exist_ok=True)
+    dictionary = make_dict(a.name, a.work / f"{a.name}.dict")
     extra = [d for d in (HERE / "seeds" / a.name, HERE / "regressions" / a.name) if d.is_dir()]
     cmd = [a.binary, f"-max_total_time={a.seconds}", f"-max_len={MAX_LEN[a.name]}", f"-seed={a.seed}",
            "-timeout=20", "-rss_limit_mb=2048", "-print_final_stats=1", f"-artifact_prefix={findings}/",
            str(corpus), str(seeds), *map(str, extra)]
+    if dictionary:
+        cmd.insert(1, f"-dict={dictionary}")
     if a.jobs > 1:
         cmd.insert(1, f"-fork={a.jobs}")
     env = dict(os.environ)
