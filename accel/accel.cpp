@@ -53,6 +53,15 @@ AccelChoice choose_accel(const Scene& scene, const CullingHints& hints) {
   return {AccelKind::embree_fatray, why};
 }
 
+uint64_t accel_memory_estimate(AccelKind kind, const Scene& scene) {
+  if (kind == AccelKind::brute) return 0;  // brute force keeps nothing of its own
+  const uint64_t spheres = scene.spheres.size(), polygons = scene.polygons.size();
+  uint64_t per_prim_total = 330 * (spheres + polygons);  // the cone BVH (and the shadow-ray scene)
+  if (kind == AccelKind::embree_fatray) per_prim_total += 100 * spheres + 420 * polygons;  // fat-ray scene
+  constexpr uint64_t kFixed = uint64_t{4} << 20;
+  return kFixed + per_prim_total * 3 / 2;  // the build's temporaries on top of the result
+}
+
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints) {
   std::string why;
   if (kind == AccelKind::automatic) {

@@ -97,6 +97,12 @@ struct AccelChoice {
 };
 AccelChoice choose_accel(const Scene& scene, const CullingHints& hints);
 
+// The accelerator's memory at its peak (building), estimated from the scene's counts
+// before it is built: bytes per primitive as measured (BENCHMARKS.md: the cone BVH 121-320,
+// fat rays 283-705 with their polygon prisms) with room for the build's temporaries. `kind`
+// is not `automatic` (resolve it with choose_accel first).
+uint64_t accel_memory_estimate(AccelKind kind, const Scene& scene);
+
 // Builds the requested accelerator (`automatic` picks by scene statistics: choose_accel).
 std::unique_ptr<Accel> make_accel(AccelKind kind, const Scene& scene, const CullingHints& hints);
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/resource_limits.h"
 #include "core/scene_io_text.h"
 
 namespace ct::json {
@@ -38,8 +39,8 @@ namespace {
 
 class Parser {
  public:
-  Parser(std::string_view text, std::shared_ptr<const std::string> file)
-      : text_(text), file_(std::move(file)) {}
+  Parser(std::string_view text, std::shared_ptr<const std::string> file, uint64_t max_bytes)
+      : text_(text), file_(std::move(file)), max_values_(max_bytes / kBytesPerValue) {}
 
   Value document() {
     // RFC 8259 lets a parser ignore a byte order mark; editors on some systems write one.
@@ -90,6 +91,10 @@ class Parser {
 
   Value value(int depth) {
     if (pos_ >= text_.size()) fail_here("unexpected end of file: expected a value");
+    if (++values_ > max_values_)
+      fail_here("the JSON document's values would take more than the " + format_bytes(max_values_ * kBytesPerValue) +
+                " of the memory limit left after the file (" + std::to_string(values_) +
+                " values so far, about " + std::to_string(kBytesPerValue) + " bytes each; --max-memory raises it)");
     Value v;
     v.loc = here();
     const char c = text_[pos_];
@@ -410,12 +415,16 @@ class Parser {
   size_t pos_ = 0;
   int line_ = 1;
   size_t line_start_ = 0;
+  // A value and the slack of the vector that holds it (capacity grows by doubling).
+  static constexpr uint64_t kBytesPerValue = 2 * sizeof(Member);
+  uint64_t max_values_;
+  uint64_t values_ = 0;
 };
 
 }  // namespace
 
-Value parse(std::string_view text, std::shared_ptr<const std::string> file) {
-  return Parser(text, std::move(file)).document();
+Value parse(std::string_view text, std::shared_ptr<const std::string> file, uint64_t max_bytes) {
+  return Parser(text, std::move(file), max_bytes).document();
 }
 
 static void write_text(const Value& v, std::string& out, size_t max_chars) {

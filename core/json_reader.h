@@ -6,6 +6,7 @@
 // Columns count bytes from 1, matching the caret display of format_diagnostic().
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,8 +45,11 @@ struct Member {
 constexpr int kMaxDepth = 200;
 
 // Parses a whole document. `file` names the source in every SourceLoc. Throws SceneError
-// (file:line:col, the line's text) at the first syntax error.
-Value parse(std::string_view text, std::shared_ptr<const std::string> file);
+// (file:line:col, the line's text) at the first syntax error, or where the values made so
+// far would take more than `max_bytes` (a value takes ~150 bytes: "0," can cost 75 times
+// its text).
+Value parse(std::string_view text, std::shared_ptr<const std::string> file,
+            uint64_t max_bytes = UINT64_MAX);
 
 // Compact JSON text of a value, cut at about `max_chars` (for messages such as
 // "-D r=2 overrides r = 1").

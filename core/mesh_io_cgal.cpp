@@ -12,6 +12,7 @@
 #include <streambuf>
 
 #include "core/mesh_scan.h"
+#include "core/resource_limits.h"
 
 namespace ct {
 namespace {
@@ -54,12 +55,27 @@ class StreamCapture {
   std::streambuf* old_;
 };
 
+// What reading a mesh of these counts and adding it to a scene takes at its peak: CGAL's
+// points (and the slack of their vector) and faces (a vector each, with malloc's header),
+// our copy of the points, then the scene's polygons, their locations and a vertex per corner.
+uint64_t mesh_memory_estimate(const MeshScan& s) {
+  const uint64_t cgal = s.vertices * 2 * sizeof(Kernel::Point_3) +
+                        s.faces * (2 * sizeof(std::vector<std::size_t>) + 16) + s.corners * sizeof(std::size_t);
+  const uint64_t ours = s.vertices * 2 * sizeof(Vec3) + s.faces * sizeof(int);
+  const uint64_t scene = s.corners * sizeof(Vec3) + s.faces * (sizeof(Polygon) + sizeof(SourceLoc));
+  return cgal + ours + scene;
+}
+
 }  // namespace
 
-PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext) {
+PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, uint64_t max_bytes) {
   const SourceLoc where{file.path, 0, 0};
   MeshScan scan = scan_mesh_file(file, ext);
   if (scan.problem) throw SceneError({*scan.problem});
+  const uint64_t needed = mesh_memory_estimate(scan);
+  if (needed > max_bytes)
+    io::fail(where, "the mesh (" + std::to_string(scan.vertices) + " vertices, " + std::to_string(scan.faces) +
+                        " faces) " + over_memory_limit(needed, "reading it into the scene", max_bytes));
 
   std::vector<Kernel::Point_3> points;
   std::vector<std::vector<std::size_t>> faces;

@@ -23,7 +23,9 @@ struct PolygonSoup {
 // Reads the file (already in memory) with CGAL. `ext` is "obj", "ply" or "off". Throws
 // SceneError: file:line:col for text files that our scanner rejects, else the file and
 // what CGAL said.
-PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext);
+// Also throws when reading the mesh and adding it to a scene would take more than
+// `max_bytes` (estimated from the scanner's counts before CGAL allocates anything).
+PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, uint64_t max_bytes);
 
 // Applied to every vertex as scale, then rotate, then translate.
 struct MeshTransform {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
 #include <vector>
 
 #include "core/nff_tokenizer.h"
@@ -85,6 +86,10 @@ class Scanner {
   };
   std::vector<Element> elements_;
   std::vector<int> face_lines_;
+  uint64_t vertices_ = 0, faces_ = 0, corners_ = 0;
+
+ private:
+  void off_binary(size_t data_start);
 };
 
 // OBJ is line-based: a statement is a keyword and the rest of its line.
@@ -131,6 +136,7 @@ void Scanner::obj() {
       }
       if (n < 3) fail(start, "a face (f) needs at least 3 vertices, got " + std::to_string(n));
       ++faces;
+      corners_ += static_cast<uint64_t>(n);
       face_lines_.push_back(start.line);
     } else {
       bool ignored = false;
@@ -146,6 +152,8 @@ void Scanner::obj() {
                       std::to_string(vertices) + " vertices");
   if (vertices == 0 || faces == 0)
     fail_file(size() == 0 ? "the mesh file is empty" : "the mesh has no vertices or no faces");
+  vertices_ = static_cast<uint64_t>(vertices);
+  faces_ = static_cast<uint64_t>(faces);
 }
 
 void Scanner::off() {
@@ -161,7 +169,10 @@ void Scanner::off() {
     if (!pre.empty()) fail(t, "unsupported OFF variant " + io::quote(t.text) + " (4OFF, nOFF?)");
     tok_.skip();
     Token b;
-    if (peek(b) && !b.first_on_line && b.text == "BINARY") return;  // CGAL reads it
+    if (peek(b) && !b.first_on_line && b.text == "BINARY") {
+      const size_t nl = f_.data.find('\n', b.offset);
+      return off_binary(nl == std::string::npos ? size() : nl + 1);  // CGAL reads the rest
+    }
   }
   Token tv, tf, te;
   if (!next(tv)) fail_end("the file ends after the OFF header: expected the vertex count");
@@ -206,6 +217,7 @@ void Scanner::off() {
                            " vertices; a face needs at least 3");
     if (k > kMaxFaceVertices)
       fail(t, "face " + std::to_string(i) + " claims " + std::to_string(k) + " vertices (absurd)");
+    corners_ += static_cast<uint64_t>(k);
     const Token start = t;
     for (long long j = 0; j < k; ++j) {
       if (!same_line(t))
@@ -223,6 +235,29 @@ void Scanner::off() {
     }
   }
   if (nv == 0 || nf == 0) fail(tv, "the mesh has no vertices or no faces");
+  vertices_ = static_cast<uint64_t>(nv);
+  faces_ = static_cast<uint64_t>(nf);
+}
+
+// Binary OFF (read by CGAL): the header's counts, big-endian int32, must fit the file
+// before CGAL sizes its arrays by them: a vertex takes 12 bytes (3 floats), a face at
+// least 16 (its count, 3 indices; then its colour count).
+void Scanner::off_binary(size_t pos) {
+  if (size() - pos < 12) fail_file("the binary OFF file ends in its header (vertex, face and edge counts)");
+  int32_t counts[3];
+  for (int i = 0; i < 3; ++i) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(f_.data.data() + pos + 4 * i);
+    counts[i] = static_cast<int32_t>(uint32_t{b[0]} << 24 | uint32_t{b[1]} << 16 | uint32_t{b[2]} << 8 | b[3]);
+  }
+  const uint64_t remaining = size() - pos - 12;
+  if (counts[0] <= 0 || counts[1] <= 0 ||
+      static_cast<uint64_t>(counts[0]) * 12 + static_cast<uint64_t>(counts[1]) * 16 > remaining)
+    fail_file("the binary OFF header declares " + std::to_string(counts[0]) + " vertices and " +
+              std::to_string(counts[1]) + " faces, more than the " + std::to_string(remaining) +
+              " bytes after it can hold (or none)");
+  vertices_ = static_cast<uint64_t>(counts[0]);
+  faces_ = static_cast<uint64_t>(counts[1]);
+  corners_ = 3 * faces_;
 }
 
 
@@ -300,6 +335,9 @@ void Scanner::ply() {
   for (const Element& e : elements_)
     if (e.name == "vertex") nv = e.count;
   if (nv <= 0) fail_file("the PLY file has no vertex element (or no vertices)");
+  vertices_ = static_cast<uint64_t>(nv);
+  for (const Element& e : elements_)
+    if (e.name == "face") faces_ = static_cast<uint64_t>(e.count);
   // A row takes at least one byte per value (two in ASCII): counts beyond that are lies.
   const size_t remaining = size() - data_start;
   for (const Element& e : elements_) {
@@ -327,6 +365,7 @@ void Scanner::ply() {
           if (k < 0 || k > kMaxFaceVertices) fail(t, "absurd list count " + std::to_string(k) + " in " + where);
           const bool indices = faces && (p.name == "vertex_indices" || p.name == "vertex_index");
           if (indices && k < 3) fail(t, "a face needs at least 3 vertices, got " + std::to_string(k));
+          if (indices) corners_ += static_cast<uint64_t>(k);
           for (long long j = 0; j < k; ++j) {
             if (!next(t)) fail_end("the file ends in " + where + ": expected item " + std::to_string(j + 1) + " of " + p.name);
             if (indices) {
@@ -392,6 +431,7 @@ void Scanner::ply_binary(size_t pos, bool big) {
         if (!(k >= 0 && k <= kMaxFaceVertices))
           fail_file("absurd list count in " + where());
         pos += static_cast<size_t>(p.count_size);
+        if (e.name == "face") corners_ += static_cast<uint64_t>(k);
         const size_t bytes = static_cast<size_t>(k) * static_cast<size_t>(p.size);
         if (n - pos < bytes) fail_file("the file ends in " + where());
         pos += bytes;
@@ -413,6 +453,9 @@ MeshScan scan_mesh_file(const io::TextFile& file, const std::string& ext) {
     result.problem = p.diag;
   }
   result.face_lines = std::move(s.face_lines_);
+  result.vertices = s.vertices_;
+  result.faces = s.faces_;
+  result.corners = std::max(s.corners_, 3 * s.faces_);
   return result;
 }
 

@@ -4,6 +4,7 @@
 // absurdly (an OFF header claiming 10^9 vertices) before CGAL sees them.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ namespace ct {
 struct MeshScan {
   std::optional<Diagnostic> problem;  // the first one, or nothing
   std::vector<int> face_lines;        // line of each face, in file order (text files only)
+  // What the file holds, for the memory estimate before CGAL reads it (binary OFF: the
+  // header's counts, corners estimated as 3 per face).
+  uint64_t vertices = 0, faces = 0, corners = 0;
 };
 
 // Checks an OBJ, OFF or PLY (ASCII or binary) file: syntax, numbers (finite), face sizes

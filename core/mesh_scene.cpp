@@ -27,7 +27,8 @@ void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
                  uint32_t material, const SourceLoc& loc, uint64_t max_memory) {
   scene.mesh_files.push_back(path);
   const io::TextFile file = io::read_text_file(path, max_memory);
-  const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path));
+  const uint64_t used = scene.memory_bytes() + file.data.capacity();
+  const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path), max_memory > used ? max_memory - used : 0);
   std::vector<Vec3> pts(soup.points.size());
   for (size_t i = 0; i < pts.size(); ++i) pts[i] = t.apply(soup.points[i]);
   for (const Vec3& p : pts)

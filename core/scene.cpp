@@ -6,6 +6,16 @@
 
 namespace ct {
 
+template <class T>
+static uint64_t held(const std::vector<T>& v) {
+  return static_cast<uint64_t>(v.capacity()) * sizeof(T);
+}
+
+uint64_t Scene::memory_bytes() const {
+  return held(materials) + held(lights) + held(spheres) + held(polygons) + held(planes) + held(vertices) +
+         held(normals) + held(sphere_locs) + held(polygon_locs) + held(plane_locs) + held(surfaces);
+}
+
 uint32_t Scene::material_of(uint32_t prim) const {
   switch (kind(prim)) {
     case PrimKind::sphere: return spheres[local_index(prim)].material;

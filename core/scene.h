@@ -130,6 +130,8 @@ struct Scene {
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 
+  // Bytes the scene's arrays hold (their sizes; the loaders check it against --max-memory).
+  uint64_t memory_bytes() const;
   // Computes polygon normals, bounding spheres, plane groups and surface bounds. Loaders
   // call it once at the end.
   void finalize();

@@ -372,7 +372,9 @@ void Reader::report_unused() {
 
 Scene Reader::read() {
   scene_.path = *file_.path;
-  const Value root = json::parse(file_.data, file_.path);
+  const uint64_t file_bytes = file_.data.capacity();
+  const Value root = json::parse(file_.data, file_.path,
+                                 options_.max_memory > file_bytes ? options_.max_memory - file_bytes : 0);
   if (!root.is(Kind::object))
     io::fail(root.loc, "a scene is a JSON object, got " + describe(root), line_text(root.loc.line, root.loc.col));
   auto section = [&](auto&& body) {

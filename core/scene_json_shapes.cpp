@@ -8,6 +8,7 @@
 #include "core/mesh_io_cgal.h"
 #include "core/polygon_util.h"
 #include "core/scene_json_reader.h"
+#include "core/scene_loaders.h"
 #include "core/tessellate.h"
 
 namespace ct::scene_json {
@@ -28,6 +29,7 @@ void Reader::read_shapes(const Value& v) {
     } catch (const FieldError& e) {
       sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
     }
+    check_scene_memory(scene_, file_.data.capacity(), options_.max_memory, v.items[i].loc);
   }
 }
 

@@ -23,6 +23,16 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   return load_json_scene(file, options);
 }
 
+void check_scene_memory(const Scene& scene, uint64_t more_bytes, uint64_t limit, const SourceLoc& loc) {
+  // Twice what the arrays hold: room for their next growth, as a vector doubles.
+  const uint64_t needed = 2 * scene.memory_bytes() + more_bytes;
+  if (needed <= limit) return;
+  io::fail(loc, "the scene " + over_memory_limit(needed, "its " + std::to_string(scene.spheres.size()) +
+                                                            " spheres and " + std::to_string(scene.polygons.size()) +
+                                                            " polygons so far and the file",
+                                                 limit));
+}
+
 // Looks at the bounding box from the direction (1, -2, 1) (right, front and above in a
 // z-up world: a three-quarter view that shows three faces of a box), z up, 45 degrees,
 // from far enough that the bounding sphere fits the view; one light at the eye, so that

@@ -387,6 +387,7 @@ Scene NffReader::read() {
       sink_.error(err.diag.loc, err.diag.message, err.diag.source_line);
       resync(unknown);
     }
+    check_scene_memory(scene_, file_.data.capacity(), options_.max_memory, loc(t));
   }
   const SourceLoc whole{file_.path, 0, 0};
   if (!any_entity) {

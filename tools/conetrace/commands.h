@@ -47,6 +47,7 @@ struct RenderArgs {
   bool no_packets = false;
   bool quiet = false;
   std::string max_memory;  // "" = default_memory_limit()
+  long long max_rays = 1LL << 32;
   CLI::Option* spp_option = nullptr;
 };
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/image_io.h"
+#include "core/resource_limits.h"
 #include "core/scene.h"
 #include "core/stats.h"
 #include "shading/color.h"
@@ -62,6 +63,30 @@ void parse_pixel(const std::string& s, int* x, int* y) {
   } catch (const std::exception&) {
     throw UsageError("--pixel " + s + ": expected X,Y, e.g. 256,128");
   }
+}
+
+// What the render needs at its peak, estimated before the accelerator and the film are
+// built: the scene (already loaded), the accelerator, the film with its AOVs (twice: the
+// EXR writer's copy; one more channel set while Warnock adds its own), the PNG's display
+// encoding, and what the libraries map at start-up.
+void check_render_memory(const Scene& scene, AccelKind kind, const CameraModel& camera, bool film_needed,
+                         bool warnock, bool png, uint64_t limit) {
+  constexpr uint64_t kLibraries = uint64_t{160} << 20;
+  const uint64_t pixels =
+      film_needed ? static_cast<uint64_t>(camera.width()) * static_cast<uint64_t>(camera.height()) : 0;
+  const uint64_t channels = 9 + (warnock ? 10 : 0);
+  const uint64_t film = pixels * (2 * channels * sizeof(float) + (png ? 3 * sizeof(float) + 3 : 0));
+  const uint64_t accel = accel_memory_estimate(kind, scene);
+  const uint64_t scene_bytes = scene.memory_bytes();
+  const uint64_t needed = kLibraries + scene_bytes + accel + film;
+  if (needed <= limit) return;
+  std::string what = "the scene (" + format_bytes(scene_bytes) + "), the " + accel_name(kind) + " accelerator (" +
+                     format_bytes(accel) + "), the " + std::to_string(camera.width()) + "x" +
+                     std::to_string(camera.height()) + " film (" + format_bytes(film) + ") and the libraries (" +
+                     format_bytes(kLibraries) + ")";
+  std::string hint;
+  if (kind == AccelKind::embree_fatray) hint = "; --accel embree-box needs less";
+  throw UsageError("the render " + over_memory_limit(needed, what, limit) + hint);
 }
 
 }  // namespace
@@ -127,6 +152,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
   r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
   add_max_memory_option(r, a.max_memory);
+  r->add_option("--max-rays", a.max_rays,
+                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^32, about ten "
+                "minutes on two cores)")
+      ->check(CLI::Range(1LL, 1LL << 62));
 }
 
 int run_render(const RenderArgs& a, const char* argv0) {
@@ -199,8 +228,23 @@ int run_render(const RenderArgs& a, const char* argv0) {
     throw UsageError("the scene's resolution " + std::to_string(camera.width()) + "x" +
                      std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) + " pixels");
 
-  Stopwatch build_clock;
+  if (o.mode == RenderMode::ray) {
+    const double rays = static_cast<double>(camera.width()) * camera.height() * o.spp;
+    if (rays > static_cast<double>(a.max_rays))
+      throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +
+                       std::to_string(camera.height()) + " asks for " + std::to_string(static_cast<long long>(rays)) +
+                       " primary rays, over the limit of " + std::to_string(a.max_rays) + " (--max-rays raises it)");
+  }
   CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == "float"};
+  {
+    const AccelKind requested = kAccels.at(a.accel);
+    const AccelKind kind = requested == AccelKind::automatic ? choose_accel(scene, hints).kind : requested;
+    bool png = false;
+    for (const std::string& out : outputs) png = png || lower_extension(out) == ".png";
+    check_render_memory(scene, kind, camera, !pixel_mode, a.warnock, png, max_memory);
+  }
+
+  Stopwatch build_clock;
   const std::unique_ptr<Accel> accel = make_accel(kAccels.at(a.accel), scene, hints);
   report.build_s = build_clock.seconds();
   report.accel = accel.get();
