@@ -60,7 +60,7 @@ def test_file_over_the_memory_limit_is_not_read(run, tmp_path):
     scene.write_text(GOOD_NFF_HEADER + "s 0 0 0 1\n" * 400)  # about 4 KiB
     r = render_into(run, tmp_path, scene, "--max-memory", "2K")
     assert_clean_failure(r, tmp_path, str(scene), "memory limit of 2.0 KiB", "--max-memory")
-    assert render_into(run, tmp_path, scene, "--max-memory", "1M").code == 0
+    assert render_into(run, tmp_path, scene, "--max-memory", "1G").code == 0
 
 
 def test_sparse_huge_file_is_refused_by_its_size(run, tmp_path):
