@@ -20,6 +20,13 @@ def test_binary_off_header_claiming_a_billion_faces(run, tmp_path):
     assert_clean_failure(r, tmp_path, str(scene), "1000000000 vertices and 1000000000 faces")
 
 
+def test_binary_off_that_fits_its_header_renders(run, tmp_path):
+    data = (b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0) + struct.pack(">9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+            + struct.pack(">iiiii", 3, 0, 1, 2, 0))
+    r, _ = render_file(run, tmp_path, "tri.off", data)
+    assert r.code == 0, r
+
+
 def test_polygon_of_1e8_vertices(run, tmp_path):
     r, scene = render_file(run, tmp_path, "p.nff", GOOD_NFF_HEADER + "p 100000000\n0 0 0\n1 0 0\n0 1 0\n")
     assert_clean_failure(r, tmp_path, f"{scene}:11", "1000000")
