@@ -124,7 +124,8 @@ void Scanner::obj() {
         it.text = ref;
         const long long i = integer(it, "vertex index of face corner " + std::to_string(n + 1));
         if (i == 0) fail(t, "OBJ vertex indices start at 1; got 0");
-        if (i < 0 && -i > vertices)
+        // i < -vertices, not -i > vertices: -i overflows for the most negative index.
+        if (i < 0 && i < -vertices)
           fail(t, "the relative vertex index " + std::to_string(i) + " reaches before the first "
                   "vertex (only " + std::to_string(vertices) + " defined so far)");
         if (i > max_index) {
@@ -320,6 +321,12 @@ void Scanner::ply() {
       Token name;
       if (!same_line(name)) fail(t, "the property has no name");
       p.name = std::string(name.text);
+      // CGAL's reader takes a vertex coordinate only as a float or a double (another type
+      // makes it dereference a null pointer).
+      if (elements_.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z") &&
+          (p.count_size || !p.is_float))
+        fail(name, "vertex coordinate '" + p.name + "' must be a float or a double property, got " +
+                       io::quote(type.text));
       elements_.back().props.push_back(std::move(p));
       skip_line();
     } else if (t.text == "end_header") {
