@@ -3,7 +3,16 @@
 # ordinary builds (g++ in build/, ASan in build-asan/) each links replay_main.cpp instead.
 # Both replay the hand-written seeds and the regressions once (fuzz_NAME_regressions).
 set(CT_FUZZ_TARGETS json nff obj ply off scene_accel coverage)
-set(CONETRACE_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz target's short run in the test suite")
+# The short runs stop after a fixed number of inputs from a fixed seed and a fresh corpus,
+# so that a run is the same on every machine (about 5 s each here); the time is a cap.
+set(CONETRACE_FUZZ_MAX_SECONDS 60 CACHE STRING "Cap in seconds of each fuzz target's short run in the test suite")
+set(CT_FUZZ_RUNS_json 600)
+set(CT_FUZZ_RUNS_nff 300)
+set(CT_FUZZ_RUNS_obj 1000)
+set(CT_FUZZ_RUNS_ply 1000)
+set(CT_FUZZ_RUNS_off 1000)
+set(CT_FUZZ_RUNS_scene_accel 400)
+set(CT_FUZZ_RUNS_coverage 40000)
 
 foreach(name IN LISTS CT_FUZZ_TARGETS)
   if(CONETRACE_FUZZ)
@@ -23,7 +32,8 @@ foreach(name IN LISTS CT_FUZZ_TARGETS)
   if(CONETRACE_FUZZ)
     add_test(NAME fuzz_${name}_short
       COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.py $<TARGET_FILE:fuzz_${name}> ${name}
-              --seconds ${CONETRACE_FUZZ_SECONDS} --work ${CMAKE_CURRENT_BINARY_DIR}/runs)
+              --runs ${CT_FUZZ_RUNS_${name}} --seconds ${CONETRACE_FUZZ_MAX_SECONDS} --seed 1 --fresh
+              --work ${CMAKE_CURRENT_BINARY_DIR}/runs)
     set_tests_properties(fuzz_${name}_short PROPERTIES TIMEOUT 600)
   endif()
 endforeach()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs one libFuzzer target for a while on seeds drawn from the source tree.
 
-    run_fuzz.py BINARY NAME --seconds S [--work DIR] [--jobs N]
+    run_fuzz.py BINARY NAME --seconds S [--runs N] [--fresh] [--work DIR] [--jobs N]
 
 NAME is the target's name (json, nff, obj, ply, off, scene_accel, coverage). The seeds are
 made afresh in WORK/seeds-NAME from scenes/, tests/data/ and ../shared/spd/ (the SPD scenes
@@ -85,11 +85,16 @@ def main():
     ap.add_argument("--work", type=Path, default=ROOT / "build-fuzz/tests/fuzz/runs")
     ap.add_argument("--jobs", type=int, default=1, help="fuzzing processes (libFuzzer -fork)")
     ap.add_argument("--seed", type=int, default=1, help="libFuzzer's random seed (0: a new one each run)")
+    ap.add_argument("--runs", type=int, default=0,
+                    help="stop after N inputs (with a fixed seed and --fresh, the same inputs every time)")
+    ap.add_argument("--fresh", action="store_true", help="start from the seeds alone, not the kept corpus")
     a = ap.parse_args()
 
     seeds = make_seeds(a.name, a.work / f"seeds-{a.name}")
     corpus = a.work / f"corpus-{a.name}"
     findings = a.work / f"findings-{a.name}"
+    if a.fresh and corpus.exists():
+        shutil.rmtree(corpus)
     corpus.mkdir(parents=True, exist_ok=True)
     findings.mkdir(parents=True, exist_ok=True)
     dictionary = make_dict(a.name, a.work / f"{a.name}.dict")
@@ -97,6 +102,8 @@ def main():
     cmd = [a.binary, f"-max_total_time={a.seconds}", f"-max_len={MAX_LEN[a.name]}", f"-seed={a.seed}",
            "-timeout=20", "-rss_limit_mb=2048", "-print_final_stats=1", f"-artifact_prefix={findings}/",
            str(corpus), str(seeds), *map(str, extra)]
+    if a.runs:
+        cmd.insert(1, f"-runs={a.runs}")
     if dictionary:
         cmd.insert(1, f"-dict={dictionary}")
     if a.jobs > 1:
