@@ -1,6 +1,7 @@
 #include "shading/integrator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <iomanip>
 
@@ -65,6 +66,7 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions&
   const int tiles_x = (camera.width() + ts - 1) / ts;
   const int tiles_y = (camera.height() + ts - 1) / ts;
   tbb::enumerable_thread_specific<RenderCounters> counters;
+  std::atomic<uint64_t> pixels_done{0};
   const Stopwatch clock;
   const int threads = o.threads > 0 ? o.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
@@ -72,17 +74,20 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions&
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
       RenderCounters& local = counters.local();
       for (int tile = r.begin(); tile != r.end(); ++tile) {
+        if (cancelled(o)) return;
         const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
         const int x1 = std::min(x0 + ts, camera.width()), y1 = std::min(y0 + ts, camera.height());
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
             store_pixel(film, x, y, renderer->render_pixel(x, y, local, nullptr));
           }
+        pixels_done += static_cast<uint64_t>(x1 - x0) * (y1 - y0);
         if (progress) progress->advance(static_cast<uint64_t>(x1 - x0) * (y1 - y0));
       }
     });
   });
   result.render_s = clock.seconds();
+  result.pixels_done = pixels_done;
   for (const RenderCounters& c : counters) result.counters += c;
   return result;
 }

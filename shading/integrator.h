@@ -4,6 +4,7 @@
 // thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <ostream>
 #include <vector>
@@ -41,6 +42,9 @@ struct RenderOptions {
   int tile_size = 16;
   bool warnock = false;    // cone mode through the Warnock driver
   WarnockOptions warnock_options;
+  // Set (by the CLI's signal handler) to stop: tiles not yet started are skipped, so the
+  // film holds the finished ones (RenderResult::pixels_done). Null: never stops.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RenderCounters {
@@ -63,6 +67,7 @@ struct RenderResult {
   RenderCounters counters;
   WarnockCounters warnock;  // zero unless RenderOptions::warnock
   double render_s = 0;
+  uint64_t pixels_done = 0;  // width * height unless RenderOptions::cancel stopped it
 };
 
 // What one pixel produced (and, for --pixel, how).
@@ -93,6 +98,8 @@ std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel
                                                  const CameraModel& camera, const RenderOptions& o);
 
 CameraModel make_camera(const Scene& scene, const RenderOptions& o);
+
+inline bool cancelled(const RenderOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
 
 // Writes one pixel's result (colour, alpha, depth, count AOVs) into the film.
 void store_pixel(Film& film, int x, int y, const PixelResult& px);

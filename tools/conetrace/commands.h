@@ -46,6 +46,7 @@ struct RenderArgs {
   bool no_surface_merge = false;
   bool no_packets = false;
   bool quiet = false;
+  bool no_partial = false;
   std::string max_memory;  // "" = default_memory_limit()
   long long max_rays = 1LL << 32;
   CLI::Option* spp_option = nullptr;

@@ -9,6 +9,7 @@
 
 #include "core/source_loc.h"
 #include "tools/conetrace/commands.h"
+#include "tools/conetrace/interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "Did you mean: %s render %s ...?\n", argv[0], first.c_str());
     return 2;  // every bad input exits 2
   }
+  ct::cli::install_interrupt_handlers();
   try {
     if (app.got_subcommand("render")) return ct::cli::run_render(render, argv[0]);
     if (app.got_subcommand("compare")) return ct::cli::run_compare(compare);

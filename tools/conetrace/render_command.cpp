@@ -1,4 +1,5 @@
 // `conetrace render`: load, build the accelerator, render, write EXR/PNG and stats.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "core/stats.h"
 #include "shading/color.h"
 #include "tools/conetrace/commands.h"
+#include "tools/conetrace/interrupt.h"
 #include "tools/conetrace/output_paths.h"
 #include "tools/conetrace/stats_report.h"
 
@@ -89,6 +91,32 @@ void check_render_memory(const Scene& scene, AccelKind kind, const CameraModel& 
   throw UsageError("the render " + over_memory_limit(needed, what, limit) + hint);
 }
 
+// Where the finished tiles go when a signal stops the render: beside each EXR output, or
+// beside the first output when there is none.
+std::vector<std::string> partial_paths_for(const std::vector<std::string>& outputs) {
+  std::vector<std::string> partials;
+  for (const std::string& out : outputs)
+    if (lower_extension(out) == ".exr") partials.push_back(std::filesystem::path(out).replace_extension(".partial.exr").string());
+  if (partials.empty() && !outputs.empty())
+    partials.push_back(std::filesystem::path(outputs.front()).replace_extension(".partial.exr").string());
+  return partials;
+}
+
+int finish_interrupted(int sig, const std::vector<std::string>& partials, const RenderResult& result) {
+  const uint64_t total = static_cast<uint64_t>(result.film.width()) * result.film.height();
+  std::fprintf(stderr, "conetrace: interrupted by %s after %llu of %llu pixels\n", sig == SIGINT ? "SIGINT" : "SIGTERM",
+               static_cast<unsigned long long>(result.pixels_done), static_cast<unsigned long long>(total));
+  // The pixel count fits an EXR int: the resolution cap is 2^26 pixels.
+  const std::map<std::string, int> marks = {{"conetrace:partial", 1},
+                                            {"conetrace:pixels_done", static_cast<int>(result.pixels_done)},
+                                            {"conetrace:pixels_total", static_cast<int>(total)}};
+  for (const std::string& p : partials) {
+    write_exr(p, result.film, marks);
+    std::fprintf(stderr, "conetrace: wrote the finished tiles to %s\n", p.c_str());
+  }
+  return 128 + sig;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, RenderArgs& a) {
@@ -151,6 +179,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
   r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
+  r->add_flag("--no-partial", a.no_partial,
+              "On SIGINT or SIGTERM, write nothing (default: the finished tiles go to NAME.partial.exr beside "
+              "each EXR output, or beside the first output)");
   add_max_memory_option(r, a.max_memory);
   r->add_option("--max-rays", a.max_rays,
                 "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^32, about ten "
@@ -196,6 +227,8 @@ int run_render(const RenderArgs& a, const char* argv0) {
     output_paths.push_back({"-o", out});
   }
   if (!a.stats_path.empty()) output_paths.push_back({"--stats", a.stats_path});
+  const std::vector<std::string> partials = a.no_partial ? std::vector<std::string>{} : partial_paths_for(outputs);
+  for (const std::string& p : partials) output_paths.push_back({"the partial output", p});
   for (const NamedPath& out : output_paths) check_output_path(out);
   check_no_aliases({{"the scene", a.scene}}, output_paths);
 
@@ -266,8 +299,12 @@ int run_render(const RenderArgs& a, const char* argv0) {
 
   Progress progress("render", static_cast<uint64_t>(camera.width()) * camera.height(),
                     verbose && Progress::stderr_is_terminal());
+  o.cancel = render_cancel_flag();
+  begin_cancellable_render();
   RenderResult result = render(scene, *accel, o, &progress);
+  end_cancellable_render();
   progress.finish();
+  if (const int sig = interrupting_signal()) return finish_interrupted(sig, partials, result);
   report.render_s = result.render_s;
 
   Stopwatch write_clock;
