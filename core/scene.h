@@ -29,6 +29,7 @@ struct Camera {
   int height = 512;
   double hither = 0;  // cones start this far from the eye along their axis
   SourceLoc loc;
+  SourceLoc resolution_loc;  // where the scene gives its resolution (none: the default)
 };
 
 struct Material {

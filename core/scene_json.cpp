@@ -283,6 +283,7 @@ void Reader::read_camera(const Value& v) {
                         r.via);
       *dims[i] = static_cast<int>(d);
     }
+    c.resolution_loc = res->loc;
   }
   c.hither = number_key(v, "hither", "camera", 0.0);
   if (c.hither < 0) fail(v.find("hither")->loc, "the camera hither must be >= 0");

@@ -187,6 +187,7 @@ void NffReader::read_view(const Token& start) {
     error_at(start, prefix(e, start) + "the up vector is zero or parallel to the view direction");
   c.width = static_cast<int>(w);
   c.height = static_cast<int>(h);
+  c.resolution_loc = loc(w_tok);
   c.fov_convention = FovConvention::pixel_centers;  // the spec: angle spans pixel centres
   c.loc = loc(start);
 }

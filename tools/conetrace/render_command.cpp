@@ -218,6 +218,12 @@ int run_render(const RenderArgs& a, const char* argv0) {
 
   std::vector<std::string> outputs = a.outputs;
   const bool pixel_mode = !a.pixel.empty();
+  // --pixel prints a trace and renders no image: a silent exit 0 without the files asked
+  // for would read as success.
+  if (pixel_mode && (!a.outputs.empty() || !a.stats_path.empty()))
+    throw UsageError(std::string("--pixel prints how one pixel was computed and writes no file: drop ") +
+                     (a.outputs.empty() ? "--stats" : a.stats_path.empty() ? "-o" : "-o and --stats") +
+                     ", or drop --pixel to render the image");
   if (outputs.empty() && !pixel_mode) outputs.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
   // Output paths are checked before any work: a typo must not cost a long render.
   std::vector<NamedPath> output_paths;
@@ -257,9 +263,14 @@ int run_render(const RenderArgs& a, const char* argv0) {
   if (inputs.size() > 1) check_no_aliases(inputs, output_paths);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
   const CameraModel camera = make_camera(scene, o);
-  if (static_cast<long long>(camera.width()) * camera.height() > kMaxPixels)
-    throw UsageError("the scene's resolution " + std::to_string(camera.width()) + "x" +
-                     std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) + " pixels");
+  if (static_cast<long long>(camera.width()) * camera.height() > kMaxPixels) {
+    // --res is checked when parsed: this is the scene's own resolution.
+    const std::string message = "the scene's resolution " + std::to_string(camera.width()) + "x" +
+                                std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) +
+                                " pixels (8192x8192); render it smaller with --res";
+    if (scene.camera.resolution_loc.file) throw SceneError({{scene.camera.resolution_loc, message, {}}});
+    throw UsageError(message);
+  }
 
   if (o.mode == RenderMode::ray) {
     const double rays = static_cast<double>(camera.width()) * camera.height() * o.spp;
