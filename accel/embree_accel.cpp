@@ -3,6 +3,7 @@
 //  embree-fatray  primary cones through fat rays, every other cone kind through the cone BVH;
 // both trace rays (ray mode, hard shadows) through the Embree ray scene. Infinite planes
 // are outside every BVH and handed to every cone.
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,23 +13,54 @@
 #include "accel/embree_device.h"
 #include "accel/embree_fatray.h"
 #include "accel/embree_ray_scene.h"
+#include "core/scene_ranges.h"
 #include "core/stats.h"
 
 namespace ct {
 
 namespace {
 
+double max_abs(const Vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))); }
+
+// Embree builds and traces in float and asserts (aborts) on boxes beyond float's range and
+// on rays whose origin exceeds about 1.8e18. The loaders keep every scene within
+// kMaxCoordinate (core/scene_ranges.h); this guard turns any other way here into a clear
+// error instead of an abort inside Embree.
+void check_embree_range(const Scene& scene, const Vec3& eye) {
+  Box3 b = scene.finite_bounds();
+  b.extend(eye);
+  for (const Light& l : scene.lights) b.extend(l.position);
+  if (!(std::fmax(max_abs(b.lo), max_abs(b.hi)) <= kEmbreeSafeMagnitude))
+    throw std::runtime_error(
+        "the scene reaches beyond 1e18, which Embree cannot handle in float (the loaders' range "
+        "check should have rejected it: core/scene_ranges.h)");
+}
+
+// Whether fat rays stay within Embree's range: every primitive grows by the primary cones'
+// radius at its distance, which a nearly 180-degree view makes a thousand times that
+// distance. Where it would not, the cone BVH serves the primary cones too (same images).
+bool fat_rays_fit(const Scene& scene, const CullingHints& hints) {
+  const Box3 b = scene.finite_bounds();
+  if (b.empty()) return true;
+  const double reach = std::fmax(max_abs(b.lo - hints.eye), max_abs(b.hi - hints.eye)) * std::sqrt(3.0);
+  const double grown = std::fmax(max_abs(b.lo), max_abs(b.hi)) + reach * (hints.primary_tan_spread + 1e-6) * 2;
+  return grown <= kEmbreeSafeMagnitude;
+}
+
 class EmbreeAccel final : public Accel {
  public:
   EmbreeAccel(AccelKind kind, const Scene& scene, const CullingHints& hints, const std::string& chosen_by)
       : kind_(kind), scene_(scene) {
+    check_embree_range(scene, hints.eye);
     EmbreeDevice& device = EmbreeDevice::instance();
     const int64_t before = device.bytes_in_use();
     const Stopwatch clock;
     box_ = std::make_unique<ConeBVH>(scene);
     // Fat rays serve the primary cones only; the cone BVH serves every other kind.
-    const std::string why = chosen_by.empty() ? "" : " (" + chosen_by + ")";
-    if (kind_ == AccelKind::embree_fatray)
+    std::string why = chosen_by.empty() ? "" : " (" + chosen_by + ")";
+    if (kind_ == AccelKind::embree_fatray && !fat_rays_fit(scene, hints))
+      why += " (fat rays would grow the scene beyond Embree's float range: the cone BVH serves every cone)";
+    else if (kind_ == AccelKind::embree_fatray)
       fat_ = std::make_unique<FatRayCuller>(scene, hints.eye, hints.primary_tan_spread);
     rays_ = std::make_unique<EmbreeRayScene>(scene, hints.float_triangles);
     build_.build_s = clock.seconds();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "accel/embree_device.h"
+#include "core/scene_ranges.h"
 #include "core/stats.h"
 
 namespace ct {
@@ -13,6 +14,11 @@ namespace ct {
 struct UserPrimTable {
   const Scene* scene;
   std::vector<uint32_t> prims;
+  // Embree tests these boxes against the ray in float: its origin is off by up to ~6e-8
+  // of its magnitude and its direction by ~6e-8 relative, so the boxes grow by 1e-6 of the
+  // scene's magnitude, or a ray that hits in double could miss the box (measured: shadows
+  // inside a sphere of radius 1e15 differed from brute force's).
+  double slack = 0;
 };
 
 namespace {
@@ -39,6 +45,9 @@ void user_bounds(const RTCBoundsFunctionArguments* args) {
     const Polygon& p = u->scene->polygons[u->scene->local_index(prim)];
     for (uint32_t i = 0; i < p.count; ++i) box.extend(u->scene->vertices[p.first + i]);
   }
+  const Vec3 slack{u->slack, u->slack, u->slack};
+  box.lo -= slack;
+  box.hi += slack;
   RTCBounds* b = args->bounds_o;
   b->lower_x = round_down(box.lo.x), b->lower_y = round_down(box.lo.y), b->lower_z = round_down(box.lo.z);
   b->upper_x = round_up(box.hi.x), b->upper_y = round_up(box.hi.y), b->upper_z = round_up(box.hi.z);
@@ -94,13 +103,22 @@ void triangle_occlusion_filter(const RTCFilterFunctionNArguments* args) {
 }
 
 // Embree traces in float: an origin rounded to float can sit a hair below a curved
-// surface and hit the neighbouring triangle at t ~ 1e-7 |origin|. Rays start that far out.
-float float_safe_tnear(const Ray& r) {
+// surface and hit the neighbouring float triangle at t ~ 1e-7 |origin|. With float
+// triangles, rays start that far out; without, every answer comes from the exact tests,
+// which take the ray's own t_min, and Embree only needs not to cut boxes short.
+float float_safe_tnear(const Ray& r, bool float_triangles) {
+  if (!float_triangles) return round_down(std::fmax(r.t_min, 0.0));
   const double m = std::fmax(std::fabs(r.origin.x), std::fmax(std::fabs(r.origin.y), std::fabs(r.origin.z)));
   return static_cast<float>(std::fmax(r.t_min, 1e-6 * m));
 }
 
-RTCRay to_rtc(const Ray& r) {
+RTCRay to_rtc(const Ray& r, bool float_triangles) {
+  // Embree asserts on rays beyond its float range (ray.valid(): about 1.8e18): scenes are
+  // kept far inside it (core/scene_ranges.h), so a ray out there is a bug to report.
+  const double m = std::fmax(std::fabs(r.origin.x), std::fmax(std::fabs(r.origin.y), std::fabs(r.origin.z)));
+  if (!(m <= kEmbreeSafeMagnitude) || !is_finite(r.dir) || std::isnan(r.t_min) || std::isnan(r.t_max))
+    throw std::runtime_error("a ray beyond the range Embree traces in float (origin magnitude " + std::to_string(m) +
+                             "): the loaders' range check should have kept the scene within it");
   RTCRay o;
   o.org_x = static_cast<float>(r.origin.x);
   o.org_y = static_cast<float>(r.origin.y);
@@ -108,8 +126,8 @@ RTCRay to_rtc(const Ray& r) {
   o.dir_x = static_cast<float>(r.dir.x);
   o.dir_y = static_cast<float>(r.dir.y);
   o.dir_z = static_cast<float>(r.dir.z);
-  o.tnear = float_safe_tnear(r);
-  o.tfar = std::isfinite(r.t_max) ? static_cast<float>(r.t_max) : INFINITY;
+  o.tnear = float_safe_tnear(r, float_triangles);
+  o.tfar = std::isfinite(r.t_max) ? round_up(r.t_max) : INFINITY;
   o.time = 0;
   o.mask = ~0u;
   o.id = 0;
@@ -129,6 +147,13 @@ EmbreeRayScene::EmbreeRayScene(const Scene& scene, bool float_triangles) : scene
   std::vector<uint32_t> indices;
   user_ = std::make_unique<UserPrimTable>();
   user_->scene = &scene;
+  Box3 reach = scene.finite_bounds();  // where rays start and what they pass
+  reach.extend(scene.camera.from);
+  for (const Light& l : scene.lights) reach.extend(l.position);
+  if (!reach.empty())
+    user_->slack = 1e-6 * std::fmax(std::fmax(std::fmax(std::fabs(reach.lo.x), std::fabs(reach.hi.x)),
+                                              std::fmax(std::fabs(reach.lo.y), std::fabs(reach.hi.y))),
+                                    std::fmax(std::fabs(reach.lo.z), std::fabs(reach.hi.z)));
   for (uint32_t i = 0; i < scene.spheres.size(); ++i) user_->prims.push_back(i);
   for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& p = scene.polygons[i];
@@ -195,7 +220,7 @@ bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
   ctx.sphere_t = INFINITY;
   ctx.sphere_prim = UINT32_MAX;
   RTCRayHit rh;
-  rh.ray = to_rtc(ray);
+  rh.ray = to_rtc(ray, tri_geom_ != ~0u);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(rtc_scene_, &ctx.rtc, &rh);
@@ -238,7 +263,7 @@ bool EmbreeRayScene::occluded(const Ray& ray, uint32_t self) const {
   ctx.owner = this;
   ctx.ray = &ray;
   ctx.self = self;
-  RTCRay r = to_rtc(ray);
+  RTCRay r = to_rtc(ray, tri_geom_ != ~0u);
   rtcOccluded1(rtc_scene_, &ctx.rtc, &r);
   return r.tfar == -INFINITY;
 }

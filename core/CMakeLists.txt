@@ -27,7 +27,8 @@ add_library(ct_scene_io STATIC
   mesh_scan.cpp
   mesh_scene.cpp
   tessellate.cpp
-  scene_load.cpp)
+  scene_load.cpp
+  scene_ranges.cpp)
 target_link_libraries(ct_scene_io PUBLIC ct_base PRIVATE CGAL::CGAL)
 
 add_library(ct_core STATIC

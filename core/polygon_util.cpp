@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/scene_ranges.h"
+
 namespace ct {
 
 Vec3 polygon_area_vector(const Vec3* v, size_t n) {
@@ -26,6 +28,10 @@ static Box3 bounds(const Vec3* v, size_t n) {
 
 bool polygon_is_degenerate(const Vec3* v, size_t n) {
   if (n < 3) return true;
+  // Beyond the range the area overflows and would look zero: such a polygon is kept for
+  // the range check after loading to name (core/scene_ranges.h).
+  for (size_t i = 0; i < n; ++i)
+    if (!within_coordinate_range(v[i])) return false;
   const Vec3 e = bounds(v, n).extent();
   const double extent = std::fmax(e.x, std::fmax(e.y, e.z));
   if (!(extent > 0)) return true;

@@ -98,6 +98,7 @@ struct Scene {
   std::string path;
   Camera camera;
   Vec3 background{0, 0, 0};
+  SourceLoc background_loc;
   std::vector<Material> materials;
   std::vector<Light> lights;
   std::vector<Sphere> spheres;

@@ -5,6 +5,7 @@
 
 #include "core/scene_json_reader.h"
 #include "core/scene_loaders.h"
+#include "core/scene_ranges.h"
 
 namespace ct {
 namespace scene_json {
@@ -39,6 +40,23 @@ Reader::Reader(const io::TextFile& file, const SceneLoadOptions& options)
 void Reader::fail(const SourceLoc& loc, std::string message) const {
   const bool ours = loc.file == file_.path;
   throw FieldError{{loc, std::move(message), ours ? line_text(loc.line, loc.col) : SourceLine()}};
+}
+
+std::string Reader::define_prefix(const Value& v) const {
+  auto from_define = [&](const Value& x) -> std::string {
+    if (!x.is(Kind::string) || !is_param_reference(x.string)) return {};
+    const auto it = params_.find(x.string.substr(1));
+    if (it == params_.end() || !it->second.override_value) return {};
+    return "-D " + it->first + "=" + it->second.override_text + ": ";
+  };
+  std::string prefix = from_define(v);
+  for (size_t i = 0; prefix.empty() && i < v.items.size(); ++i) prefix = from_define(v.items[i]);
+  for (size_t i = 0; prefix.empty() && i < v.members.size(); ++i) prefix = define_prefix(v.members[i].value);
+  return prefix;
+}
+
+void Reader::fail_value(const Value& v, std::string message) const {
+  fail(v.loc, define_prefix(v) + message);
 }
 
 void Reader::check_keys(const Value& obj, const std::vector<std::string>& valid,
@@ -124,6 +142,33 @@ Vec3 Reader::vec3_key(const Value& obj, const char* key, const std::string& what
   if (!found && fallback) return *fallback;
   const Value* v = found ? found : &require_key(obj, key, what);
   return vec3(*v, what + " " + key);
+}
+
+Vec3 Reader::point_key(const Value& obj, const char* key, const std::string& what,
+                       std::optional<Vec3> fallback) {
+  const Vec3 p = vec3_key(obj, key, what, fallback);
+  if (!within_coordinate_range(p))  // a fallback is always in range: the key is there
+    fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
+                                   " is out of range: " + kCoordinateRangeReason);
+  return p;
+}
+
+double Reader::size_key(const Value& obj, const char* key, const std::string& what,
+                        std::optional<double> fallback) {
+  const double x = number_key(obj, key, what, fallback);
+  if (!within_coordinate_range(x))
+    fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
+                                   " is out of range: " + kCoordinateRangeReason);
+  return x;
+}
+
+Vec3 Reader::color_key(const Value& obj, const char* key, const std::string& what) {
+  const Vec3 c = vec3_key(obj, key, what, Vec3{1, 1, 1});
+  for (int i = 0; i < 3; ++i)
+    if (!(c[i] >= 0 && c[i] <= kMaxColorValue))
+      fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
+                                     " is out of range: " + kColorRangeReason);
+  return c;
 }
 
 bool Reader::boolean_key(const Value& obj, const char* key, const std::string& what,
@@ -254,12 +299,12 @@ void Reader::read_camera(const Value& v) {
   check_keys(v, {"from", "at", "up", "fov_deg", "fov_convention", "resolution", "hither"}, what);
   Camera& c = scene_.camera;
   c.loc = v.loc;
-  c.from = vec3_key(v, "from", "camera");
-  c.at = vec3_key(v, "at", "camera");
-  c.up = vec3_key(v, "up", "camera", Vec3{0, 0, 1});
+  c.from = point_key(v, "from", "camera");
+  c.at = point_key(v, "at", "camera");
+  c.up = point_key(v, "up", "camera", Vec3{0, 0, 1});
   c.fov_deg = number_key(v, "fov_deg", "camera", 45.0);
   if (!(c.fov_deg > 0 && c.fov_deg < 180))
-    fail(v.find("fov_deg")->loc, "the camera fov_deg must be in (0, 180), got " +
+    fail_value(*v.find("fov_deg"), "the camera fov_deg must be in (0, 180), got " +
                                      json::to_text(*resolve(*v.find("fov_deg")).value));
   const std::string conv = string_key(v, "fov_convention", "camera", "image_edges");
   if (conv == "image_edges") c.fov_convention = FovConvention::image_edges;
@@ -278,15 +323,16 @@ void Reader::read_camera(const Value& v) {
       const Value& e = r.value->items[static_cast<size_t>(i)];
       const double d = number(e, i ? "camera resolution height" : "camera resolution width");
       if (!(d >= 1 && d <= 16384 && d == std::floor(d)))
-        fail(e.loc, std::string("the camera resolution ") + (i ? "height" : "width") +
+        fail(e.loc, define_prefix(*res) + define_prefix(e) + "the camera resolution " + (i ? "height" : "width") +
                         " must be an integer 1..16384, got " + json::to_text(*resolve(e).value) +
                         r.via);
       *dims[i] = static_cast<int>(d);
     }
     c.resolution_loc = res->loc;
   }
-  c.hither = number_key(v, "hither", "camera", 0.0);
-  if (c.hither < 0) fail(v.find("hither")->loc, "the camera hither must be >= 0");
+  c.hither = size_key(v, "hither", "camera", 0.0);
+  if (c.hither < 0) fail_value(*v.find("hither"), "the camera hither must be >= 0");
+  // from, at and up are in range (point_key): these tests cannot overflow.
   const Vec3 dir = c.at - c.from;
   if (!(length(dir) > 0)) fail(v.loc, "the camera's from and at coincide: no view direction");
   if (!(length(cross(dir, c.up)) > 1e-12 * length(dir) * length(c.up)))
@@ -295,9 +341,17 @@ void Reader::read_camera(const Value& v) {
              std::string(v.find("up") ? "" : " (the default up is [0, 0, 1])"));
 }
 
+// kd, ks: in the colour range (core/scene_ranges.h).
+static void require_coefficient(Reader& r, const Value& obj, const char* key, double x,
+                                const std::string& what) {
+  if (!(x >= 0 && x <= kMaxColorValue))
+    r.fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*r.resolve(*obj.find(key)).value) +
+                                     " is out of range: " + kColorRangeReason);
+}
+
 static void require_nonnegative(Reader& r, const Value& obj, const char* key, double x,
                                 const std::string& what) {
-  if (x < 0) r.fail(obj.find(key)->loc, "the " + what + " " + key + " must be >= 0");
+  if (x < 0) r.fail_value(*obj.find(key), "the " + what + " " + key + " must be >= 0");
 }
 
 void Reader::read_materials(const Value& v) {
@@ -310,20 +364,18 @@ void Reader::read_materials(const Value& v) {
       Material mat;
       mat.name = m.key;
       mat.loc = m.key_loc;
-      mat.color = vec3_key(o, "color", what, Vec3{1, 1, 1});
-      if (mat.color.x < 0 || mat.color.y < 0 || mat.color.z < 0)
-        fail(o.find("color")->loc, "the " + what + " color must be >= 0 in each channel");
+      mat.color = color_key(o, "color", what);
       mat.kd = number_key(o, "kd", what, 1.0);
-      require_nonnegative(*this, o, "kd", mat.kd, what);
+      require_coefficient(*this, o, "kd", mat.kd, what);
       mat.ks = number_key(o, "ks", what, 0.0);
-      require_nonnegative(*this, o, "ks", mat.ks, what);
+      require_coefficient(*this, o, "ks", mat.ks, what);
       mat.shine = number_key(o, "shine", what, 1.0);
       require_nonnegative(*this, o, "shine", mat.shine, what);
       mat.transmittance = number_key(o, "transmittance", what, 0.0);
       if (mat.transmittance < 0 || mat.transmittance > 1)
-        fail(o.find("transmittance")->loc, "the " + what + " transmittance must be in [0, 1]");
+        fail_value(*o.find("transmittance"), "the " + what + " transmittance must be in [0, 1]");
       mat.ior = number_key(o, "ior", what, 1.0);
-      if (!(mat.ior > 0)) fail(o.find("ior")->loc, "the " + what + " ior must be > 0");
+      if (!(mat.ior > 0)) fail_value(*o.find("ior"), "the " + what + " ior must be > 0");
       materials_[m.key] = static_cast<uint32_t>(scene_.materials.size());
       scene_.materials.push_back(std::move(mat));
       material_used_.push_back(false);
@@ -346,13 +398,15 @@ void Reader::read_lights(const Value& v) {
                            "; valid types: point");
       Light l;
       l.loc = o.loc;
-      l.position = vec3_key(o, "position", what);
-      const Vec3 color = vec3_key(o, "color", what, Vec3{1, 1, 1});
-      if (color.x < 0 || color.y < 0 || color.z < 0)
-        fail(o.find("color")->loc, "the " + what + " color must be >= 0 in each channel");
+      l.position = point_key(o, "position", what);
+      const Vec3 color = color_key(o, "color", what);
       const double intensity = number_key(o, "intensity", what, 1.0);
-      require_nonnegative(*this, o, "intensity", intensity, what);
+      require_coefficient(*this, o, "intensity", intensity, what);
       l.color = color * intensity;
+      for (int c = 0; c < 3; ++c)
+        if (!(l.color[c] <= kMaxColorValue))
+          fail_value(o, "the " + what + " color times its intensity is out of range: " +
+                            kColorRangeReason);
       l.casts_shadows = boolean_key(o, "shadows", what, true);
       scene_.lights.push_back(l);
     } catch (const FieldError& e) {
@@ -404,10 +458,9 @@ Scene Reader::read() {
   section([&] { apply_defines(root); });
   section([&] { read_camera(require_key(root, "camera", "the scene")); });
   section([&] {
-    const Vec3 b = vec3_key(root, "background", "scene", Vec3{0, 0, 0});
-    if (b.x < 0 || b.y < 0 || b.z < 0)
-      fail(root.find("background")->loc, "the background must be >= 0 in each channel");
+    const Vec3 b = root.find("background") ? color_key(root, "background", "scene") : Vec3{0, 0, 0};
     scene_.background = b;
+    scene_.background_loc = root.find("background") ? root.find("background")->loc : root.loc;
   });
   section([&] {
     if (const Value* m = root.find("materials")) read_materials(*m);

@@ -32,6 +32,12 @@ class Reader {
 
   // --- used by the shape readers ---
   [[noreturn]] void fail(const SourceLoc& loc, std::string message) const;
+  // "-D name=text: " when a -D override supplied `v` (or an element of it, or, for an
+  // object, one of its members' values), else "": a bad value the user typed on the
+  // command line must not look as if it were in the file.
+  std::string define_prefix(const json::Value& v) const;
+  // fail() at v's location, with define_prefix(v).
+  [[noreturn]] void fail_value(const json::Value& v, std::string message) const;
   // Unknown keys are errors (recorded, not thrown) that list the valid ones.
   void check_keys(const json::Value& obj, const std::vector<std::string>& valid,
                   const std::string& what);
@@ -45,6 +51,14 @@ class Reader {
   Vec3 vec3(const json::Value& v, const std::string& what);
   Vec3 vec3_key(const json::Value& obj, const char* key, const std::string& what,
                 std::optional<Vec3> fallback = std::nullopt);
+  // The same, range-checked where they are read (core/scene_ranges.h), so that an error
+  // points at the key and says when -D supplied the value; the check after loading
+  // covers every format again.
+  Vec3 point_key(const json::Value& obj, const char* key, const std::string& what,
+                 std::optional<Vec3> fallback = std::nullopt);
+  double size_key(const json::Value& obj, const char* key, const std::string& what,
+                  std::optional<double> fallback = std::nullopt);
+  Vec3 color_key(const json::Value& obj, const char* key, const std::string& what);
   bool boolean_key(const json::Value& obj, const char* key, const std::string& what,
                    bool fallback);
   std::string string_key(const json::Value& obj, const char* key, const std::string& what,

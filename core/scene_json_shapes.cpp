@@ -51,10 +51,10 @@ void Reader::read_shape(const Value& v, const std::string& index) {
   if (type == "sphere") {
     check_keys(v, {"type", "center", "radius", "material", "inside_visible"}, what);
     Sphere sp;
-    sp.center = vec3_key(v, "center", type);
-    sp.radius = number_key(v, "radius", type);
+    sp.center = point_key(v, "center", type);
+    sp.radius = size_key(v, "radius", type);
     if (!(sp.radius > 0))
-      fail(v.find("radius")->loc,
+      fail_value(*v.find("radius"),
            "the sphere radius must be > 0, got " + json::to_text(*resolve(*v.find("radius")).value) +
                " (for the inside only, set \"inside_visible\": true)");
     sp.inside_visible = boolean_key(v, "inside_visible", type, false);
@@ -64,11 +64,11 @@ void Reader::read_shape(const Value& v, const std::string& index) {
   } else if (type == "plane") {
     check_keys(v, {"type", "point", "normal", "material"}, what);
     Plane p;
-    p.point = vec3_key(v, "point", type);
+    p.point = point_key(v, "point", type);
     const Vec3 n = vec3_key(v, "normal", type);
     const double len = length(n);
     if (!(len > 0) || !std::isfinite(len))
-      fail(v.find("normal")->loc, "the plane normal is zero (or overflows): it has no direction");
+      fail_value(*v.find("normal"), "the plane normal is zero (or overflows): it has no direction");
     p.normal = n / len;
     p.material = material_key(v, what);
     s.planes.push_back(p);
@@ -125,7 +125,7 @@ void Reader::read_shape(const Value& v, const std::string& index) {
       c.base = vec3_key(v, "base", type);
       c.apex = vec3_key(v, "apex", type);
       c.base_radius = c.apex_radius = number_key(v, "radius", type);
-      if (!(c.base_radius > 0)) fail(v.find("radius")->loc, "the cylinder radius must be > 0");
+      if (!(c.base_radius > 0)) fail_value(*v.find("radius"), "the cylinder radius must be > 0");
     } else {
       check_keys(v, {"type", "base", "base_radius", "apex", "apex_radius", "material"}, what);
       c.base = vec3_key(v, "base", type);
@@ -133,12 +133,12 @@ void Reader::read_shape(const Value& v, const std::string& index) {
       c.apex = vec3_key(v, "apex", type);
       c.apex_radius = number_key(v, "apex_radius", type);
       if (c.base_radius < 0 || c.apex_radius < 0)
-        fail(v.loc, "the cone radii must be >= 0");
+        fail_value(v, "the cone radii must be >= 0");
       if (c.base_radius == 0 && c.apex_radius == 0)
-        fail(v.loc, "the cone radii are both zero");
+        fail_value(v, "the cone radii are both zero");
     }
     const std::string problem = cone_problem(c);
-    if (!problem.empty()) fail(v.loc, "the " + type + ": " + problem);
+    if (!problem.empty()) fail_value(v, "the " + type + ": " + problem);
     append_tessellated_cone(s, c, options_.cylinder_segments, material_key(v, what), v.loc);
   } else {
     read_mesh(v, what);
@@ -171,14 +171,14 @@ void Reader::read_mesh(const Value& v, const std::string& what) {
         t.scale = vec3(*sc, tw + " scale");
       }
       if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0)
-        fail(sc->loc, "the mesh transform scale has a zero factor: the mesh would be flat");
+        fail_value(*sc, "the mesh transform scale has a zero factor: the mesh would be flat");
     }
     if (const Value* rv = tv->find("rotate")) {
       require_object(*rv, tw + " rotate");
       check_keys(*rv, {"axis", "deg"}, "the " + tw + " rotate");
       t.rotate_axis = vec3_key(*rv, "axis", tw + " rotate");
       if (!(length(t.rotate_axis) > 0))
-        fail(rv->find("axis")->loc, "the mesh rotation axis is zero");
+        fail_value(*rv->find("axis"), "the mesh rotation axis is zero");
       t.rotate_deg = number_key(*rv, "deg", tw + " rotate");
     }
     t.translate = vec3_key(*tv, "translate", tw, Vec3{0, 0, 0});

@@ -1,9 +1,12 @@
 // load_scene(): picks the reader by the file's extension (case-insensitive) and checks the
 // options every reader relies on. Also the default view for scenes without a camera.
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <numbers>
 
 #include "core/scene_loaders.h"
+#include "core/scene_ranges.h"
 
 namespace ct {
 
@@ -17,10 +20,35 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   if (options.cylinder_segments < 3 || options.cylinder_segments > 4096)
     io::fail(where, "cylinder_segments must be 3..4096, got " +
                         std::to_string(options.cylinder_segments));
-  if (ext == "obj" || ext == "ply" || ext == "off") return load_mesh_scene(path, options);
-  const io::TextFile file = io::read_text_file(path, options.max_memory);
-  if (ext == "nff") return load_nff_scene(file, options);
-  return load_json_scene(file, options);
+  io::TextFile file;
+  Scene scene;
+  if (ext == "obj" || ext == "ply" || ext == "off") {
+    scene = load_mesh_scene(path, options);
+  } else {
+    file = io::read_text_file(path, options.max_memory);
+    scene = ext == "nff" ? load_nff_scene(file, options) : load_json_scene(file, options);
+  }
+  // One range check for every format (error path only: the lines shown with the errors
+  // come from the scene file's text, or, for mesh files, from reading them again).
+  std::map<std::string, std::string> reread;
+  check_scene_ranges(scene, [&](const SourceLoc& loc) -> SourceLine {
+    if (!loc.file) return {};
+    if (file.path && *loc.file == *file.path) return io::line_number_text(file.data, loc.line, loc.col);
+    auto it = reread.find(*loc.file);
+    if (it == reread.end()) {
+      std::string text;
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(*loc.file, ec)) {
+        try {
+          text = io::read_text_file(*loc.file, options.max_memory).data;
+        } catch (const SceneError&) {
+        }
+      }
+      it = reread.emplace(*loc.file, std::move(text)).first;
+    }
+    return io::line_number_text(it->second, loc.line, loc.col);
+  });
+  return scene;
 }
 
 void check_scene_memory(const Scene& scene, uint64_t more_bytes, uint64_t limit, const SourceLoc& loc) {

@@ -8,6 +8,7 @@
 #include "core/nff_tokenizer.h"
 #include "core/polygon_util.h"
 #include "core/scene_loaders.h"
+#include "core/scene_ranges.h"
 #include "core/tessellate.h"
 
 namespace ct {
@@ -181,9 +182,14 @@ void NffReader::read_view(const Token& start) {
   if (h < 1 || h > kMaxResolution)
     error_at(h_tok, prefix(e, h_tok) + "the resolution height must be 1..16384, got " +
                         io::quote(h_tok.text));
+  // Out-of-range values would overflow these tests and be misreported as parallel; the
+  // range check after loading names them (core/scene_ranges.h).
   const Vec3 dir = c.at - c.from;
-  if (!(length(dir) > 0)) error_at(start, prefix(e, start) + "'from' and 'at' coincide: no view direction");
-  if (!(length(cross(dir, c.up)) > 1e-12 * length(dir) * length(c.up)))
+  const bool in_range = within_coordinate_range(c.from) && within_coordinate_range(c.at) &&
+                        within_coordinate_range(c.up);
+  if (in_range && !(length(dir) > 0))
+    error_at(start, prefix(e, start) + "'from' and 'at' coincide: no view direction");
+  if (in_range && !(length(cross(dir, c.up)) > 1e-12 * length(dir) * length(c.up)))
     error_at(start, prefix(e, start) + "the up vector is zero or parallel to the view direction");
   c.width = static_cast<int>(w);
   c.height = static_cast<int>(h);
@@ -195,6 +201,7 @@ void NffReader::read_view(const Token& start) {
 void NffReader::read_background(const Token& start) {
   const Entity e{"background (b)", start.line};
   scene_.background = vec3(e, "background red", "background green", "background blue");
+  scene_.background_loc = loc(start);
 }
 
 void NffReader::read_light(const Token& start) {

@@ -4,12 +4,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/scene_ranges.h"
+
 namespace ct {
 
 std::string cone_problem(const ConeSpec& c) {
   if (!is_finite(c.base) || !is_finite(c.apex) || !std::isfinite(c.base_radius) ||
       !std::isfinite(c.apex_radius))
     return "the cone has a non-finite coordinate or radius";
+  if (!within_coordinate_range(c.base) || !within_coordinate_range(c.apex) ||
+      !within_coordinate_range(c.base_radius) || !within_coordinate_range(c.apex_radius))
+    return std::string("a coordinate or radius is out of range: ") + kCoordinateRangeReason;
   if (c.base.x == c.apex.x && c.base.y == c.apex.y && c.base.z == c.apex.z)
     return "base and apex coincide: the cone has no axis";
   if (c.base_radius == 0 && c.apex_radius == 0) return "both radii are zero";

@@ -6,7 +6,8 @@ ct_test(test_scene_io
   test_scene_mesh.cpp
   test_scene_tessellate.cpp
   test_json_reader.cpp
-  test_source_lines.cpp)
+  test_source_lines.cpp
+  test_scene_ranges.cpp)
 
 # The JSON Schema against the same scenes (skipped when python3 lacks jsonschema).
 find_package(Python3 COMPONENTS Interpreter QUIET)
