@@ -37,15 +37,13 @@ struct MeshTransform {
 };
 
 // Reads the mesh at `path` and appends its faces to the scene: planar faces stay polygons
-// (relative non-planarity <= kMeshPlanarTolerance), non-planar ones become triangles,
-// zero-area ones are dropped; each kind is counted in one warning. Every face gets the
+// and non-planar ones become triangles, zero-area ones are dropped (polygon_fate, the rule
+// of every format); each kind is counted in one warning. Every face gets the
 // mesh file's line of that face as its SourceLoc (text formats), else `loc`. A transform with an odd
 // number of negative scale factors mirrors the mesh, so faces are reversed to keep their
 // orientation.
 // The file must fit `max_memory` (the run's --max-memory).
 void append_mesh(Scene& scene, const std::string& path, const MeshTransform& transform,
                  uint32_t material, const SourceLoc& loc, uint64_t max_memory);
-
-constexpr double kMeshPlanarTolerance = 1e-6;  // of the face's bounding-box diagonal
 
 }  // namespace ct

@@ -58,12 +58,12 @@ void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
     face.clear();
     for (size_t idx : soup.faces[f]) face.push_back(pts[idx]);
     if (!soup.face_lines.empty()) face_loc = {file.path, soup.face_lines[f], 0};
-    if (polygon_is_degenerate(face.data(), face.size())) {
+    const PolygonFate fate = polygon_fate(face.data(), face.size());
+    if (fate == PolygonFate::drop_degenerate) {
       if (dropped++ == 0) first_dropped = f;
       continue;
     }
-    if (face.size() == 3 ||
-        polygon_relative_nonplanarity(face.data(), face.size()) <= kMeshPlanarTolerance) {
+    if (fate == PolygonFate::keep) {
       emit(face.data(), face.size());
       continue;
     }

@@ -38,6 +38,12 @@ bool polygon_is_degenerate(const Vec3* v, size_t n) {
   return length(polygon_area_vector(v, n)) <= 1e-12 * extent * extent;
 }
 
+PolygonFate polygon_fate(const Vec3* v, size_t n) {
+  if (polygon_is_degenerate(v, n)) return PolygonFate::drop_degenerate;
+  if (n == 3 || polygon_relative_nonplanarity(v, n) <= kPlanarTolerance) return PolygonFate::keep;
+  return PolygonFate::split_nonplanar;
+}
+
 double polygon_relative_nonplanarity(const Vec3* v, size_t n) {
   const Box3 b = bounds(v, n);
   const double diag = length(b.extent());

@@ -21,6 +21,17 @@ bool polygon_is_degenerate(const Vec3* v, size_t n);
 // the centroid), divided by the bounding-box diagonal.
 double polygon_relative_nonplanarity(const Vec3* v, size_t n);
 
+// Relative non-planarity (above) beyond which a polygon is split into triangles: NFF
+// prints 6 digits.
+constexpr double kPlanarTolerance = 1e-6;
+
+// What becomes of a polygon before it enters the scene: the one rule for every format
+// (NFF p and pp, JSON polygons, mesh faces). Zero-area ones are dropped; ones of more than
+// 3 vertices that are non-planar beyond kPlanarTolerance are split into triangles
+// (triangulate_mesh_face); each loader warns about both, naming where.
+enum class PolygonFate { keep, drop_degenerate, split_nonplanar };
+PolygonFate polygon_fate(const Vec3* v, size_t n);
+
 // Triangulates a (possibly non-convex, non-planar) mesh face by ear
 // clipping in its best-fit plane; falls back to a fan where no ear is found (self-
 // intersecting outlines) or the polygon has more than 256 vertices (this ear clipping is

@@ -105,19 +105,29 @@ void Reader::read_shape(const Value& v, const std::string& index) {
                            ", zero area)");
       return;
     }
-    const double off = polygon_relative_nonplanarity(pts.data(), pts.size());
-    if (off > kMeshPlanarTolerance)
-      fail(vs_key.loc, "the polygon is not planar (a vertex lies " + std::to_string(off) +
-                           " of its size off the mean plane; the tolerance is 1e-6): split it "
-                           "into planar polygons or triangles");
-    Polygon p;
-    p.first = static_cast<uint32_t>(s.vertices.size());
-    p.count = static_cast<uint32_t>(pts.size());
-    p.material = material;
-    s.vertices.insert(s.vertices.end(), pts.begin(), pts.end());
-    if (!s.normals.empty()) s.normals.resize(s.vertices.size());
-    s.polygons.push_back(p);
-    s.polygon_locs.push_back(v.loc);
+    auto add = [&](const Vec3* corners, size_t n) {
+      Polygon p;
+      p.first = static_cast<uint32_t>(s.vertices.size());
+      p.count = static_cast<uint32_t>(n);
+      p.material = material;
+      s.vertices.insert(s.vertices.end(), corners, corners + n);
+      if (!s.normals.empty()) s.normals.resize(s.vertices.size());
+      s.polygons.push_back(p);
+      s.polygon_locs.push_back(v.loc);
+    };
+    if (polygon_fate(pts.data(), pts.size()) != PolygonFate::split_nonplanar) {
+      add(pts.data(), pts.size());
+      return;
+    }
+    s.warnings.push_back(v.loc.str() + ": split a non-planar polygon (" + index + ", a vertex " +
+                         std::to_string(polygon_relative_nonplanarity(pts.data(), pts.size())) +
+                         " of its size off its mean plane; the tolerance is 1e-6) into triangles");
+    bool used_fan = false;
+    const std::vector<uint32_t> tris = triangulate_mesh_face(pts.data(), pts.size(), used_fan);
+    for (size_t k = 0; k + 2 < tris.size(); k += 3) {
+      const Vec3 tri[3] = {pts[tris[k]], pts[tris[k + 1]], pts[tris[k + 2]]};
+      if (!polygon_is_degenerate(tri, 3)) add(tri, 3);
+    }
   } else if (type == "cylinder" || type == "cone") {
     ConeSpec c;
     if (type == "cylinder") {

@@ -82,6 +82,8 @@ class NffReader {
   void read_cone(const Token& start);
   void read_sphere(const Token& start);
   void read_polygon(const Token& start, bool patch);
+  // The polygon just read (its vertices from `first` on) as triangles, with a warning.
+  void split_polygon(const Token& start, const Entity& e, size_t first, bool patch);
 
   // Objects need the view and lights first (the spec's order) and a material.
   void begin_object(const Token& start);
@@ -97,6 +99,7 @@ class NffReader {
   int current_material_ = -1;  // -1 = no f yet
   bool has_patch_normals_ = false;
   int degenerate_dropped_ = 0;
+  int nonplanar_split_ = 0;
 };
 
 double NffReader::number(const Entity& e, const Field& f) {
@@ -333,7 +336,12 @@ void NffReader::read_polygon(const Token& start, bool patch) {
     if (has_patch_normals_) scene_.normals.resize(first);
     throw;
   }
-  if (polygon_is_degenerate(scene_.vertices.data() + first, static_cast<size_t>(n))) {
+  const PolygonFate fate = polygon_fate(scene_.vertices.data() + first, static_cast<size_t>(n));
+  if (fate == PolygonFate::split_nonplanar) {
+    split_polygon(start, e, first, patch);
+    return;
+  }
+  if (fate == PolygonFate::drop_degenerate) {
     if (degenerate_dropped_++ < kDegenerateWarningsShown)
       scene_.warnings.push_back(loc(start).str() + ": dropped a degenerate " + e.noun +
                                 " (zero area)");
@@ -348,6 +356,35 @@ void NffReader::read_polygon(const Token& start, bool patch) {
   p.has_vertex_normals = patch;
   scene_.polygons.push_back(p);
   scene_.polygon_locs.push_back(loc(start));
+}
+
+void NffReader::split_polygon(const Token& start, const Entity& e, size_t first, bool patch) {
+  const std::vector<Vec3> pts(scene_.vertices.begin() + static_cast<std::ptrdiff_t>(first), scene_.vertices.end());
+  std::vector<Vec3> normals;
+  if (has_patch_normals_) normals.assign(scene_.normals.begin() + static_cast<std::ptrdiff_t>(first), scene_.normals.end());
+  if (nonplanar_split_++ < kDegenerateWarningsShown)
+    scene_.warnings.push_back(loc(start).str() + ": split a non-planar " + e.noun + " (a vertex " +
+                              std::to_string(polygon_relative_nonplanarity(pts.data(), pts.size())) +
+                              " of its size off its mean plane; the tolerance is 1e-6) into triangles");
+  scene_.vertices.resize(first);
+  if (has_patch_normals_) scene_.normals.resize(first);
+  bool used_fan = false;
+  const std::vector<uint32_t> tris = triangulate_mesh_face(pts.data(), pts.size(), used_fan);
+  for (size_t k = 0; k + 2 < tris.size(); k += 3) {
+    const Vec3 tri[3] = {pts[tris[k]], pts[tris[k + 1]], pts[tris[k + 2]]};
+    if (polygon_is_degenerate(tri, 3)) continue;
+    Polygon p;
+    p.first = static_cast<uint32_t>(scene_.vertices.size());
+    p.count = 3;
+    p.material = static_cast<uint32_t>(current_material_);
+    p.has_vertex_normals = patch;
+    for (int c = 0; c < 3; ++c) {
+      scene_.vertices.push_back(tri[c]);
+      if (has_patch_normals_) scene_.normals.push_back(normals[tris[k + static_cast<size_t>(c)]]);
+    }
+    scene_.polygons.push_back(p);
+    scene_.polygon_locs.push_back(loc(start));
+  }
 }
 
 static bool is_entity_name(std::string_view w) {
@@ -409,6 +446,10 @@ Scene NffReader::read() {
   if (degenerate_dropped_ > kDegenerateWarningsShown)
     scene_.warnings.push_back(*file_.path + ": dropped " + std::to_string(degenerate_dropped_) +
                               " degenerate polygons in all (the first " +
+                              std::to_string(kDegenerateWarningsShown) + " are listed above)");
+  if (nonplanar_split_ > kDegenerateWarningsShown)
+    scene_.warnings.push_back(*file_.path + ": split " + std::to_string(nonplanar_split_) +
+                              " non-planar polygons into triangles in all (the first " +
                               std::to_string(kDegenerateWarningsShown) + " are listed above)");
   if (scene_.lights.empty())
     scene_.warnings.push_back(*file_.path + ": the scene has no lights (l)");

@@ -197,9 +197,6 @@ TEST(JsonSceneErrors, ValuesAndRanges) {
                   "pn.json:7:47: error: the plane normal is zero");
   EXPECT_CONTAINS(json_error("p2.json", "{\"type\": \"polygon\", \"vertices\": [[0,0,0],[1,0,0]]}"),
                   "a polygon needs at least 3 vertices, got 2");
-  EXPECT_CONTAINS(json_error("np.json", "{\"type\": \"polygon\", \"vertices\": "
-                                        "[[0,0,0],[1,0,0],[1,1,0],[0,1,1]]}"),
-                  "not planar");
   EXPECT_CONTAINS(json_error("cyl.json", "{\"type\": \"cylinder\", \"base\": [0,0,0], \"apex\": "
                                          "[0,0,0], \"radius\": 1}"),
                   "coincide");

@@ -107,3 +107,37 @@ TEST(SceneRanges, ValuesFromDefinesSaySo) {
 
 }  // namespace
 }  // namespace ct
+
+namespace ct {
+namespace {
+
+// Issue 13: NFF accepted a non-planar polygon silently while JSON rejected the same one.
+// Every format now splits it into triangles, with a warning naming where (polygon_fate).
+TEST(PolygonRule, NonPlanarPolygonsAreSplitWithAWarningInEveryFormat) {
+  const std::string quad = "0 0 0\n1 0 0\n1 1 0\n0 1 1\n";
+  const Scene n = load_scene(test::write_file("np.nff", nff("p 4\n" + quad)));
+  ASSERT_EQ(n.polygons.size(), 2u);
+  EXPECT_EQ(n.polygons[0].count, 3u);
+  ASSERT_FALSE(n.warnings.empty());
+  EXPECT_CONTAINS(n.warnings[0], "np.nff:9:1: split a non-planar polygon (p)");
+  const Scene pp = load_scene(test::write_file("npp.nff", nff("pp 4\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 1 0 0 1\n")));
+  ASSERT_EQ(pp.polygons.size(), 2u);
+  EXPECT_TRUE(pp.polygons[0].has_vertex_normals);
+  EXPECT_EQ(pp.normals[pp.polygons[1].first].z, 1.0);
+  const Scene j = load_scene(test::write_file("np.json", R"({"conetrace_scene": 1,
+"camera": {"from": [0, -5, 0], "at": [0, 0, 0]},
+"shapes": [{"type": "polygon", "vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,1]]}]})"));
+  ASSERT_EQ(j.polygons.size(), 2u);
+  bool warned = false;
+  for (const std::string& w : j.warnings) warned = warned || w.find("np.json:3:12: split a non-planar polygon") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const Scene m = load_scene(test::write_file("np.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 1\nf 1 2 3 4\n"));
+  EXPECT_EQ(m.polygons.size(), 2u);
+  // Planar within the tolerance: kept whole, no warning.
+  const Scene flat = load_scene(test::write_file("flat.nff", nff("p 4\n0 0 0\n1 0 0\n1 1 0\n0 1 1e-9\n")));
+  EXPECT_EQ(flat.polygons.size(), 1u);
+  EXPECT_TRUE(flat.warnings.empty());
+}
+
+}  // namespace
+}  // namespace ct
