@@ -19,11 +19,7 @@ PER_CATEGORY = 8 if os.environ.get("CONETRACE_SANITIZED") else 24
 OUTPUT = "out.exr"
 
 # Cases that fail today for a cause another item of issue 13 owns: run, expected to fail.
-KNOWN = {
-    # One coordinate or radius of 1e300 among ordinary primitives: Embree's BVH builder
-    # asserts and aborts (heuristic_binning.h), whatever --accel says.
-    "item 2 (huge coordinates abort in Embree)": lambda c: c.category == "huge",
-}
+KNOWN = {}
 
 
 def known_cause(case):
