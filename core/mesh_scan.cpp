@@ -346,12 +346,15 @@ void Scanner::ply() {
   for (const Element& e : elements_)
     if (e.name == "face") faces_ = static_cast<uint64_t>(e.count);
   // A row takes at least one byte per value (two in ASCII): counts beyond that are lies.
+  // A row of no values still counts one byte, so that a huge count of empty rows is refused
+  // here instead of being read, each in no time, for hours.
   const size_t remaining = size() - data_start;
   for (const Element& e : elements_) {
     size_t row = 0;
     for (const Property& p : e.props) row += static_cast<size_t>(p.count_size ? p.count_size : p.size);
     if (ascii) row = 2 * e.props.size();
-    if (row && static_cast<unsigned long long>(e.count) > remaining / row)
+    row = std::max<size_t>(row, 1);
+    if (static_cast<unsigned long long>(e.count) > remaining / row)
       throw Problem{{{f_.path, e.line, 0},
                      "element '" + e.name + "' declares " + std::to_string(e.count) +
                          " rows, more than the rest of the file can hold",

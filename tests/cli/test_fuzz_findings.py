@@ -18,3 +18,13 @@ def test_ply_vertex_coordinate_of_an_integer_type(run, tmp_path):
     body = "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
     r, scene = render_file(run, tmp_path, "uchar_x.ply", header + body)
     assert_clean_failure(r, tmp_path, f"{scene}:4", "'x' must be a float or a double")
+
+
+def test_ply_huge_count_of_rows_without_properties(run, tmp_path):
+    # An element with no properties read its declared rows one by one, each in no time:
+    # 1e14 of them ran for hours. A row now counts at least a byte against the file's size.
+    header = "ply\nformat ascii 1.0\nelement junk 99999999999999\nelement vertex 3\n"
+    body = ("property float x\nproperty float y\nproperty float z\nelement face 1\n"
+            "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    r, scene = render_file(run, tmp_path, "empty_rows.ply", header + body)
+    assert_clean_failure(r, tmp_path, f"{scene}:3", "more than the rest of the file can hold")
