@@ -1,6 +1,7 @@
 // Shared text helpers of the scene loaders (NFF, JSON, mesh scanners): reading a file once
 // with the OS's reason on failure, strict number parsing, quoting bad tokens briefly, and
-// the lists of valid names that error messages end with. Internal to ct_scene_io.
+// the lists of valid names that error messages end with. Internal to ct_scene_io, but for
+// closest_name, which the CLI also asks for the command a typo meant.
 #pragma once
 
 #include <cstddef>

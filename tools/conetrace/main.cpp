@@ -10,42 +10,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/scene_io_text.h"
 #include "core/source_loc.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/interrupt.h"
-
-namespace {
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// The command a word within two edits of it meant (a typo), or "".
-std::string nearest_command(const std::string& word) {
-  std::string best;
-  size_t best_distance = 3;
-  for (const char* command : {"render", "compare"}) {
-    const size_t d = edit_distance(word, command);
-    if (d < best_distance) {
-      best = command;
-      best_distance = d;
-    }
-  }
-  return best;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -71,7 +39,7 @@ int main(int argc, char** argv) {
     // meant render.
     const std::string first = argc > 1 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && first != "render" && first != "compare") {
-      const std::string command = nearest_command(first);
+      const std::string command = ct::io::closest_name(first, {"render", "compare"});
       if (!command.empty() && !std::filesystem::exists(first))
         std::fprintf(stderr, "conetrace: unknown command '%s': did you mean '%s'?\n", first.c_str(), command.c_str());
       else
