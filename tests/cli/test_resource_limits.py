@@ -1,6 +1,7 @@
 """Requests for too much fail before allocating, naming the limit and the option that
 raises it (--max-memory, --max-rays); a render given a memory limit stays within it."""
 import json
+import os
 import struct
 import subprocess
 import sys
@@ -74,6 +75,8 @@ def test_render_stays_within_the_limit_it_is_given(run, tmp_path):
     stats = tmp_path / "s.json"
     r = run("render", scene, "-o", tmp_path / "out.exr", "-q", "--max-memory", "300M", "--stats", stats)
     assert r.code == 0, r
+    if os.environ.get("CONETRACE_SANITIZED"):
+        return  # AddressSanitizer's shadow memory and quarantine lie outside any estimate (300.1 MiB here)
     assert json.loads(stats.read_text())["memory"]["peak_rss_mib"] <= 300
 
 
