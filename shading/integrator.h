@@ -34,7 +34,7 @@ struct RenderOptions {
   bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
   bool occlusion_cull = true;  // skip candidates hidden behind the hits found so far (exact)
   bool depth_first = true;     // cull up to the previous cone's settled depth first (exact)
-  bool batch_culling = true;   // neighbouring pixels' fat rays as one packet (same image)
+  bool packets = true;         // neighbouring pixels' fat rays as one packet (same image)
   bool shadows = true;
   // Tessellated cylinders as objects: the facets of one that face the apex the same way are
   // one hit, and back facets that only its own front could show are skipped.

@@ -131,7 +131,7 @@ PixelResult ConeRenderer::render_pixel(int x, int y, RenderCounters& counters, P
   auto cull = [&](const ConeFrame& frame, auto&& visit, ConeCounters& cc) {
     accel_.cone_candidates(frame, ConeKind::primary, CandidateSink(visit), cc);
   };
-  const PacketCone packet = o_.batch_culling && accel_.batches_primary_cones()
+  const PacketCone packet = o_.packets && accel_.batches_primary_cones()
                                 ? packet_candidates(x, y)
                                 : PacketCone{nullptr, INFINITY, nullptr, nullptr};
   if (const std::vector<uint32_t>* list = packet.candidates) {

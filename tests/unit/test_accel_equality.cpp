@@ -103,7 +103,7 @@ void expect_packets_match_single_cones(const Scene& scene, int res, const char* 
     }
   EXPECT_GT(lists, res * res / 10) << name;
   RenderOptions single = o;
-  single.batch_culling = false;
+  single.packets = false;
   const RenderResult a = render(scene, *accel, o, nullptr), b = render(scene, *accel, single, nullptr);
   for (int y = 0; y < res; ++y)
     for (int x = 0; x < res; ++x)

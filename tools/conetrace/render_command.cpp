@@ -205,7 +205,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.occlusion_cull = !a.no_occlusion_cull;
   o.depth_first = !a.no_depth_first;
   o.surface_merge = !a.no_surface_merge;
-  o.batch_culling = !a.no_packets;
+  o.packets = !a.no_packets;
   o.warnock = a.warnock;
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;

@@ -56,7 +56,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                    {"occlusion_cull", o.occlusion_cull},
                    {"depth_first", o.depth_first},
                    {"surface_merge", o.surface_merge},
-                   {"packets", o.batch_culling},
+                   {"packets", o.packets},
                    {"ray_precision", r.float_triangles ? "float" : "exact"},
                    {"warnock", o.warnock}};
   if (o.warnock)
