@@ -1,6 +1,7 @@
 """Every output (-o EXR/PNG, --stats, compare --json) is written whole or not at all: a full
 disk exits 1 with a message, leaves the old file untouched and no temporary behind."""
 import os
+import shutil
 import subprocess
 
 import pytest
@@ -19,6 +20,8 @@ def tiny_tmpfs(tmp_path):
     """A 1 MiB tmpfs, to be filled up by the test."""
     mnt = tmp_path / "small"
     mnt.mkdir()
+    if shutil.which("mount") is None:
+        pytest.skip("no mount(8) here (tools/test installs it)")
     r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(mnt)], capture_output=True, text=True)
     if r.returncode != 0:
         pytest.skip(f"cannot mount a tmpfs here (needs root): {r.stderr.strip()}")
@@ -147,6 +150,8 @@ def read_only_dir(tmp_path):
         d.chmod(0o755)
         return
     # Root writes through permission bits: only a read-only mount stops it.
+    if shutil.which("mount") is None:
+        pytest.skip("no mount(8) here (tools/test installs it)")
     r = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(d)], capture_output=True, text=True)
     if r.returncode != 0:
         pytest.skip(f"cannot mount a read-only tmpfs here: {r.stderr.strip()}")
