@@ -13,7 +13,7 @@
 #include "accel/embree_device.h"
 #include "accel/embree_fatray.h"
 #include "accel/embree_ray_scene.h"
-#include "core/scene_ranges.h"
+#include "core/limits.h"
 #include "core/stats.h"
 
 namespace ct {
@@ -24,7 +24,7 @@ double max_abs(const Vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::
 
 // Embree builds and traces in float and asserts (aborts) on boxes beyond float's range and
 // on rays whose origin exceeds about 1.8e18. The loaders keep every scene within
-// kMaxCoordinate (core/scene_ranges.h); this guard turns any other way here into a clear
+// kMaxCoordinate (core/limits.h); this guard turns any other way here into a clear
 // error instead of an abort inside Embree.
 void check_embree_range(const Scene& scene, const Vec3& eye) {
   Box3 b = scene.finite_bounds();
@@ -32,8 +32,9 @@ void check_embree_range(const Scene& scene, const Vec3& eye) {
   for (const Light& l : scene.lights) b.extend(l.position);
   if (!(std::fmax(max_abs(b.lo), max_abs(b.hi)) <= kEmbreeSafeMagnitude))
     throw std::runtime_error(
-        "the scene reaches beyond 1e18, which Embree cannot handle in float (the loaders' range "
-        "check should have rejected it: core/scene_ranges.h)");
+        "the scene reaches beyond " + power_of_ten_text(kEmbreeSafeMagnitude) +
+        ", which Embree cannot handle in float (the loaders' range check should have rejected it: "
+        "core/scene_ranges.h)");
 }
 
 // Whether fat rays stay within Embree's range: every primitive grows by the primary cones'

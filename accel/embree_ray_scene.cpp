@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "accel/embree_device.h"
-#include "core/scene_ranges.h"
+#include "core/limits.h"
 #include "core/stats.h"
 
 namespace ct {

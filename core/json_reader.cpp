@@ -1,5 +1,5 @@
 // Strict JSON reader with source positions: see json_reader.h. Recursive descent whose
-// depth is bounded by kMaxDepth, not by the input's size.
+// depth is bounded by kMaxJsonNesting, not by the input's size.
 #include "core/json_reader.h"
 
 #include <algorithm>
@@ -137,8 +137,8 @@ class Parser {
   }
 
   void check_depth(int depth) const {
-    if (depth > kMaxDepth)
-      fail_here("nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+    if (depth > kMaxJsonNesting)
+      fail_here("nesting deeper than " + std::to_string(kMaxJsonNesting) + " levels");
   }
 
   void object(Value& v, int depth) {

@@ -2,7 +2,7 @@
 // key carries its file:line:col, so scene errors can point at the offending text
 // (nlohmann's DOM keeps none). No comments, no trailing commas, no NaN; duplicate keys
 // are errors; numbers go through std::from_chars (overflow such as 1e999 is an error);
-// nesting is limited (kMaxDepth); strings must be valid UTF-8 and pass through as bytes.
+// nesting is limited (kMaxJsonNesting); strings must be valid UTF-8 and pass through as bytes.
 // Columns count bytes from 1, matching the caret display of format_diagnostic().
 #pragma once
 
@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/source_loc.h"
 
 namespace ct::json {
@@ -41,8 +42,6 @@ struct Member {
   SourceLoc key_loc;
   Value value;
 };
-
-constexpr int kMaxDepth = 200;
 
 // Parses a whole document. `file` names the source in every SourceLoc. Throws SceneError
 // (file:line:col, the line's text) at the first syntax error, or where the values made so

@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/nff_tokenizer.h"
 
 namespace ct {
 namespace {
 
 using nff::Token;
-constexpr long long kMaxFaceVertices = 1'000'000;
 
 struct Problem {
   Diagnostic diag;
@@ -133,7 +133,8 @@ void Scanner::obj() {
           max_tok = t;
         }
         ++n;
-        if (n > kMaxFaceVertices) fail(start, "a face with more than 1000000 vertices");
+        if (n > kMaxPolygonVertices)
+          fail(start, "a face with more than " + std::to_string(kMaxPolygonVertices) + " vertices");
       }
       if (n < 3) fail(start, "a face (f) needs at least 3 vertices, got " + std::to_string(n));
       ++faces;
@@ -216,7 +217,7 @@ void Scanner::off() {
     face_lines_.push_back(t.line);
     if (k < 3) fail(t, "face " + std::to_string(i) + " has " + std::to_string(k) +
                            " vertices; a face needs at least 3");
-    if (k > kMaxFaceVertices)
+    if (k > kMaxPolygonVertices)
       fail(t, "face " + std::to_string(i) + " claims " + std::to_string(k) + " vertices (absurd)");
     corners_ += static_cast<uint64_t>(k);
     const Token start = t;
@@ -372,7 +373,7 @@ void Scanner::ply() {
         if (!next(t)) fail_end("the file ends in " + where + ": expected " + p.name);
         if (p.count_size) {
           const long long k = integer(t, "list count of " + p.name + " in " + where);
-          if (k < 0 || k > kMaxFaceVertices) fail(t, "absurd list count " + std::to_string(k) + " in " + where);
+          if (k < 0 || k > kMaxPolygonVertices) fail(t, "absurd list count " + std::to_string(k) + " in " + where);
           const bool indices = faces && (p.name == "vertex_indices" || p.name == "vertex_index");
           if (indices && k < 3) fail(t, "a face needs at least 3 vertices, got " + std::to_string(k));
           if (indices) corners_ += static_cast<uint64_t>(k);
@@ -438,7 +439,7 @@ void Scanner::ply_binary(size_t pos, bool big) {
         }
         if (n - pos < static_cast<size_t>(p.count_size)) fail_file("the file ends in " + where());
         const double k = read_count(d + pos, p.count_size, p.count_is_float, big);
-        if (!(k >= 0 && k <= kMaxFaceVertices))
+        if (!(k >= 0 && k <= kMaxPolygonVertices))
           fail_file("absurd list count in " + where());
         pos += static_cast<size_t>(p.count_size);
         if (e.name == "face") corners_ += static_cast<uint64_t>(k);

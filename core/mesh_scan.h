@@ -22,7 +22,7 @@ struct MeshScan {
 };
 
 // Checks an OBJ, OFF or PLY (ASCII or binary) file: syntax, numbers (finite), face sizes
-// (3..1000000) and vertex indices; and notes where each face is, for SourceLocs.
+// (3..kMaxPolygonVertices) and vertex indices; and notes where each face is, for SourceLocs.
 MeshScan scan_mesh_file(const io::TextFile& file, const std::string& ext);
 
 }  // namespace ct

@@ -3,6 +3,7 @@
 // scene_json_shapes.cpp. The format: scenes/FORMAT.md, scenes/scene.schema.json.
 #include <cmath>
 
+#include "core/limits.h"
 #include "core/scene_json_reader.h"
 #include "core/scene_loaders.h"
 #include "core/scene_ranges.h"
@@ -322,10 +323,10 @@ void Reader::read_camera(const Value& v) {
     for (int i = 0; i < 2; ++i) {
       const Value& e = r.value->items[static_cast<size_t>(i)];
       const double d = number(e, i ? "camera resolution height" : "camera resolution width");
-      if (!(d >= 1 && d <= 16384 && d == std::floor(d)))
+      if (!(d >= 1 && d <= kMaxImageSide && d == std::floor(d)))
         fail(e.loc, define_prefix(*res) + define_prefix(e) + "the camera resolution " + (i ? "height" : "width") +
-                        " must be an integer 1..16384, got " + json::to_text(*resolve(e).value) +
-                        r.via);
+                        " must be an integer 1.." + std::to_string(kMaxImageSide) + ", got " +
+                        json::to_text(*resolve(e).value) + r.via);
       *dims[i] = static_cast<int>(d);
     }
     c.resolution_loc = res->loc;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/limits.h"
 #include "core/mesh_io_cgal.h"
 #include "core/polygon_util.h"
 #include "core/scene_json_reader.h"
@@ -18,7 +19,6 @@ using json::Value;
 
 static const std::vector<std::string> kShapeTypes = {"sphere", "plane",    "polygon",
                                                      "cylinder", "cone", "mesh"};
-constexpr size_t kMaxPolygonVertices = 1'000'000;
 
 void Reader::read_shapes(const Value& v) {
   if (!v.is(Kind::array)) fail(v.loc, "expected an array for shapes, got " + json::to_text(v));
@@ -84,9 +84,9 @@ void Reader::read_shape(const Value& v, const std::string& index) {
     if (vs.items.size() < 3)
       fail(vs_key.loc, "a polygon needs at least 3 vertices, got " +
                            std::to_string(vs.items.size()));
-    if (vs.items.size() > kMaxPolygonVertices)
-      fail(vs_key.loc, "the polygon's " + std::to_string(vs.items.size()) +
-                           " vertices are absurd (the limit is 1000000)");
+    if (vs.items.size() > static_cast<size_t>(kMaxPolygonVertices))
+      fail(vs_key.loc, "the polygon's " + std::to_string(vs.items.size()) + " vertices are absurd (the limit is " +
+                           std::to_string(kMaxPolygonVertices) + ")");
     std::vector<Vec3> pts;
     pts.reserve(vs.items.size());
     static const std::string kVertex = "polygon vertex";

@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "core/limits.h"
 #include "core/scene_loaders.h"
 #include "core/scene_ranges.h"
 
@@ -17,9 +18,9 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
     io::fail(where, (ext.empty() ? std::string("the file name has no extension")
                                  : "unknown scene file extension '." + ext + "'") +
                         "; expected one of .json, .nff, .obj, .ply, .off (any case)");
-  if (options.cylinder_segments < 3 || options.cylinder_segments > 4096)
-    io::fail(where, "cylinder_segments must be 3..4096, got " +
-                        std::to_string(options.cylinder_segments));
+  if (options.cylinder_segments < kMinCylinderSegments || options.cylinder_segments > kMaxCylinderSegments)
+    io::fail(where, "cylinder_segments must be " + std::to_string(kMinCylinderSegments) + ".." +
+                        std::to_string(kMaxCylinderSegments) + ", got " + std::to_string(options.cylinder_segments));
   io::TextFile file;
   Scene scene;
   if (ext == "obj" || ext == "ply" || ext == "off") {

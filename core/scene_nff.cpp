@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/limits.h"
 #include "core/nff_tokenizer.h"
 #include "core/polygon_util.h"
 #include "core/scene_loaders.h"
@@ -16,8 +17,6 @@ namespace {
 
 using nff::Token;
 
-constexpr long long kMaxPolygonVertices = 1'000'000;
-constexpr int kMaxResolution = 16384;
 constexpr int kDegenerateWarningsShown = 10;
 
 const char* const kEntityList = "v, b, l, f, c, s, p, pp (and # for a comment)";
@@ -179,12 +178,11 @@ void NffReader::read_view(const Token& start) {
   if (c.hither < 0)
     error_at(hither_tok, prefix(e, hither_tok) + "the hither distance must be >= 0, got " +
                              io::quote(hither_tok.text));
-  if (w < 1 || w > kMaxResolution)
-    error_at(w_tok, prefix(e, w_tok) + "the resolution width must be 1..16384, got " +
-                        io::quote(w_tok.text));
-  if (h < 1 || h > kMaxResolution)
-    error_at(h_tok, prefix(e, h_tok) + "the resolution height must be 1..16384, got " +
-                        io::quote(h_tok.text));
+  const std::string sides = "1.." + std::to_string(kMaxImageSide) + ", got ";
+  if (w < 1 || w > kMaxImageSide)
+    error_at(w_tok, prefix(e, w_tok) + "the resolution width must be " + sides + io::quote(w_tok.text));
+  if (h < 1 || h > kMaxImageSide)
+    error_at(h_tok, prefix(e, h_tok) + "the resolution height must be " + sides + io::quote(h_tok.text));
   // Out-of-range values would overflow these tests and be misreported as parallel; the
   // range check after loading names them (core/scene_ranges.h).
   const Vec3 dir = c.at - c.from;
@@ -301,7 +299,7 @@ void NffReader::read_polygon(const Token& start, bool patch) {
                             io::quote(count_tok.text));
   if (n > kMaxPolygonVertices)
     error_at(count_tok, prefix(e, count_tok) + "the vertex count " + io::quote(count_tok.text) +
-                            " is absurd (the limit is 1000000)");
+                            " is absurd (the limit is " + std::to_string(kMaxPolygonVertices) + ")");
   if (patch && !has_patch_normals_) {
     // Scene::normals runs parallel to the vertices from the first patch on.
     has_patch_normals_ = true;

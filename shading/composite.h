@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/cone_hit.h"
+#include "core/limits.h"
 #include "core/plane_groups.h"
 #include "core/scene.h"
 
@@ -19,8 +20,6 @@ namespace ct {
 
 enum class CompositeMethod { mask, scalar };
 const char* composite_name(CompositeMethod m);
-
-constexpr int kMaxHitList = 64;
 
 class HitList {
  public:

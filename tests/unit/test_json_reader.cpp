@@ -114,7 +114,7 @@ TEST(JsonReader, DuplicateKeys) {
 }
 
 TEST(JsonReader, DepthLimit) {
-  const std::string ok = std::string(kMaxDepth, '[') + std::string(kMaxDepth, ']');
+  const std::string ok = std::string(kMaxJsonNesting, '[') + std::string(kMaxJsonNesting, ']');
   EXPECT_EQ(parse_text(ok).kind, Kind::array);
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_ERROR(deep, "nesting deeper than 200 levels");

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/limits.h"
 #include "shading/integrator.h"
 
 namespace ct::cli {
@@ -48,7 +49,7 @@ struct RenderArgs {
   bool quiet = false;
   bool no_partial = false;
   std::string max_memory;  // "" = default_memory_limit()
-  long long max_rays = 1LL << 32;
+  long long max_rays = kDefaultMaxRays;
   CLI::Option* spp_option = nullptr;
 };
 

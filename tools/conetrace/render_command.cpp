@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "core/image_io.h"
+#include "core/limits.h"
 #include "core/resource_limits.h"
 #include "core/scene.h"
 #include "core/stats.h"
@@ -18,9 +20,6 @@
 namespace ct::cli {
 
 namespace {
-
-constexpr int kMaxDimension = 16384;
-constexpr long long kMaxPixels = 1LL << 26;  // 8192 x 8192
 
 const std::map<std::string, AccelKind> kAccels = {{"brute", AccelKind::brute},
                                                   {"embree-box", AccelKind::embree_box},
@@ -41,10 +40,10 @@ void parse_resolution(const std::string& s, int* w, int* h) {
     const long long ww = std::stoll(s.substr(0, x), &a);
     const long long hh = std::stoll(s.substr(x + 1), &b);
     if (a != x || b != s.size() - x - 1) throw std::invalid_argument("junk");
-    if (ww < 1 || hh < 1 || ww > kMaxDimension || hh > kMaxDimension)
-      throw UsageError("--res " + s + ": each dimension must be 1.." + std::to_string(kMaxDimension));
-    if (ww * hh > kMaxPixels)
-      throw UsageError("--res " + s + ": at most " + std::to_string(kMaxPixels) + " pixels");
+    if (ww < 1 || hh < 1 || ww > kMaxImageSide || hh > kMaxImageSide)
+      throw UsageError("--res " + s + ": each dimension must be 1.." + std::to_string(kMaxImageSide));
+    if (ww * hh > kMaxImagePixels)
+      throw UsageError("--res " + s + ": at most " + std::to_string(kMaxImagePixels) + " pixels");
     *w = static_cast<int>(ww);
     *h = static_cast<int>(hh);
   } catch (const UsageError&) {
@@ -106,7 +105,8 @@ int finish_interrupted(int sig, const std::vector<std::string>& partials, const 
   const uint64_t total = static_cast<uint64_t>(result.film.width()) * result.film.height();
   std::fprintf(stderr, "conetrace: interrupted by %s after %llu of %llu pixels\n", sig == SIGINT ? "SIGINT" : "SIGTERM",
                static_cast<unsigned long long>(result.pixels_done), static_cast<unsigned long long>(total));
-  // The pixel count fits an EXR int: the resolution cap is 2^26 pixels.
+  // The pixel count fits an EXR int.
+  static_assert(kMaxImagePixels <= std::numeric_limits<int>::max());
   const std::map<std::string, int> marks = {{"conetrace:partial", 1},
                                             {"conetrace:pixels_done", static_cast<int>(result.pixels_done)},
                                             {"conetrace:pixels_total", static_cast<int>(total)}};
@@ -127,7 +127,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                 "repeat for both. Default: SCENE_STEM.exr in the current directory");
   r->add_option("--stats", a.stats_path, "Write counters, timings and settings as JSON");
   r->add_option("--res", a.res, "Resolution WIDTHxHEIGHT (default: the scene's)");
-  r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, 1024));
+  r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
   r->add_option("--coverage", a.coverage, "Coverage kernels: exact (closed forms) or approx (the paper's polynomials)")
       ->check(CLI::IsMember({"exact", "approx"}));
   r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
@@ -136,7 +136,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_option("--mode", a.mode, "cone: one cone per pixel; ray: --spp rays over each pixel's cone")
       ->check(CLI::IsMember({"cone", "ray"}));
   a.spp_option = r->add_option("--spp", a.spp, "Rays per pixel in ray mode (1: the centre ray)")
-                     ->check(CLI::Range(1, 1 << 16));
+                     ->check(CLI::Range(1, kMaxSpp));
   r->add_option("--footprint", a.footprint,
                 "Primary cone radius at the screen: paper (one pixel width), equal-area, half-pixel")
       ->check(CLI::IsMember({"paper", "equal-area", "half-pixel"}));
@@ -146,7 +146,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
   r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
   r->add_option("--cylinder-segments", a.cylinder_segments, "Facets around tessellated NFF cylinders and cones")
-      ->check(CLI::Range(3, 4096));
+      ->check(CLI::Range(kMinCylinderSegments, kMaxCylinderSegments));
   r->add_option("--ray-precision", a.ray_precision,
                 "Embree rays: exact (every primitive tested in double, equal to brute force) or float "
                 "(convex polygons as Embree's float triangles, faster)")
@@ -154,10 +154,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--warnock", a.warnock,
               "Cone mode through Warnock screen subdivision: block cones prune candidate lists (exact)");
   r->add_option("--warnock-min-block", a.warnock_min_block, "Blocks this wide and high or smaller trace their pixels")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, kMaxWarnockMinBlock));
   r->add_option("--warnock-stop-unchanged", a.warnock_stop_unchanged,
                 "Stop subdividing after this many levels that removed no candidate (0: never)")
-      ->check(CLI::Range(0, 64));
+      ->check(CLI::Range(0, kMaxWarnockStopUnchanged));
   r->add_flag("--no-warnock-opaque", a.no_warnock_opaque,
               "Do not shrink a block's list to one opaque primitive covering it in front of the rest");
   r->add_flag("--no-occlusion-cull", a.no_occlusion_cull,
@@ -184,9 +184,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
               "each EXR output, or beside the first output)");
   add_max_memory_option(r, a.max_memory);
   r->add_option("--max-rays", a.max_rays,
-                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^32, about ten "
-                "minutes on two cores)")
-      ->check(CLI::Range(1LL, 1LL << 62));
+                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^" +
+                    std::to_string(kDefaultMaxRaysLog2) + ", about ten minutes on two cores)")
+      ->check(CLI::Range(1LL, kMaxMaxRays));
 }
 
 int run_render(const RenderArgs& a, const char* argv0) {
@@ -263,11 +263,12 @@ int run_render(const RenderArgs& a, const char* argv0) {
   if (inputs.size() > 1) check_no_aliases(inputs, output_paths);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
   const CameraModel camera = make_camera(scene, o);
-  if (static_cast<long long>(camera.width()) * camera.height() > kMaxPixels) {
+  if (static_cast<long long>(camera.width()) * camera.height() > kMaxImagePixels) {
     // --res is checked when parsed: this is the scene's own resolution.
     const std::string message = "the scene's resolution " + std::to_string(camera.width()) + "x" +
-                                std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxPixels) +
-                                " pixels (8192x8192); render it smaller with --res";
+                                std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxImagePixels) +
+                                " pixels (" + std::to_string(kMaxSquareImageSide) + "x" +
+                                std::to_string(kMaxSquareImageSide) + "); render it smaller with --res";
     if (scene.camera.resolution_loc.file) throw SceneError({{scene.camera.resolution_loc, message, {}}});
     throw UsageError(message);
   }
