@@ -8,9 +8,11 @@ at 129x129 and 257x257 with every --accel (brute, embree-box, embree-fatray, aut
 pixel and with --warnock, one thread each (--threads). Brute force on the SPD scenes of
 over 2,000 primitives (BRUTE_129_ONLY) renders at 129x129 only: there one render takes
 15 s (balls) to 700 s (rings) at 129x129 with one thread on a shared 2-core machine, and
-four times that at 257x257. A full run is long (most of it brute force at 129x129 on
-rings, balls-5 and gears); --base-cache DIR keeps BASE_BIN's renders (keyed by a hash of
-the binary) so that the next run against the same base renders only NEW_BIN.
+four times that at 257x257. Brute force on rings and tree (BRUTE_SLOWEST: 12 and over 24
+minutes a render at 129x129 there) runs only with --all-brute; their other accels run.
+A full run is still long (rings takes 80 to 110 s a render with Embree at 129x129);
+--base-cache DIR keeps BASE_BIN's renders (keyed by a hash of the binary) so that the
+next run against the same base renders only NEW_BIN.
 
 Compared bit for bit: every channel of the EXR (R, G, B, A, Z, every count.* AOV and
 warnock.depth; a channel or a size that only one image has is a difference) and every
@@ -48,6 +50,8 @@ RESOLUTIONS = [129, 257]
 # Scenes whose brute-force render at 257x257 takes over about 30 s (at 129x129 with one
 # thread: balls 18 s, tetra 17 s, mount 32 s, gears 101 s, balls-5 197 s, rings 702 s).
 BRUTE_129_ONLY = {"balls", "balls-5", "gears", "mount", "rings", "teapot", "tetra", "tree"}
+# Scenes whose brute-force render takes over ten minutes even at 129x129.
+BRUTE_SLOWEST = {"rings", "tree"}
 QUICK_SCENES = ["six_spheres", "tetra", "balls-2"]
 # Sections of the stats JSON that hold no counts of the render's work.
 NOT_COUNTS = {"settings", "accel", "memory", "time", "throughput"}
@@ -261,12 +265,14 @@ def run_config(config, base, new, threads, work, base_cache):
     return diffs, max(base_s, new_s)
 
 
-def configs(scenes, quick):
+def configs(scenes, quick, all_brute):
     out = []
     for name, path in scenes.items():
         for res in RESOLUTIONS[:1] if quick else RESOLUTIONS:
             for accel in ACCELS:
                 if accel == "brute" and res > 129 and name in BRUTE_129_ONLY:
+                    continue
+                if accel == "brute" and name in BRUTE_SLOWEST and not all_brute:
                     continue
                 out += [(name, path, res, accel, warnock) for warnock in (False, True)]
     return out
@@ -278,6 +284,7 @@ def main():
     p.add_argument("new", type=Path, help="the binary under test")
     p.add_argument("--quick", action="store_true", help=f"{', '.join(QUICK_SCENES)} at 129x129 only")
     p.add_argument("--scenes", help="comma-separated scene names instead (six_spheres, balls, tetra, ...)")
+    p.add_argument("--all-brute", action="store_true", help=f"brute force also on {', '.join(sorted(BRUTE_SLOWEST))}")
     p.add_argument("--jobs", type=int, default=2, help="configurations rendered at once (default 2)")
     p.add_argument("--threads", type=int, default=1, help="conetrace --threads of each render (default 1)")
     p.add_argument("--keep", type=Path, help="keep every render in DIR/CONFIG/{base,new}/")
@@ -291,11 +298,12 @@ def main():
     unknown = [s for s in wanted if s not in scenes]
     if unknown:
         sys.exit(f"unknown scenes: {', '.join(unknown)} (known: {', '.join(scenes)})")
-    todo = configs({s: scenes[s] for s in wanted}, a.quick)
+    todo = configs({s: scenes[s] for s in wanted}, a.quick, a.all_brute)
     # The slowest first, so that the last jobs to finish are short ones.
     todo.sort(key=lambda c: (c[3] != "brute", c[1].stat().st_size * -c[2] ** 2))
     print(f"base {a.base}\nnew  {a.new}\n{len(todo)} configurations, {a.jobs} at a time, --threads {a.threads}; "
-          f"brute force at 129x129 only on {', '.join(sorted(BRUTE_129_ONLY & set(wanted))) or 'none of these'}\n",
+          f"brute force at 129x129 only on {', '.join(sorted(BRUTE_129_ONLY & set(wanted))) or 'none of these'}"
+          f"{'' if a.all_brute else '; not at all on ' + (', '.join(sorted(BRUTE_SLOWEST & set(wanted))) or 'none of these')}\n",
           flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         work = a.keep or Path(tmp)
