@@ -7,16 +7,6 @@
 
 namespace ct {
 
-const char* accel_name(AccelKind k) {
-  switch (k) {
-    case AccelKind::brute: return "brute";
-    case AccelKind::embree_box: return "embree-box";
-    case AccelKind::embree_fatray: return "embree-fatray";
-    case AccelKind::automatic: return "auto";
-  }
-  return "?";
-}
-
 double median_polygon_fattening(const Scene& scene, const CullingHints& hints) {
   std::vector<double> f;
   f.reserve(scene.polygons.size());

@@ -11,13 +11,19 @@
 
 #include "core/cone.h"
 #include "core/cone_hit.h"
+#include "core/enum_names.h"
 #include "core/ray_intersect.h"
 #include "core/scene.h"
 
 namespace ct {
 
 enum class AccelKind { brute, embree_box, embree_fatray, automatic };
-const char* accel_name(AccelKind k);
+inline constexpr EnumName<AccelKind> kAccelNames[] = {
+    {AccelKind::brute, "brute", "every cone tests every primitive"},
+    {AccelKind::embree_box, "embree-box", "a BVH of boxes, each tested against the cone"},
+    {AccelKind::embree_fatray, "embree-fatray", "each cone's axis through Embree against primitives fattened by its radius"},
+    {AccelKind::automatic, "auto", "one of them, chosen by the scene and the resolution"}};
+constexpr std::span<const EnumName<AccelKind>> enum_names(AccelKind) { return kAccelNames; }
 
 // Receives candidate primitive ids. Cheap to call: a function pointer and a context.
 class CandidateSink {
@@ -48,6 +54,13 @@ struct CullingHints {
   // BENCHMARKS.md), but near an edge an answer can differ from brute force's double test.
   bool float_triangles = false;
 };
+
+// How Embree's rays meet polygons (CullingHints::float_triangles).
+enum class RayPrecision { exact, float_triangles };
+inline constexpr EnumName<RayPrecision> kRayPrecisionNames[] = {
+    {RayPrecision::exact, "exact", "every primitive tested in double, equal to brute force"},
+    {RayPrecision::float_triangles, "float", "convex polygons as Embree's float triangles, faster"}};
+constexpr std::span<const EnumName<RayPrecision>> enum_names(RayPrecision) { return kRayPrecisionNames; }
 
 class Accel {
  public:

@@ -67,7 +67,7 @@ class EmbreeAccel final : public Accel {
     build_.build_s = clock.seconds();
     const int64_t embree_bytes = device.bytes_in_use() - before;
     build_.memory_bytes = static_cast<uint64_t>(std::max<int64_t>(embree_bytes, 0)) + box_->memory_bytes();
-    build_.description = std::string(accel_name(kind_)) + why + " (Embree " + device.version() + "): cone BVH " +
+    build_.description = std::string(name_of(kind_)) + why + " (Embree " + device.version() + "): cone BVH " +
                          std::to_string(box_->node_count()) + " nodes" +
                          (fat_ ? ", fat rays over " + std::to_string(fat_->prism_quad_count()) + " prism quads" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
                          " float triangles + " + std::to_string(rays_->user_count()) + " exact primitives";
@@ -122,7 +122,7 @@ class EmbreeAccel final : public Accel {
 std::unique_ptr<Accel> make_embree_accel(AccelKind kind, const Scene& scene, const CullingHints& hints,
                                          const std::string& chosen_by) {
   if (kind != AccelKind::embree_box && kind != AccelKind::embree_fatray)
-    throw std::invalid_argument(std::string("make_embree_accel: not an Embree strategy: ") + accel_name(kind));
+    throw std::invalid_argument(std::string("make_embree_accel: not an Embree strategy: ") + name_of(kind));
   return std::make_unique<EmbreeAccel>(kind, scene, hints, chosen_by);
 }
 

@@ -5,15 +5,6 @@
 
 namespace ct {
 
-const char* footprint_name(Footprint f) {
-  switch (f) {
-    case Footprint::paper: return "paper";
-    case Footprint::equal_area: return "equal-area";
-    case Footprint::half_pixel: return "half-pixel";
-  }
-  return "?";
-}
-
 double footprint_radius_in_pixels(Footprint f) {
   switch (f) {
     case Footprint::paper: return 1.0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/cone.h"
+#include "core/enum_names.h"
 #include "core/scene.h"
 
 namespace ct {
@@ -10,8 +11,11 @@ namespace ct {
 // Primary cone footprint. The paper's: radius = one pixel width. Equal-area: the disk has
 // the pixel's area (radius = width / sqrt(pi)). Half-pixel: the inscribed disk.
 enum class Footprint { paper, equal_area, half_pixel };
+inline constexpr EnumName<Footprint> kFootprintNames[] = {{Footprint::paper, "paper", "one pixel width"},
+                                                          {Footprint::equal_area, "equal-area", "the pixel's area"},
+                                                          {Footprint::half_pixel, "half-pixel", "the inscribed disk"}};
+constexpr std::span<const EnumName<Footprint>> enum_names(Footprint) { return kFootprintNames; }
 
-const char* footprint_name(Footprint f);
 double footprint_radius_in_pixels(Footprint f);
 
 class CameraModel {

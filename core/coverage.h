@@ -15,11 +15,15 @@
 #include <cstdint>
 
 #include "core/cone.h"
+#include "core/enum_names.h"
 #include "core/vec3.h"
 
 namespace ct {
 
 enum class CoverageMethod { exact, approx };
+inline constexpr EnumName<CoverageMethod> kCoverageMethodNames[] = {
+    {CoverageMethod::exact, "exact", "closed forms"}, {CoverageMethod::approx, "approx", "the paper's polynomials"}};
+constexpr std::span<const EnumName<CoverageMethod>> enum_names(CoverageMethod) { return kCoverageMethodNames; }
 
 // 64 sample directions over the cone's cap, one per cell of equal solid angle. Bit i of a
 // mask is set when sample i lies inside the shape. Used to composite abutting surfaces

@@ -8,8 +8,6 @@
 
 namespace ct {
 
-const char* composite_name(CompositeMethod m) { return m == CompositeMethod::mask ? "mask" : "scalar"; }
-
 namespace {
 
 bool closer(const ConeHit& a, const ConeHit& b) { return depth_order(a.depth, a.prim, b.depth, b.prim); }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/cone_hit.h"
+#include "core/enum_names.h"
 #include "core/limits.h"
 #include "core/plane_groups.h"
 #include "core/scene.h"
@@ -19,7 +20,10 @@
 namespace ct {
 
 enum class CompositeMethod { mask, scalar };
-const char* composite_name(CompositeMethod m);
+inline constexpr EnumName<CompositeMethod> kCompositeNames[] = {
+    {CompositeMethod::mask, "mask", "per-hit coverage masks, no cracks"},
+    {CompositeMethod::scalar, "scalar", "the paper's"}};
+constexpr std::span<const EnumName<CompositeMethod>> enum_names(CompositeMethod) { return kCompositeNames; }
 
 class HitList {
  public:

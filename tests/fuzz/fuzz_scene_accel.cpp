@@ -42,8 +42,8 @@ void render_everywhere(const ct::Scene& scene) {
   for (ct::AccelKind kind : {ct::AccelKind::embree_box, ct::AccelKind::embree_fatray}) {
     const std::unique_ptr<ct::Accel> accel = ct::make_embree_accel(kind, scene, hints);
     const ct::RenderResult r = ct::render(scene, *accel, o, nullptr);
-    check_film(r.film, ct::accel_name(kind));
-    CT_FUZZ_CHECK(same_pixels(r.film, reference.film), std::string(ct::accel_name(kind)) + " differs from brute force");
+    check_film(r.film, ct::name_of(kind));
+    CT_FUZZ_CHECK(same_pixels(r.film, reference.film), std::string(ct::name_of(kind)) + " differs from brute force");
   }
   o.mode = ct::RenderMode::ray;
   o.spp = 4;

@@ -42,7 +42,7 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
         const ConeFrame f = ConeFrame::from(cam.primary_cone(x, y));
         differing_pixels += hits_of(scene, *brute, f) != hits_of(scene, *accel, f);
       }
-    EXPECT_EQ(differing_pixels, 0) << name << " " << accel_name(k);
+    EXPECT_EQ(differing_pixels, 0) << name << " " << name_of(k);
     const RenderResult img = render(scene, *accel, o, nullptr);
     double max_diff = 0;
     int worst_x = 0, worst_y = 0;
@@ -52,7 +52,7 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
           const double d = std::fabs(ref.film.pixel(x, y)[c] - img.film.pixel(x, y)[c]);
           if (d > max_diff) max_diff = d, worst_x = x, worst_y = y;
         }
-    EXPECT_LE(max_diff, 1e-6) << name << " " << accel_name(k) << " at pixel " << worst_x << "," << worst_y;
+    EXPECT_LE(max_diff, 1e-6) << name << " " << name_of(k) << " at pixel " << worst_x << "," << worst_y;
     // Depth-first culling changes which hidden candidates get evaluated, not the image;
     // culling over the whole depth at once evaluates exactly what brute force does.
     RenderOptions whole = o;
@@ -60,9 +60,9 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
     const RenderResult ref_whole = render(scene, *brute, whole, nullptr);
     const RenderResult img_whole = render(scene, *accel, whole, nullptr);
     const ConeCounters a = img_whole.counters.of(ConeKind::primary), b = ref_whole.counters.of(ConeKind::primary);
-    EXPECT_EQ(a.hits, b.hits) << name << " " << accel_name(k);
-    EXPECT_LE(a.candidates, b.candidates) << name << " " << accel_name(k);
-    EXPECT_LE(img.counters.of(ConeKind::primary).candidates, b.candidates) << name << " " << accel_name(k);
+    EXPECT_EQ(a.hits, b.hits) << name << " " << name_of(k);
+    EXPECT_LE(a.candidates, b.candidates) << name << " " << name_of(k);
+    EXPECT_LE(img.counters.of(ConeKind::primary).candidates, b.candidates) << name << " " << name_of(k);
     for (int y = 0; y < res; ++y)
       for (int x = 0; x < res; ++x)
         for (int c = 0; c < 4; ++c)
@@ -193,8 +193,8 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
     const RenderResult a = render(s, *accel, o, nullptr), b = render(s, *accel, whole, nullptr);
     for (int y = 0; y < 64; ++y)
       for (int x = 0; x < 64; ++x)
-        for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << accel_name(k) << " " << x << "," << y;
-    EXPECT_GT(a.counters.merged_hits, 100u) << accel_name(k);
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name_of(k) << " " << x << "," << y;
+    EXPECT_GT(a.counters.merged_hits, 100u) << name_of(k);
     // The hit lists themselves, pixel by pixel in row order (so that each cone but the
     // first of a row is predicted from its left neighbour).
     const std::unique_ptr<PixelRenderer> pa = make_cone_renderer(s, *accel, cam, o), pb = make_cone_renderer(s, *accel, cam, whole);
@@ -204,18 +204,18 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
         PixelTrace ta, tb;
         pa->render_pixel(x, y, ca, &ta);
         pb->render_pixel(x, y, cb, &tb);
-        ASSERT_EQ(ta.hits.size(), tb.hits.size()) << accel_name(k) << " " << x << "," << y;
+        ASSERT_EQ(ta.hits.size(), tb.hits.size()) << name_of(k) << " " << x << "," << y;
         for (size_t i = 0; i < ta.hits.size(); ++i) {
-          ASSERT_EQ(ta.hits[i].prim, tb.hits[i].prim) << accel_name(k) << " " << x << "," << y;
-          ASSERT_EQ(ta.hits[i].coverage, tb.hits[i].coverage) << accel_name(k) << " " << x << "," << y;
-          ASSERT_EQ(ta.hits[i].mask, tb.hits[i].mask) << accel_name(k) << " " << x << "," << y;
-          ASSERT_EQ(ta.hits[i].depth, tb.hits[i].depth) << accel_name(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].prim, tb.hits[i].prim) << name_of(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].coverage, tb.hits[i].coverage) << name_of(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].mask, tb.hits[i].mask) << name_of(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits[i].depth, tb.hits[i].depth) << name_of(k) << " " << x << "," << y;
         }
       }
-    EXPECT_GT(ca.depth_first_repeats, 0u) << accel_name(k);
-    EXPECT_GT(a.counters.depth_first_repeats, 0u) << accel_name(k);
-    EXPECT_EQ(b.counters.depth_first_repeats, 0u) << accel_name(k);
-    EXPECT_LT(a.counters.of(ConeKind::primary).candidates, b.counters.of(ConeKind::primary).candidates) << accel_name(k);
+    EXPECT_GT(ca.depth_first_repeats, 0u) << name_of(k);
+    EXPECT_GT(a.counters.depth_first_repeats, 0u) << name_of(k);
+    EXPECT_EQ(b.counters.depth_first_repeats, 0u) << name_of(k);
+    EXPECT_LT(a.counters.of(ConeKind::primary).candidates, b.counters.of(ConeKind::primary).candidates) << name_of(k);
   }
 }
 
@@ -249,17 +249,17 @@ TEST(CylinderMerges, SameHitsDepthFirstAndTestingEveryCandidate) {
         pb->render_pixel(x, y, cb, &tb);
         pc->render_pixel(x, y, cc, &tc);
         for (const PixelTrace* t : {&tb, &tc}) {
-          ASSERT_EQ(ta.hits.size(), t->hits.size()) << accel_name(k) << " " << x << "," << y;
+          ASSERT_EQ(ta.hits.size(), t->hits.size()) << name_of(k) << " " << x << "," << y;
           for (size_t i = 0; i < ta.hits.size(); ++i) {
-            ASSERT_EQ(ta.hits[i].prim, t->hits[i].prim) << accel_name(k) << " " << x << "," << y;
-            ASSERT_EQ(ta.hits[i].coverage, t->hits[i].coverage) << accel_name(k) << " " << x << "," << y;
-            ASSERT_EQ(ta.hits[i].mask, t->hits[i].mask) << accel_name(k) << " " << x << "," << y;
+            ASSERT_EQ(ta.hits[i].prim, t->hits[i].prim) << name_of(k) << " " << x << "," << y;
+            ASSERT_EQ(ta.hits[i].coverage, t->hits[i].coverage) << name_of(k) << " " << x << "," << y;
+            ASSERT_EQ(ta.hits[i].mask, t->hits[i].mask) << name_of(k) << " " << x << "," << y;
           }
         }
       }
-    EXPECT_GT(ca.surface_merged_hits, 500u) << accel_name(k);
-    EXPECT_GT(ca.depth_first_repeats, 0u) << accel_name(k);
-    EXPECT_LT(ca.of(ConeKind::primary).coverage_evals, cc.of(ConeKind::primary).coverage_evals) << accel_name(k);
+    EXPECT_GT(ca.surface_merged_hits, 500u) << name_of(k);
+    EXPECT_GT(ca.depth_first_repeats, 0u) << name_of(k);
+    EXPECT_LT(ca.of(ConeKind::primary).coverage_evals, cc.of(ConeKind::primary).coverage_evals) << name_of(k);
   }
 }
 
@@ -289,11 +289,11 @@ TEST(Counting, CandidatesAreWhatCullingHandsOver) {
         }
         total += cc;
       }
-    EXPECT_EQ(emitted, total.candidates) << accel_name(k);
-    EXPECT_EQ(total.inout_tests, 0u) << accel_name(k) << ": the caller runs the in/out tests";
-    EXPECT_GT(touching, 0u) << accel_name(k);
+    EXPECT_EQ(emitted, total.candidates) << name_of(k);
+    EXPECT_EQ(total.inout_tests, 0u) << name_of(k) << ": the caller runs the in/out tests";
+    EXPECT_GT(touching, 0u) << name_of(k);
     if (k != AccelKind::brute) {
-      EXPECT_LT(total.candidates, 24u * 24u * scene.prim_count() / 10) << accel_name(k);
+      EXPECT_LT(total.candidates, 24u * 24u * scene.prim_count() / 10) << name_of(k);
     }
   }
 }

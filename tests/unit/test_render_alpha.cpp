@@ -57,7 +57,7 @@ TEST(RenderAlpha, SpheresOfEverySizeDownToSubPixel) {
     RenderOptions o = small(32);
     o.footprint = f;
     const AlphaError e = alpha_error(s, o);
-    std::printf("spheres (%s): mean |alpha error| %.5f, max %.5f\n", footprint_name(f), e.mean, e.max);
+    std::printf("spheres (%s): mean |alpha error| %.5f, max %.5f\n", name_of(f), e.mean, e.max);
     EXPECT_LE(e.mean, 0.01);
   }
 }

@@ -117,7 +117,7 @@ void check_scene(const Scene& s, int res, const std::string& name, bool few = fa
                             {4, CompositeMethod::scalar, false}, {3, CompositeMethod::mask, true},
                             {2, CompositeMethod::scalar, true},  {1, CompositeMethod::mask, false}};
   for (const Config& c : few ? std::span(configs, 3) : std::span(configs)) {
-    const std::string what = name + " K=" + std::to_string(c.k) + " " + composite_name(c.composite) +
+    const std::string what = name + " K=" + std::to_string(c.k) + " " + name_of(c.composite) +
                              (c.surface_merge ? "" : " no-surface-merge");
     uint64_t skipped = 0;
     expect_same_lists(s, res, c, what, &skipped);

@@ -69,7 +69,7 @@ TEST(RenderNumeric, CameraInsideAHugeSphereIsFiniteAndConeAgreesWithRay) {
     for (AccelKind kind : kAccels) {
       for (const RenderOptions& o : {cone, ray}) {
         const RenderResult r = render_with(s, kind, o);
-        SCOPED_TRACE(std::string(accel_name(kind)) + (o.mode == RenderMode::ray ? " ray" : " cone") +
+        SCOPED_TRACE(std::string(name_of(kind)) + (o.mode == RenderMode::ray ? " ray" : " cone") +
                      " radius " + std::to_string(radius));
         EXPECT_EQ(non_finite_values(r.film), 0);
         const RenderResult& ref = o.mode == RenderMode::ray ? ref_ray : ref_cone;
@@ -157,7 +157,7 @@ TEST(RenderNumeric, EmbreeAcceleratorsRefuseAScenePastFloatRangeInsteadOfAbortin
     s.finalize();
     for (AccelKind kind : {AccelKind::embree_box, AccelKind::embree_fatray})
       EXPECT_THROW(make_accel(kind, s, CullingHints{s.camera.from, 0.01, false}), std::runtime_error)
-          << accel_name(kind) << " radius " << radius;
+          << name_of(kind) << " radius " << radius;
   }
 }
 

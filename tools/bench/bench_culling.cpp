@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   if (names.empty()) names = {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"};
   for (const std::string& name : names) {
     for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray})
-      benchmark::RegisterBenchmark((std::string(name) + "/" + accel_name(k)).c_str(),
+      benchmark::RegisterBenchmark((std::string(name) + "/" + name_of(k)).c_str(),
                                    [name, k](benchmark::State& st) { cull(st, name, k); })
           ->Iterations(kRes * kRes);
     benchmark::RegisterBenchmark((std::string(name) + "/embree-fatray-packets").c_str(),

@@ -24,11 +24,11 @@ struct RenderArgs {
   std::vector<std::string> outputs;
   std::string stats_path;
   std::string res;
-  std::string accel = "auto";
+  AccelKind accel = AccelKind::automatic;
   std::string mode = "cone";
-  std::string coverage = "exact";
-  std::string composite = "mask";
-  std::string footprint = "paper";
+  CoverageMethod coverage = CoverageMethod::exact;
+  CompositeMethod composite = CompositeMethod::mask;
+  Footprint footprint = Footprint::paper;
   std::string pixel;
   std::vector<std::string> defines;
   int threads = 0;
@@ -37,7 +37,7 @@ struct RenderArgs {
   int cylinder_segments = 16;
   bool no_shadows = false;
   bool no_phong_clamp = false;
-  std::string ray_precision = "exact";
+  RayPrecision ray_precision = RayPrecision::exact;
   bool warnock = false;
   int warnock_min_block = 4;
   int warnock_stop_unchanged = 0;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 
+#include "core/enum_names.h"
 #include "core/image_io.h"
 #include "core/limits.h"
 #include "core/resource_limits.h"
@@ -21,10 +22,16 @@ namespace ct::cli {
 
 namespace {
 
-const std::map<std::string, AccelKind> kAccels = {{"brute", AccelKind::brute},
-                                                  {"embree-box", AccelKind::embree_box},
-                                                  {"embree-fatray", AccelKind::embree_fatray},
-                                                  {"auto", AccelKind::automatic}};
+// An option naming one value of an enum (its table: core/enum_names.h). CLI11 checks the
+// name against the table, and the help lists each value after `lead`.
+template <class Enum>
+CLI::Option* add_choice(CLI::App* command, const std::string& flag, Enum& value, const std::string& lead) {
+  return command
+      ->add_option_function<std::string>(
+          flag, [&value](const std::string& name) { value = *value_named<Enum>(name); },
+          lead + ": " + choices_text<Enum>())
+      ->check(CLI::IsMember(names_of<Enum>()));
+}
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -81,7 +88,7 @@ void check_render_memory(const Scene& scene, AccelKind kind, const CameraModel& 
   const uint64_t scene_bytes = scene.memory_bytes();
   const uint64_t needed = kLibraries + scene_bytes + accel + film;
   if (needed <= limit) return;
-  std::string what = "the scene (" + format_bytes(scene_bytes) + "), the " + accel_name(kind) + " accelerator (" +
+  std::string what = "the scene (" + format_bytes(scene_bytes) + "), the " + name_of(kind) + " accelerator (" +
                      format_bytes(accel) + "), the " + std::to_string(camera.width()) + "x" +
                      std::to_string(camera.height()) + " film (" + format_bytes(film) + ") and the libraries (" +
                      format_bytes(kLibraries) + ")";
@@ -128,29 +135,20 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_option("--stats", a.stats_path, "Write counters, timings and settings as JSON");
   r->add_option("--res", a.res, "Resolution WIDTHxHEIGHT (default: the scene's)");
   r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
-  r->add_option("--coverage", a.coverage, "Coverage kernels: exact (closed forms) or approx (the paper's polynomials)")
-      ->check(CLI::IsMember({"exact", "approx"}));
+  add_choice(r, "--coverage", a.coverage, "Coverage kernels");
   r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
-  r->add_option("--accel", a.accel, "Culling: brute (every cone tests every primitive), embree-box, embree-fatray, auto")
-      ->check(CLI::IsMember({"brute", "embree-box", "embree-fatray", "auto"}));
+  add_choice(r, "--accel", a.accel, "Culling");
   r->add_option("--mode", a.mode, "cone: one cone per pixel; ray: --spp rays over each pixel's cone")
       ->check(CLI::IsMember({"cone", "ray"}));
   a.spp_option = r->add_option("--spp", a.spp, "Rays per pixel in ray mode (1: the centre ray)")
                      ->check(CLI::Range(1, kMaxSpp));
-  r->add_option("--footprint", a.footprint,
-                "Primary cone radius at the screen: paper (one pixel width), equal-area, half-pixel")
-      ->check(CLI::IsMember({"paper", "equal-area", "half-pixel"}));
-  r->add_option("--composite", a.composite,
-                "Hit-list compositing: mask (per-hit coverage masks, no cracks) or scalar (the paper's)")
-      ->check(CLI::IsMember({"mask", "scalar"}));
+  add_choice(r, "--footprint", a.footprint, "Primary cone radius at the screen");
+  add_choice(r, "--composite", a.composite, "Hit-list compositing");
   r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
   r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
   r->add_option("--cylinder-segments", a.cylinder_segments, "Facets around tessellated NFF cylinders and cones")
       ->check(CLI::Range(kMinCylinderSegments, kMaxCylinderSegments));
-  r->add_option("--ray-precision", a.ray_precision,
-                "Embree rays: exact (every primitive tested in double, equal to brute force) or float "
-                "(convex polygons as Embree's float triangles, faster)")
-      ->check(CLI::IsMember({"exact", "float"}));
+  add_choice(r, "--ray-precision", a.ray_precision, "Embree rays");
   r->add_flag("--warnock", a.warnock,
               "Cone mode through Warnock screen subdivision: block cones prune candidate lists (exact)");
   r->add_option("--warnock-min-block", a.warnock_min_block, "Blocks this wide and high or smaller trace their pixels")
@@ -192,11 +190,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
 int run_render(const RenderArgs& a, const char* argv0) {
   RenderOptions o;
   o.mode = a.mode == "ray" ? RenderMode::ray : RenderMode::cone;
-  o.coverage = a.coverage == "approx" ? CoverageMethod::approx : CoverageMethod::exact;
-  o.composite = a.composite == "scalar" ? CompositeMethod::scalar : CompositeMethod::mask;
-  o.footprint = a.footprint == "equal-area"   ? Footprint::equal_area
-                : a.footprint == "half-pixel" ? Footprint::half_pixel
-                                              : Footprint::paper;
+  o.coverage = a.coverage;
+  o.composite = a.composite;
+  o.footprint = a.footprint;
   o.hitlist = a.hitlist;
   o.spp = a.spp;
   o.threads = a.threads;
@@ -251,7 +247,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   report.scene_path = a.scene;
   report.options = o;
   report.accel_requested = a.accel;
-  report.float_triangles = a.ray_precision == "float";
+  report.ray_precision = a.ray_precision;
   const bool verbose = !a.quiet;
 
   Stopwatch load_clock;
@@ -280,17 +276,16 @@ int run_render(const RenderArgs& a, const char* argv0) {
                        std::to_string(camera.height()) + " asks for " + std::to_string(static_cast<long long>(rays)) +
                        " primary rays, over the limit of " + std::to_string(a.max_rays) + " (--max-rays raises it)");
   }
-  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == "float"};
+  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == RayPrecision::float_triangles};
   {
-    const AccelKind requested = kAccels.at(a.accel);
-    const AccelKind kind = requested == AccelKind::automatic ? choose_accel(scene, hints).kind : requested;
+    const AccelKind kind = a.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : a.accel;
     bool png = false;
     for (const std::string& out : outputs) png = png || lower_extension(out) == ".png";
     check_render_memory(scene, kind, camera, !pixel_mode, a.warnock, png, max_memory);
   }
 
   Stopwatch build_clock;
-  const std::unique_ptr<Accel> accel = make_accel(kAccels.at(a.accel), scene, hints);
+  const std::unique_ptr<Accel> accel = make_accel(a.accel, scene, hints);
   report.build_s = build_clock.seconds();
   report.accel = accel.get();
 

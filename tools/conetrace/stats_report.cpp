@@ -43,21 +43,21 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                 {"lights", scene.lights.size()},
                 {"tessellated_cylinders", scene.tessellated_cylinders()}};
   j["settings"] = {{"mode", o.mode == RenderMode::cone ? "cone" : "ray"},
-                   {"coverage", o.coverage == CoverageMethod::exact ? "exact" : "approx"},
-                   {"composite", composite_name(o.composite)},
-                   {"footprint", footprint_name(o.footprint)},
+                   {"coverage", name_of(o.coverage)},
+                   {"composite", name_of(o.composite)},
+                   {"footprint", name_of(o.footprint)},
                    {"hitlist", o.hitlist},
                    {"spp", o.spp},
                    {"threads", threads_used(o)},
-                   {"accel", r.accel ? accel_name(r.accel->kind()) : "?"},
-                   {"accel_requested", r.accel_requested},
+                   {"accel", r.accel ? name_of(r.accel->kind()) : "?"},
+                   {"accel_requested", name_of(r.accel_requested)},
                    {"shadows", o.shadows},
                    {"phong_clamp", o.phong_clamp},
                    {"occlusion_cull", o.occlusion_cull},
                    {"depth_first", o.depth_first},
                    {"surface_merge", o.surface_merge},
                    {"packets", o.packets},
-                   {"ray_precision", r.float_triangles ? "float" : "exact"},
+                   {"ray_precision", name_of(r.ray_precision)},
                    {"warnock", o.warnock}};
   if (o.warnock)
     j["settings"]["warnock_options"] = {{"min_block", o.warnock_options.min_block},
@@ -113,7 +113,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                {"total_s", r.load_s + r.build_s + r.render_s + r.write_s}};
   if (r.accel) {
     const BuildInfo& b = r.accel->build_info();
-    j["accel"] = {{"kind", accel_name(r.accel->kind())}, {"description", b.description},
+    j["accel"] = {{"kind", name_of(r.accel->kind())}, {"description", b.description},
                   {"build_s", b.build_s}, {"memory_bytes", b.memory_bytes}};
   }
   j["memory"] = {{"peak_rss_mib", r.peak_rss_mib}};
@@ -134,8 +134,8 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
       << " polygons, " << scene.planes.size() << " planes, " << scene.lights.size() << " lights\n";
   out << "image    " << result.film.width() << "x" << result.film.height() << ", "
       << (o.mode == RenderMode::cone ? "cone mode" : "ray mode, " + std::to_string(o.spp) + " spp") << ", "
-      << (o.coverage == CoverageMethod::exact ? "exact" : "approx") << " coverage, K=" << o.hitlist << ", "
-      << threads_used(o) << " threads, accel " << (r.accel ? accel_name(r.accel->kind()) : "?") << "\n";
+      << name_of(o.coverage) << " coverage, K=" << o.hitlist << ", "
+      << threads_used(o) << " threads, accel " << (r.accel ? name_of(r.accel->kind()) : "?") << "\n";
   out << "time     load " << r.load_s << " s, build " << r.build_s << " s, render " << r.render_s << " s, write "
       << r.write_s << " s\n";
   if (o.mode == RenderMode::cone) {

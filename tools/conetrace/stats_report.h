@@ -13,11 +13,11 @@ namespace ct::cli {
 struct RunReport {
   std::string scene_path;
   RenderOptions options;
-  std::string accel_requested;
+  AccelKind accel_requested = AccelKind::automatic;
   const Accel* accel = nullptr;
   std::vector<std::string> outputs;
   std::string ocio;
-  bool float_triangles = false;
+  RayPrecision ray_precision = RayPrecision::exact;
   double load_s = 0, build_s = 0, render_s = 0, write_s = 0;
   double peak_rss_mib = 0;
 };
