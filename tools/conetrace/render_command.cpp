@@ -124,31 +124,56 @@ int finish_interrupted(int sig, const std::vector<std::string>& partials, const 
   return 128 + sig;
 }
 
-}  // namespace
-
-void add_render_command(CLI::App& app, RenderArgs& a) {
-  CLI::App* r = app.add_subcommand("render", "Render a scene (.json, .nff, .obj, .ply, .off)");
+// --help shows the options in four groups, each added by one function below.
+void add_scene_and_output_options(CLI::App* r, RenderArgs& a) {
+  r->option_defaults()->group("Scene and output");
   r->add_option("scene", a.scene, "Scene file")->required();
   r->add_option("-o,--output", a.outputs,
                 "Output image(s): .exr (linear RGBA + AOVs) and/or .png (OCIO display transform); "
                 "repeat for both. Default: SCENE_STEM.exr in the current directory");
   r->add_option("--stats", a.stats_path, "Write counters, timings and settings as JSON");
   r->add_option("--res", a.res, "Resolution WIDTHxHEIGHT (default: the scene's)");
-  r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
-  add_choice(r, "--coverage", a.coverage, "Coverage kernels");
-  r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
-  add_choice(r, "--accel", a.accel, "Culling");
+  r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
+  r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
+  r->add_flag("--no-partial", a.no_partial,
+              "On SIGINT or SIGTERM, write nothing (default: the finished tiles go to NAME.partial.exr beside "
+              "each EXR output, or beside the first output)");
+  add_max_memory_option(r, a.max_memory);
+  r->add_option("--max-rays", a.max_rays,
+                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^" +
+                    std::to_string(kDefaultMaxRaysLog2) + ", about ten minutes on two cores)")
+      ->check(CLI::Range(1LL, kMaxMaxRays));
+}
+
+// What changes the image: each a trade of speed for accuracy, or the paper's choice.
+void add_quality_options(CLI::App* r, RenderArgs& a) {
+  r->option_defaults()->group("Quality trades");
   r->add_option("--mode", a.mode, "cone: one cone per pixel; ray: --spp rays over each pixel's cone")
       ->check(CLI::IsMember({"cone", "ray"}));
   a.spp_option = r->add_option("--spp", a.spp, "Rays per pixel in ray mode (1: the centre ray)")
                      ->check(CLI::Range(1, kMaxSpp));
+  add_choice(r, "--coverage", a.coverage, "Coverage kernels");
+  r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
   add_choice(r, "--footprint", a.footprint, "Primary cone radius at the screen");
   add_choice(r, "--composite", a.composite, "Hit-list compositing");
-  r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
-  r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
+  add_choice(r, "--ray-precision", a.ray_precision, "Embree rays");
   r->add_option("--cylinder-segments", a.cylinder_segments, "Facets around tessellated NFF cylinders and cones")
       ->check(CLI::Range(kMinCylinderSegments, kMaxCylinderSegments));
-  add_choice(r, "--ray-precision", a.ray_precision, "Embree rays");
+  r->add_flag("--no-surface-merge", a.no_surface_merge,
+              "Treat each facet of a tessellated cylinder or cone as a polygon of its own (default: the facets "
+              "of one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded "
+              "once at the largest piece's point, and back facets that only its own front could show are "
+              "skipped)");
+  r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
+  r->add_flag("--no-phong-clamp", a.no_phong_clamp,
+              "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
+}
+
+// What changes the speed only (the same image).
+void add_acceleration_options(CLI::App* r, RenderArgs& a) {
+  r->option_defaults()->group("Acceleration");
+  add_choice(r, "--accel", a.accel, "Culling");
+  r->add_option("--threads", a.threads, "Worker threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
   r->add_flag("--warnock", a.warnock,
               "Cone mode through Warnock screen subdivision: block cones prune candidate lists (exact)");
   r->add_option("--warnock-min-block", a.warnock_min_block, "Blocks this wide and high or smaller trace their pixels")
@@ -168,23 +193,21 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
   r->add_flag("--no-packets", a.no_packets,
               "Cull each pixel's cone alone (default: with fat rays, the axis rays of 8 neighbouring pixels "
               "traverse Embree's BVH as one packet; same image)");
-  r->add_flag("--no-surface-merge", a.no_surface_merge,
-              "Treat each facet of a tessellated cylinder or cone as a polygon of its own (default: the facets "
-              "of one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded "
-              "once at the largest piece's point, and back facets that only its own front could show are "
-              "skipped)");
-  r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
-  r->add_flag("--no-phong-clamp", a.no_phong_clamp,
-              "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
-  r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
-  r->add_flag("--no-partial", a.no_partial,
-              "On SIGINT or SIGTERM, write nothing (default: the finished tiles go to NAME.partial.exr beside "
-              "each EXR output, or beside the first output)");
-  add_max_memory_option(r, a.max_memory);
-  r->add_option("--max-rays", a.max_rays,
-                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^" +
-                    std::to_string(kDefaultMaxRaysLog2) + ", about ten minutes on two cores)")
-      ->check(CLI::Range(1LL, kMaxMaxRays));
+}
+
+void add_diagnostic_options(CLI::App* r, RenderArgs& a) {
+  r->option_defaults()->group("Diagnostics");
+  r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, RenderArgs& a) {
+  CLI::App* r = app.add_subcommand("render", "Render a scene (.json, .nff, .obj, .ply, .off)");
+  add_scene_and_output_options(r, a);
+  add_quality_options(r, a);
+  add_acceleration_options(r, a);
+  add_diagnostic_options(r, a);
 }
 
 int run_render(const RenderArgs& a, const char* argv0) {
