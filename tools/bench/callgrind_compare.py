@@ -14,9 +14,13 @@ run is compared instead, and the table says so.
 
 Prints scene, mode, what was measured, Ir base, Ir new and new/base; exits 1 if any
 ratio exceeds --limit (default 1.02). Needs valgrind (apt-get install -y valgrind).
+--base-cache DIR keeps BASE_BIN's counts (keyed by a hash of the binary; they repeat to
+within 3e-5) so that the next run against the same base runs only NEW_BIN.
 """
 import argparse
 import concurrent.futures
+import hashlib
+import json
 import re
 import shutil
 import subprocess
@@ -57,6 +61,7 @@ def main():
     p.add_argument("base", type=Path, help="the reference binary")
     p.add_argument("new", type=Path, help="the binary under test")
     p.add_argument("--jobs", type=int, default=2, help="callgrind runs at once (default 2)")
+    p.add_argument("--base-cache", type=Path, help="keep BASE_BIN's counts in DIR/HASH/ and reuse them")
     p.add_argument("--limit", type=float, default=1.02, help="largest new/base ratio that passes (default 1.02)")
     a = p.parse_args()
     if not shutil.which("valgrind"):
@@ -66,11 +71,23 @@ def main():
             sys.exit(f"no such binary: {binary}")
     runs = [(name, warnock, which) for name in SCENES for warnock in (False, True) for which in ("base", "new")]
     with tempfile.TemporaryDirectory() as tmp, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        cache = a.base_cache / hashlib.sha256(a.base.read_bytes()).hexdigest()[:16] if a.base_cache else None
+
         def run(key):
             name, warnock, which = key
-            out_dir = Path(tmp) / f"{name}-{warnock}-{which}"
+            tag = f"callgrind-{name}-{'warnock' if warnock else 'pixel'}"
+            cached = cache / f"{tag}.json" if cache and which == "base" else None
+            if cached and cached.is_file():
+                return tuple(json.loads(cached.read_text()))
+            out_dir = Path(tmp) / f"{tag}-{which}"
             out_dir.mkdir()
-            return callgrind(a.base if which == "base" else a.new, SCENES[name], warnock, out_dir)
+            counts = callgrind(a.base if which == "base" else a.new, SCENES[name], warnock, out_dir)
+            if cached:
+                cached.parent.mkdir(parents=True, exist_ok=True)
+                partial = cached.with_suffix(".tmp")
+                partial.write_text(json.dumps(counts))
+                partial.replace(cached)  # whole or absent for another run reading the cache
+            return counts
         ir = dict(zip(runs, pool.map(run, runs)))
     print(f"base {a.base}\nnew  {a.new}\n257x257, --threads 1, default accel; Ir of the render alone "
           f"(between {RENDER_START} and {RENDER_END}) unless the row says whole run\n")

@@ -299,11 +299,12 @@ def main():
     if unknown:
         sys.exit(f"unknown scenes: {', '.join(unknown)} (known: {', '.join(scenes)})")
     todo = configs({s: scenes[s] for s in wanted}, a.quick, a.all_brute)
+    skipped = set() if a.all_brute else BRUTE_SLOWEST & set(wanted)
     # The slowest first, so that the last jobs to finish are short ones.
     todo.sort(key=lambda c: (c[3] != "brute", c[1].stat().st_size * -c[2] ** 2))
     print(f"base {a.base}\nnew  {a.new}\n{len(todo)} configurations, {a.jobs} at a time, --threads {a.threads}; "
           f"brute force at 129x129 only on {', '.join(sorted(BRUTE_129_ONLY & set(wanted))) or 'none of these'}"
-          f"{'' if a.all_brute else '; not at all on ' + (', '.join(sorted(BRUTE_SLOWEST & set(wanted))) or 'none of these')}\n",
+          f"{'; not at all on ' + ', '.join(sorted(skipped)) if skipped else ''}\n",
           flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         work = a.keep or Path(tmp)
