@@ -83,7 +83,7 @@ struct ConeBVHBuilder {
 
 ConeBVH::ConeBVH(const Scene& scene) {
   const Stopwatch clock;
-  const uint32_t finite = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
+  const uint32_t finite = scene.first_plane();
   prim_lo_.resize(finite);
   prim_hi_.resize(finite);
   std::vector<RTCBuildPrimitive> prims(finite);

@@ -71,7 +71,7 @@ class EmbreeAccel final : public Accel {
                          std::to_string(box_->node_count()) + " nodes" +
                          (fat_ ? ", fat rays over " + std::to_string(fat_->prism_quad_count()) + " prism quads" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
                          " float triangles + " + std::to_string(rays_->user_count()) + " exact primitives";
-    first_plane_ = static_cast<uint32_t>(scene.spheres.size() + scene.polygons.size());
+    first_plane_ = scene.first_plane();
   }
 
   AccelKind kind() const override { return kind_; }

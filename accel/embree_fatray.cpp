@@ -104,10 +104,9 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
 
   std::vector<float> verts;
   std::vector<uint32_t> quads;
-  const uint32_t first_polygon = static_cast<uint32_t>(scene.spheres.size());
   for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& poly = scene.polygons[i];
-    const uint32_t prim = first_polygon + i;
+    const uint32_t prim = scene.first_polygon() + i;
     const Box3 box = scene.prim_bounds(prim);
     // Farthest corner from the apex: the family's cone radius there bounds it over the
     // polygon. The prism's corners are stored in float and Embree tests the ray against

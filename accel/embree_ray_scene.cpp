@@ -36,15 +36,7 @@ struct RayContext {
 void user_bounds(const RTCBoundsFunctionArguments* args) {
   const UserPrimTable* u = static_cast<const UserPrimTable*>(args->geometryUserPtr);
   const uint32_t prim = u->prims[args->primID];
-  Box3 box;
-  if (u->scene->kind(prim) == PrimKind::sphere) {
-    const Sphere& s = u->scene->spheres[prim];
-    box.extend(s.center - Vec3{s.radius, s.radius, s.radius});
-    box.extend(s.center + Vec3{s.radius, s.radius, s.radius});
-  } else {
-    const Polygon& p = u->scene->polygons[u->scene->local_index(prim)];
-    for (uint32_t i = 0; i < p.count; ++i) box.extend(u->scene->vertices[p.first + i]);
-  }
+  Box3 box = u->scene->prim_bounds(prim);
   const Vec3 slack{u->slack, u->slack, u->slack};
   box.lo -= slack;
   box.hi += slack;
@@ -157,7 +149,7 @@ EmbreeRayScene::EmbreeRayScene(const Scene& scene, bool float_triangles) : scene
   for (uint32_t i = 0; i < scene.spheres.size(); ++i) user_->prims.push_back(i);
   for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& p = scene.polygons[i];
-    const uint32_t prim = static_cast<uint32_t>(scene.spheres.size()) + i;
+    const uint32_t prim = scene.first_polygon() + i;
     if (!float_triangles || !is_convex(scene.polygon_vertices(p), p.count, p.normal)) {
       user_->prims.push_back(prim);
       continue;
@@ -241,7 +233,7 @@ bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
       h.prim = prim;
       h.point = ray.origin + ray.dir * h.t;
       const Vec3 n = normalize(Vec3{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
-      h.normal = dot(n, ray.dir) > 0 ? -n : n;
+      h.normal = facing(n, ray.dir);
     }
     if (h.t < hit->t) {
       *hit = h;
@@ -249,14 +241,12 @@ bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
     }
   }
   // Infinite planes are outside the BVH.
-  const uint32_t first_plane = static_cast<uint32_t>(scene_.spheres.size() + scene_.polygons.size());
-  for (uint32_t p = first_plane; p < scene_.prim_count(); ++p) any |= intersect_primitive(scene_, p, ray, hit);
+  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p) any |= intersect_primitive(scene_, p, ray, hit);
   return any;
 }
 
 bool EmbreeRayScene::occluded(const Ray& ray, uint32_t self) const {
-  const uint32_t first_plane = static_cast<uint32_t>(scene_.spheres.size() + scene_.polygons.size());
-  for (uint32_t p = first_plane; p < scene_.prim_count(); ++p)
+  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p)
     if (occludes(scene_, p, ray, self)) return true;
   RayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);

@@ -53,62 +53,37 @@ bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Poly
 }  // namespace
 
 bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
-  const uint32_t i = scene.local_index(prim);
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[i];
-      return inout_sphere(cone, s.center, s.radius);
-    }
-    case PrimKind::polygon: {
-      const Polygon& p = scene.polygons[i];
-      if (!inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal)) return false;
-      return !(p.convex && outside_an_edge_plane(scene, cone, p));
-    }
-    case PrimKind::plane: {
-      const Plane& p = scene.planes[i];
-      return inout_plane(cone, p.point, p.normal);
-    }
-  }
-  return false;
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) { return inout_sphere(cone, s.center, s.radius); },
+      [&](const Polygon& p) {
+        return inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal) &&
+               !(p.convex && outside_an_edge_plane(scene, cone, p));
+      },
+      [&](const Plane& p) { return inout_plane(cone, p.point, p.normal); }});
 }
 
 double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[prim];
-      return std::max(0.0, length(s.center - apex) - s.radius);
-    }
-    case PrimKind::polygon: {
-      // The larger of two lower bounds: the bounding sphere's, and the distance to the
-      // polygon's plane (tight for big walls and floors).
-      const Polygon& p = scene.polygons[scene.local_index(prim)];
-      const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
-      return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
-    }
-    case PrimKind::plane: {
-      const Plane& p = scene.planes[scene.local_index(prim)];
-      return std::fabs(dot(p.normal, apex - p.point));
-    }
-  }
-  return 0;
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) { return std::max(0.0, length(s.center - apex) - s.radius); },
+      [&](const Polygon& p) {
+        // The larger of two lower bounds: the bounding sphere's, and the distance to the
+        // polygon's plane (tight for big walls and floors).
+        const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
+        return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
+      },
+      [&](const Plane& p) { return std::fabs(dot(p.normal, apex - p.point)); }});
 }
 
 double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[prim];
-      const double d = length(s.center - apex);
-      // Seen from outside, the visible cap ends at the silhouette, sqrt(d^2 - R^2) away.
-      if (s.inside_visible || d <= s.radius) return d + s.radius;
-      return std::sqrt((d - s.radius) * (d + s.radius));
-    }
-    case PrimKind::polygon: {
-      const Polygon& p = scene.polygons[scene.local_index(prim)];
-      return length(p.bound_center - apex) + p.bound_radius;
-    }
-    case PrimKind::plane: return INFINITY;
-  }
-  return INFINITY;
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) {
+        const double d = length(s.center - apex);
+        // Seen from outside, the visible cap ends at the silhouette, sqrt(d^2 - R^2) away.
+        if (s.inside_visible || d <= s.radius) return d + s.radius;
+        return std::sqrt((d - s.radius) * (d + s.radius));
+      },
+      [&](const Polygon& p) { return length(p.bound_center - apex) + p.bound_radius; },
+      [](const Plane&) { return static_cast<double>(INFINITY); }});
 }
 
 namespace {
@@ -118,57 +93,59 @@ Vec3 centroid_direction(const ConeFrame& cone, const Coverage& c) {
   return normalize(cone.frame.to_world(local));
 }
 
+// Where the ray from the apex along `dir` meets the plane through p0 with normal n, with
+// its depth and side; the caller sets the normal.
+bool point_on_plane(const ConeFrame& cone, const Vec3& dir, const Vec3& n, const Vec3& p0, ConeHit* hit) {
+  const double denom = dot(n, dir);
+  if (denom == 0) return false;
+  const double t = dot(n, p0 - cone.apex) / denom;
+  if (!(t > 0)) return false;
+  hit->point = cone.apex + dir * t;
+  hit->faces_apex = denom < 0;
+  hit->depth = t;
+  return true;
+}
+
 // The representative point: where the ray from the apex through the covered part's
 // centroid meets the primitive. For a sphere the centroid ray can graze past the outline
 // (the centroid is a planar estimate), so fall back to the point of the outline nearest
 // to that ray, never a horizon point. For a polygon or a plane it is where the ray meets
 // the plane: intersect_primitive would compute the same point and normal, after a
-// point-in-polygon test whose answer changes nothing here.
+// point-in-polygon test whose answer changes nothing here. The centroid ray may miss a
+// non-convex polygon itself but still meets its plane, which is where the covered part
+// lies.
 bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t prim,
                           const Vec3& dir, ConeHit* hit) {
-  Ray ray{cone.apex, dir, 0.0, INFINITY};
-  RayHit rh;
-  if (scene.kind(prim) == PrimKind::sphere && intersect_primitive(scene, prim, ray, &rh)) {
-    hit->point = rh.point;
-    hit->normal = rh.normal;
-    hit->depth = rh.t;
-    return true;
-  }
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[scene.local_index(prim)];
-      const Vec3 oc = s.center - cone.apex;
-      const double t = std::max(dot(oc, dir), 0.0);
-      const Vec3 off = cone.apex + dir * t - s.center;
-      const double len = length(off);
-      const Vec3 n = len > 0 ? off / len : -dir;
-      hit->point = s.center + n * s.radius;
-      hit->normal = dot(n, dir) > 0 ? -n : n;
-      hit->depth = length(hit->point - cone.apex);
-      return true;
-    }
-    case PrimKind::polygon:
-    case PrimKind::plane: {
-      // The centroid ray may miss a non-convex polygon itself but still meets its plane,
-      // which is where the covered part lies.
-      const uint32_t i = scene.local_index(prim);
-      const bool poly = scene.kind(prim) == PrimKind::polygon;
-      const Vec3 n = poly ? scene.polygons[i].normal : scene.planes[i].normal;
-      const Vec3 p0 = poly ? scene.vertices[scene.polygons[i].first] : scene.planes[i].point;
-      const double denom = dot(n, dir);
-      if (denom == 0) return false;
-      const double t = dot(n, p0 - cone.apex) / denom;
-      if (!(t > 0)) return false;
-      hit->point = cone.apex + dir * t;
-      hit->faces_apex = denom < 0;
-      Vec3 sn = poly ? polygon_shading_normal(scene, scene.polygons[i], hit->point) : n;
-      if (dot(sn, dir) > 0) sn = -sn;
-      hit->normal = sn;
-      hit->depth = t;
-      return true;
-    }
-  }
-  return false;
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) {
+        Ray ray{cone.apex, dir, 0.0, INFINITY};
+        RayHit rh;
+        if (intersect_primitive(scene, prim, ray, &rh)) {
+          hit->point = rh.point;
+          hit->normal = rh.normal;
+          hit->depth = rh.t;
+          return true;
+        }
+        const Vec3 oc = s.center - cone.apex;
+        const double t = std::max(dot(oc, dir), 0.0);
+        const Vec3 off = cone.apex + dir * t - s.center;
+        const double len = length(off);
+        const Vec3 n = len > 0 ? off / len : -dir;
+        hit->point = s.center + n * s.radius;
+        hit->normal = facing(n, dir);
+        hit->depth = length(hit->point - cone.apex);
+        return true;
+      },
+      [&](const Polygon& p) {
+        if (!point_on_plane(cone, dir, p.normal, scene.vertices[p.first], hit)) return false;
+        hit->normal = facing(polygon_shading_normal(scene, p, hit->point), dir);
+        return true;
+      },
+      [&](const Plane& p) {
+        if (!point_on_plane(cone, dir, p.normal, p.point, hit)) return false;
+        hit->normal = facing(p.normal, dir);
+        return true;
+      }});
 }
 
 }  // namespace
@@ -176,25 +153,12 @@ bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t pr
 bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim,
                    CoverageMethod method, ConeHit* hit, ConeCounters& counters) {
   ++counters.coverage_evals;
-  const uint32_t i = scene.local_index(prim);
-  Coverage c;
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[i];
-      c = coverage_sphere(cone, s.center, s.radius, method, true);
-      break;
-    }
-    case PrimKind::polygon: {
-      const Polygon& p = scene.polygons[i];
-      c = coverage_polygon(cone, scene.polygon_vertices(p), static_cast<int>(p.count), method, true);
-      break;
-    }
-    case PrimKind::plane: {
-      const Plane& p = scene.planes[i];
-      c = coverage_plane(cone, p.point, p.normal, method, true);
-      break;
-    }
-  }
+  const Coverage c = scene.visit(prim, Overloaded{
+      [&](const Sphere& s) { return coverage_sphere(cone, s.center, s.radius, method, true); },
+      [&](const Polygon& p) {
+        return coverage_polygon(cone, scene.polygon_vertices(p), static_cast<int>(p.count), method, true);
+      },
+      [&](const Plane& p) { return coverage_plane(cone, p.point, p.normal, method, true); }});
   // Below 1e-12 of the cone a "hit" is rounding noise of the kernels (a polygon edge-on
   // outside the cone sums its sectors to ~1e-17, not to 0) and invisible in a float image.
   if (!(c.fraction > kMinHitCoverage)) return false;

@@ -7,13 +7,12 @@
 namespace ct {
 
 bool coplanar_same_material(const Scene& scene, uint32_t a, uint32_t b) {
-  if (scene.kind(a) != PrimKind::polygon || scene.kind(b) != PrimKind::polygon) return false;
-  const Polygon& pa = scene.polygons[scene.local_index(a)];
-  const Polygon& pb = scene.polygons[scene.local_index(b)];
-  if (pa.material != pb.material) return false;
-  if (std::fabs(dot(pa.normal, pb.normal)) < 1.0 - 1e-9) return false;
-  const double offset = dot(pa.normal, scene.vertices[pb.first] - scene.vertices[pa.first]);
-  const double scale = std::max(pa.bound_radius, pb.bound_radius);
+  const Polygon* pa = scene.as_polygon(a);
+  const Polygon* pb = scene.as_polygon(b);
+  if (!pa || !pb || pa->material != pb->material) return false;
+  if (std::fabs(dot(pa->normal, pb->normal)) < 1.0 - 1e-9) return false;
+  const double offset = dot(pa->normal, scene.vertices[pb->first] - scene.vertices[pa->first]);
+  const double scale = std::max(pa->bound_radius, pb->bound_radius);
   return std::fabs(offset) <= 1e-9 * scale;
 }
 

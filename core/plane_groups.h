@@ -23,7 +23,8 @@ void assign_plane_groups(Scene& scene);
 
 // The group of any primitive: kNoPlaneGroup for spheres, planes and solitary polygons.
 inline uint32_t plane_group_of(const Scene& scene, uint32_t prim) {
-  return scene.kind(prim) == PrimKind::polygon ? scene.polygons[scene.local_index(prim)].plane_group : kNoPlaneGroup;
+  const Polygon* p = scene.as_polygon(prim);
+  return p ? p->plane_group : kNoPlaneGroup;
 }
 
 // coplanar_same_material, with the group test first.
@@ -36,7 +37,8 @@ inline bool may_merge(const Scene& scene, uint32_t a, uint32_t b) {
 // as the paper counts objects, so the hit list may hold them as one hit (see
 // build_hit_list). kNoSurface for spheres, planes and polygons of their own.
 inline uint32_t surface_of(const Scene& scene, uint32_t prim) {
-  return scene.kind(prim) == PrimKind::polygon ? scene.polygons[scene.local_index(prim)].surface : kNoSurface;
+  const Polygon* p = scene.as_polygon(prim);
+  return p ? p->surface : kNoSurface;
 }
 
 inline bool same_surface(const Scene& scene, uint32_t a, uint32_t b) {

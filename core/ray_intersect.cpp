@@ -77,16 +77,41 @@ int polygon_winding(const Vec3* v, uint32_t n, const Ray& ray) {
   return winding;
 }
 
-bool polygon_t(const Scene& scene, const Polygon& poly, const Ray& ray, double* t) {
-  const Vec3* v = scene.polygon_vertices(poly);
-  const double denom = dot(poly.normal, ray.dir);
+// Where the ray crosses the plane through p0 with normal n, if within (t_min, t_max).
+bool plane_t(const Vec3& n, const Vec3& p0, const Ray& ray, double* t) {
+  const double denom = dot(n, ray.dir);
   if (denom == 0) return false;
-  *t = dot(poly.normal, v[0] - ray.origin) / denom;
-  if (!(*t > ray.t_min && *t < ray.t_max)) return false;
-  return polygon_winding(v, poly.count, ray) != 0;
+  *t = dot(n, p0 - ray.origin) / denom;
+  return *t > ray.t_min && *t < ray.t_max;
 }
 
-Vec3 facing(const Vec3& n, const Vec3& dir) { return dot(n, dir) > 0 ? -n : n; }
+bool polygon_t(const Scene& scene, const Polygon& poly, const Ray& ray, double* t) {
+  const Vec3* v = scene.polygon_vertices(poly);
+  return plane_t(poly.normal, v[0], ray, t) && polygon_winding(v, poly.count, ray) != 0;
+}
+
+// The visible root in (t_min, t_max). Outside visible: the first root in range; inside
+// visible: only the far root. From inside a sphere either kind shows its inside (the far
+// root).
+bool sphere_t(const Sphere& s, const Ray& ray, double* t) {
+  double t0, t1;
+  if (!sphere_roots(s.center, s.radius, ray, &t0, &t1)) return false;
+  if (!s.inside_visible && t0 > ray.t_min && t0 < ray.t_max) *t = t0;
+  else if (t1 > ray.t_min && t1 < ray.t_max) *t = t1;
+  else return false;
+  return true;
+}
+
+// Whether p lies in the primitive's plane, to 1e-9 of its distance from the plane's point
+// (plus a polygon's bounding radius).
+bool in_plane(const Vec3& n, const Vec3& p0, double size, const Vec3& p) {
+  const Vec3 d = p - p0;
+  return std::fabs(dot(n, d)) <= 1e-9 * (size + length(d));
+}
+bool in_plane(const Scene& scene, const Polygon& poly, const Vec3& p) {
+  return in_plane(poly.normal, scene.vertices[poly.first], poly.bound_radius, p);
+}
+bool in_plane(const Plane& pl, const Vec3& p) { return in_plane(pl.normal, pl.point, 0, p); }
 
 }  // namespace
 
@@ -122,99 +147,55 @@ Vec3 polygon_shading_normal(const Scene& scene, const Polygon& poly, const Vec3&
 }
 
 bool intersect_primitive(const Scene& scene, uint32_t prim, const Ray& ray, RayHit* hit) {
-  const uint32_t i = scene.local_index(prim);
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[i];
-      double t0, t1;
-      if (!sphere_roots(s.center, s.radius, ray, &t0, &t1)) return false;
-      // Outside visible: the first root in range; inside visible: only the far root.
-      // From inside a sphere either kind shows its inside (the far root).
-      double t = INFINITY;
-      if (!s.inside_visible && t0 > ray.t_min && t0 < ray.t_max) t = t0;
-      else if (t1 > ray.t_min && t1 < ray.t_max) t = t1;
-      if (!(t < hit->t)) return false;
-      hit->t = t;
-      hit->prim = prim;
-      hit->point = ray.origin + ray.dir * t;
-      hit->normal = facing(normalize(hit->point - s.center), ray.dir);
-      return true;
-    }
-    case PrimKind::polygon: {
-      const Polygon& p = scene.polygons[i];
-      double t;
-      if (!polygon_t(scene, p, ray, &t) || !(t < hit->t)) return false;
-      hit->t = t;
-      hit->prim = prim;
-      hit->point = ray.origin + ray.dir * t;
-      hit->normal = facing(polygon_shading_normal(scene, p, hit->point), ray.dir);
-      if (dot(hit->normal, ray.dir) > 0) hit->normal = facing(p.normal, ray.dir);
-      return true;
-    }
-    case PrimKind::plane: {
-      const Plane& pl = scene.planes[i];
-      const double denom = dot(pl.normal, ray.dir);
-      if (denom == 0) return false;
-      const double t = dot(pl.normal, pl.point - ray.origin) / denom;
-      if (!(t > ray.t_min && t < ray.t_max && t < hit->t)) return false;
-      hit->t = t;
-      hit->prim = prim;
-      hit->point = ray.origin + ray.dir * t;
-      hit->normal = facing(pl.normal, ray.dir);
-      return true;
-    }
-  }
-  return false;
+  // Each family's t first; the shading data only for a hit closer than hit->t.
+  auto closer = [&](double t) {
+    if (!(t < hit->t)) return false;
+    hit->t = t;
+    hit->prim = prim;
+    hit->point = ray.origin + ray.dir * t;
+    return true;
+  };
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) {
+        double t;
+        if (!sphere_t(s, ray, &t) || !closer(t)) return false;
+        hit->normal = facing(normalize(hit->point - s.center), ray.dir);
+        return true;
+      },
+      [&](const Polygon& p) {
+        double t;
+        if (!polygon_t(scene, p, ray, &t) || !closer(t)) return false;
+        hit->normal = facing(polygon_shading_normal(scene, p, hit->point), ray.dir);
+        if (dot(hit->normal, ray.dir) > 0) hit->normal = facing(p.normal, ray.dir);
+        return true;
+      },
+      [&](const Plane& pl) {
+        double t;
+        if (!plane_t(pl.normal, pl.point, ray, &t) || !closer(t)) return false;
+        hit->normal = facing(pl.normal, ray.dir);
+        return true;
+      }});
 }
 
 bool starts_in_plane_of(const Scene& scene, uint32_t prim, const Vec3& p) {
-  const uint32_t i = scene.local_index(prim);
-  if (scene.kind(prim) == PrimKind::polygon) {
-    const Polygon& poly = scene.polygons[i];
-    const Vec3 d = p - scene.vertices[poly.first];
-    return std::fabs(dot(poly.normal, d)) <= 1e-9 * (poly.bound_radius + length(d));
-  }
-  if (scene.kind(prim) == PrimKind::plane) {
-    const Plane& pl = scene.planes[i];
-    const Vec3 d = p - pl.point;
-    return std::fabs(dot(pl.normal, d)) <= 1e-9 * length(d);
-  }
-  return false;
+  return scene.visit(prim, Overloaded{[](const Sphere&) { return false; },
+                                      [&](const Polygon& poly) { return in_plane(scene, poly, p); },
+                                      [&](const Plane& pl) { return in_plane(pl, p); }});
 }
 
 bool occludes(const Scene& scene, uint32_t prim, const Ray& ray, uint32_t self) {
-  if (scene.kind(prim) != PrimKind::sphere && starts_in_plane_of(scene, prim, ray.origin)) return false;
-  if (prim == self) {
-    if (scene.kind(prim) != PrimKind::sphere) return false;
-    const Sphere& s = scene.spheres[scene.local_index(prim)];
-    // Leaving a sphere's surface: blocked by it only when heading into its interior, and
-    // then up to the far side, which lies at t = -2 dot(o - c, d).
-    const double far_t = -2.0 * dot(ray.origin - s.center, ray.dir);
-    return far_t > 1e-9 * s.radius && far_t < ray.t_max;
-  }
   // Any hit in range, without the shading data intersect_primitive builds.
-  const uint32_t i = scene.local_index(prim);
-  switch (scene.kind(prim)) {
-    case PrimKind::sphere: {
-      const Sphere& s = scene.spheres[i];
-      double t0, t1;
-      if (!sphere_roots(s.center, s.radius, ray, &t0, &t1)) return false;
-      const bool near_ok = !s.inside_visible && t0 > ray.t_min && t0 < ray.t_max;
-      return near_ok || (t1 > ray.t_min && t1 < ray.t_max);
-    }
-    case PrimKind::polygon: {
-      double t;
-      return polygon_t(scene, scene.polygons[i], ray, &t);
-    }
-    case PrimKind::plane: {
-      const Plane& pl = scene.planes[i];
-      const double denom = dot(pl.normal, ray.dir);
-      if (denom == 0) return false;
-      const double t = dot(pl.normal, pl.point - ray.origin) / denom;
-      return t > ray.t_min && t < ray.t_max;
-    }
-  }
-  return false;
+  double t;
+  return scene.visit(prim, Overloaded{
+      [&](const Sphere& s) {
+        if (prim != self) return sphere_t(s, ray, &t);
+        // Leaving a sphere's surface: blocked by it only when heading into its interior,
+        // and then up to the far side, which lies at t = -2 dot(o - c, d).
+        const double far_t = -2.0 * dot(ray.origin - s.center, ray.dir);
+        return far_t > 1e-9 * s.radius && far_t < ray.t_max;
+      },
+      [&](const Polygon& p) { return prim != self && !in_plane(scene, p, ray.origin) && polygon_t(scene, p, ray, &t); },
+      [&](const Plane& pl) { return prim != self && !in_plane(pl, ray.origin) && plane_t(pl.normal, pl.point, ray, &t); }});
 }
 
 }  // namespace ct

@@ -16,24 +16,12 @@ uint64_t Scene::memory_bytes() const {
          held(normals) + held(sphere_locs) + held(polygon_locs) + held(plane_locs) + held(surfaces);
 }
 
-uint32_t Scene::material_of(uint32_t prim) const {
-  switch (kind(prim)) {
-    case PrimKind::sphere: return spheres[local_index(prim)].material;
-    case PrimKind::polygon: return polygons[local_index(prim)].material;
-    case PrimKind::plane: return planes[local_index(prim)].material;
-  }
-  return 0;
-}
-
 const SourceLoc& Scene::loc_of(uint32_t prim) const {
   static const SourceLoc unknown;
+  const std::vector<SourceLoc>* family_locs[] = {&sphere_locs, &polygon_locs, &plane_locs};
+  const std::vector<SourceLoc>& locs = *family_locs[static_cast<int>(kind(prim))];
   const uint32_t i = local_index(prim);
-  switch (kind(prim)) {
-    case PrimKind::sphere: return i < sphere_locs.size() ? sphere_locs[i] : unknown;
-    case PrimKind::polygon: return i < polygon_locs.size() ? polygon_locs[i] : unknown;
-    case PrimKind::plane: return i < plane_locs.size() ? plane_locs[i] : unknown;
-  }
-  return unknown;
+  return i < locs.size() ? locs[i] : unknown;
 }
 
 // Newell's method: robust for non-convex polygons and for nearly collinear leading
@@ -97,24 +85,26 @@ void Scene::finalize() {
 }
 
 Box3 Scene::prim_bounds(uint32_t prim) const {
-  Box3 b;
-  if (kind(prim) == PrimKind::sphere) {
-    // Both corners extended: an inside-visible sphere (NFF) has a negative radius.
-    const Sphere& s = spheres[prim];
-    const Vec3 r{s.radius, s.radius, s.radius};
-    b.extend(s.center - r);
-    b.extend(s.center + r);
-  } else {
-    const Polygon& p = polygons[local_index(prim)];
-    for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
-  }
-  return b;
+  return visit(prim, Overloaded{
+      [](const Sphere& s) {
+        // Both corners extended: an inside-visible sphere (NFF) has a negative radius.
+        const Vec3 r{s.radius, s.radius, s.radius};
+        Box3 b;
+        b.extend(s.center - r);
+        b.extend(s.center + r);
+        return b;
+      },
+      [&](const Polygon& p) {
+        Box3 b;
+        for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
+        return b;
+      },
+      [](const Plane&) { return Box3{{-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}}; }});
 }
 
 Box3 Scene::finite_bounds() const {
   Box3 b;
-  const uint32_t finite = static_cast<uint32_t>(spheres.size() + polygons.size());
-  for (uint32_t p = 0; p < finite; ++p) b.extend(prim_bounds(p));
+  for (uint32_t p = 0; p < first_plane(); ++p) b.extend(prim_bounds(p));
   return b;
 }
 

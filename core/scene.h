@@ -94,6 +94,12 @@ struct Plane {
 
 enum class PrimKind : uint8_t { sphere, polygon, plane };
 
+// One callable from several lambdas, for Scene::visit: Overloaded{[](const Sphere&) {...}, ...}.
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
 struct Scene {
   std::string path;
   Camera camera;
@@ -117,18 +123,37 @@ struct Scene {
   uint32_t prim_count() const {
     return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size());
   }
+  // Where each family starts in the id space; the planes come last, so [0, first_plane())
+  // holds every finite primitive.
+  uint32_t first_polygon() const { return static_cast<uint32_t>(spheres.size()); }
+  uint32_t first_plane() const { return static_cast<uint32_t>(spheres.size() + polygons.size()); }
+  // Calls f with the primitive's own record (a const Sphere&, Polygon& or Plane&) and
+  // returns what it returns: the one place that turns a primitive id into its family.
+  // Inline, and a compare or two per call, as kind() is: fit for every candidate of a cone.
+  template <class F>
+  decltype(auto) visit(uint32_t prim, F&& f) const {
+    if (prim < first_polygon()) return f(spheres[prim]);
+    if (prim < first_plane()) return f(polygons[prim - first_polygon()]);
+    return f(planes[prim - first_plane()]);
+  }
+  // The polygon's record, or null for a primitive of another family.
+  const Polygon* as_polygon(uint32_t prim) const {
+    return prim >= first_polygon() && prim < first_plane() ? &polygons[prim - first_polygon()] : nullptr;
+  }
   PrimKind kind(uint32_t prim) const {
-    if (prim < spheres.size()) return PrimKind::sphere;
-    if (prim < spheres.size() + polygons.size()) return PrimKind::polygon;
+    if (prim < first_polygon()) return PrimKind::sphere;
+    if (prim < first_plane()) return PrimKind::polygon;
     return PrimKind::plane;
   }
   // Index within its own family.
   uint32_t local_index(uint32_t prim) const {
-    if (prim < spheres.size()) return prim;
-    if (prim < spheres.size() + polygons.size()) return prim - static_cast<uint32_t>(spheres.size());
-    return prim - static_cast<uint32_t>(spheres.size() + polygons.size());
+    if (prim < first_polygon()) return prim;
+    if (prim < first_plane()) return prim - first_polygon();
+    return prim - first_plane();
   }
-  uint32_t material_of(uint32_t prim) const;
+  uint32_t material_of(uint32_t prim) const {
+    return visit(prim, [](const auto& p) { return p.material; });
+  }
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 
@@ -137,7 +162,7 @@ struct Scene {
   // Computes polygon normals, bounding spheres, plane groups and surface bounds. Loaders
   // call it once at the end.
   void finalize();
-  // Bounds of one finite primitive (a sphere or a polygon; not a plane).
+  // Bounds of one primitive (a plane's are all of space).
   Box3 prim_bounds(uint32_t prim) const;
   // Bounds of everything finite (planes excluded).
   Box3 finite_bounds() const;

@@ -21,9 +21,9 @@ bool may_look_in(const ConeFrame& cone, const Vec3& center, double rho, const Ve
 }  // namespace
 
 bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
-  if (scene.kind(prim) != PrimKind::polygon) return false;
-  const Polygon& p = scene.polygons[scene.local_index(prim)];
-  if (p.surface == kNoSurface) return false;
+  const Polygon* polygon = scene.as_polygon(prim);
+  if (!polygon || polygon->surface == kNoSurface) return false;
+  const Polygon& p = *polygon;
   const Surface& s = scene.surfaces[p.surface];
   // A scale for the slack, without a square root: at least the distances involved.
   const Vec3 d = s.bound_center - cone.apex;

@@ -40,6 +40,8 @@ inline Vec3 vmin(const Vec3& a, const Vec3& b) {
 inline Vec3 vmax(const Vec3& a, const Vec3& b) {
   return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
 }
+// n or -n, whichever faces the origin of a ray along dir.
+constexpr Vec3 facing(const Vec3& n, const Vec3& dir) { return dot(n, dir) > 0 ? -n : n; }
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
