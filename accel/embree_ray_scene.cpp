@@ -76,16 +76,6 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
   if (occludes(*u->scene, u->prims[args->primID], *ctx->ray, ctx->self)) r->tfar = -INFINITY;
 }
 
-// Convex polygons become a fan of Embree triangles; the rest (the SPD gears' 144-vertex
-// faces) stay exact polygons as user geometry, so no triangulation can change a ray's hit.
-bool is_convex(const Vec3* v, uint32_t n, const Vec3& normal) {
-  for (uint32_t i = 0; i < n; ++i) {
-    const Vec3 e0 = v[(i + 1) % n] - v[i], e1 = v[(i + 2) % n] - v[(i + 1) % n];
-    if (dot(cross(e0, e1), normal) < 0) return false;
-  }
-  return true;
-}
-
 // A polygon cannot shadow its own point, nor any point of its own plane: reject those
 // triangles for the ray leaving it (as occludes() does for brute force).
 void triangle_occlusion_filter(const RTCFilterFunctionNArguments* args) {
@@ -150,7 +140,10 @@ EmbreeRayScene::EmbreeRayScene(const Scene& scene, bool float_triangles) : scene
   for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& p = scene.polygons[i];
     const uint32_t prim = scene.first_polygon() + i;
-    if (!float_triangles || !is_convex(scene.polygon_vertices(p), p.count, p.normal)) {
+    // Convex polygons become a fan of Embree triangles; the rest (the SPD gears'
+    // 144-vertex faces) stay exact polygons as user geometry, so no triangulation can
+    // change a ray's hit.
+    if (!float_triangles || !p.convex) {
       user_->prims.push_back(prim);
       continue;
     }

@@ -70,7 +70,8 @@ struct Polygon {
   Vec3 normal;                      // unit geometric normal (Newell), set by finalize()
   Vec3 bound_center;                // bounding sphere, set by finalize()
   double bound_radius = 0;
-  bool convex = false;              // set by finalize(); enables the edge-plane in/out test
+  bool convex = false;              // set by finalize(); enables the edge-plane in/out test and
+                                    // makes the polygon float triangles in the Embree ray scene
   uint32_t plane_group = kNoPlaneGroup;  // set by finalize(): see core/plane_groups.h
   uint32_t surface = kNoSurface;  // the tessellated cylinder or cone this is a facet of
 };
