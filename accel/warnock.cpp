@@ -43,7 +43,7 @@ uint32_t WarnockDriver::opaque_cover(const ConeFrame& block, std::span<const uin
     const double f = far_visible_depth(scene_, p, block.apex);
     if (f < best_far) best_far = f, best = p;
   }
-  if (best == UINT32_MAX || scene_.materials[scene_.material_of(best)].transmittance > 0) return UINT32_MAX;
+  if (best == UINT32_MAX || !scene_.opaque(best)) return UINT32_MAX;
   for (uint32_t q : list)
     if (q != best && !(near_depth(scene_, q, block.apex) > best_far)) return UINT32_MAX;
   // Pixel cones start at the hither distance: the cover must lie beyond it everywhere.

@@ -38,6 +38,8 @@ struct Material {
   double kd = 1, ks = 0, shine = 1;
   double transmittance = 0, ior = 1;  // read and kept; transmission is a later issue
   SourceLoc loc;
+  // Nothing is seen through it: what it covers of a cone hides what lies behind.
+  bool opaque() const { return transmittance <= 0; }
 };
 
 struct Light {
@@ -155,6 +157,7 @@ struct Scene {
   uint32_t material_of(uint32_t prim) const {
     return visit(prim, [](const auto& p) { return p.material; });
   }
+  bool opaque(uint32_t prim) const { return materials[material_of(prim)].opaque(); }  // its material
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 

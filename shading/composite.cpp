@@ -27,10 +27,6 @@ void HitList::insert(const ConeHit& hit) {
   hits_[i] = hit;
 }
 
-bool is_opaque(const Scene& scene, uint32_t prim) {
-  return scene.materials[scene.material_of(prim)].transmittance <= 0;
-}
-
 size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, CompositeMethod method) {
   // Mask compositing gives a hit behind a full union of opaque masks exactly zero weight;
   // scalar compositing gives a hit behind one opaque full cover at most 1e-9. The list
@@ -39,7 +35,7 @@ size_t hidden_after(const Scene& scene, const std::vector<ConeHit>& sorted, Comp
   CoverageMask covered = 0;
   for (size_t i = 0; i < sorted.size(); ++i) {
     const ConeHit& h = sorted[i];
-    if (!is_opaque(scene, h.prim)) continue;
+    if (!scene.opaque(h.prim)) continue;
     if (list_ends_at(method, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask, &covered)) return i + 1;
   }
   return sorted.size();

@@ -262,7 +262,7 @@ PixelResult ConeRenderer::render(int x, int y, const Cone& cone, const ConeFrame
       if (!cone_coverage(scene_, frame, prim, o_.coverage, &h, cc)) continue;
       all.push_back(h);
       list_end.add(scene_, h);
-      if (scene_.materials[scene_.material_of(prim)].transmittance > 0) continue;
+      if (!scene_.opaque(prim)) continue;
       opaque_union |= h.mask;
       const OpaqueHit entry{h.depth, h.prim, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask};
       opaque.insert(std::upper_bound(opaque.begin(), opaque.end(), entry,
