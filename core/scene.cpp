@@ -68,7 +68,7 @@ void Scene::finalize() {
     p.bound_radius = std::sqrt(r2);
   }
   assign_plane_groups(*this);
-  // Surface bounds: the box of the member facets' bounding spheres, then the sphere around
+  // TessellatedSurface bounds: the box of the member facets' bounding spheres, then the sphere around
   // that box (a facet's bounding sphere lies inside it).
   std::vector<Box3> boxes(surfaces.size());
   for (const Polygon& p : polygons) {

@@ -80,7 +80,7 @@ struct Polygon {
 
 // One tessellated cylinder or cone: the object its facets belong to (Scene::surfaces).
 // Open at both ends, as in NFF; the ends are disks of the facets' circumradius.
-struct Surface {
+struct TessellatedSurface {
   Vec3 base, top;                // centres of its two ends
   Vec3 axis;                     // unit, from base to top
   double base_rho = 0, top_rho = 0;  // circumradius of the facets' ring there (0: a point)
@@ -117,11 +117,11 @@ struct Scene {
   std::vector<Vec3> normals;  // parallel to `vertices` (zero where a polygon has none)
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
-  std::vector<Surface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
+  std::vector<TessellatedSurface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
   std::vector<std::string> warnings;  // printed by the CLI after loading
   std::vector<std::string> mesh_files;  // every mesh file read (the CLI's outputs must not overwrite one)
 
-  // Cylinders and cones (NFF "c", JSON) turned into polygons: one Surface each.
+  // Cylinders and cones (NFF "c", JSON) turned into polygons: one TessellatedSurface each.
   int tessellated_cylinders() const { return static_cast<int>(surfaces.size()); }
   uint32_t prim_count() const {
     return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size());

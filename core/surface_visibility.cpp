@@ -24,7 +24,7 @@ bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t pri
   const Polygon* polygon = scene.as_polygon(prim);
   if (!polygon || polygon->surface == kNoSurface) return false;
   const Polygon& p = *polygon;
-  const Surface& s = scene.surfaces[p.surface];
+  const TessellatedSurface& s = scene.surfaces[p.surface];
   // A scale for the slack, without a square root: at least the distances involved.
   const Vec3 d = s.bound_center - cone.apex;
   const double scale = s.bound_radius + std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);

@@ -18,7 +18,7 @@ namespace ct {
 
 // True when `prim` is a back facet of an opaque, outward-facing tessellated cylinder or
 // cone that the cone can only see through the cylinder's own front (see above). False
-// whenever in doubt; only polygons with a Surface can be hidden this way.
+// whenever in doubt; only polygons with a TessellatedSurface can be hidden this way.
 bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t prim);
 
 }  // namespace ct

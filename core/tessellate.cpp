@@ -73,7 +73,7 @@ void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint
     scene.polygons.push_back(p);
     scene.polygon_locs.push_back(loc);
   }
-  Surface surface;
+  TessellatedSurface surface;
   surface.base = c.base;
   surface.top = c.apex;
   surface.axis = frame.w;

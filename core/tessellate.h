@@ -31,7 +31,7 @@ std::string cone_problem(const ConeSpec& cone);
 double facet_radius(double r, int segments);
 
 // Appends `segments` facets around the axis (quads, or triangles where a radius is 0) to
-// the scene's polygons, each with `loc`, and one Surface to scene.surfaces.
+// the scene's polygons, each with `loc`, and one TessellatedSurface to scene.surfaces.
 // Faces point outward (counterclockwise seen from outside) unless the radii are negative,
 // then inward. Requires cone_problem(cone) == "" and segments >= 3.
 void append_tessellated_cone(Scene& scene, const ConeSpec& cone, int segments,

@@ -38,7 +38,7 @@ double ConeRenderer::settled_depth(const std::vector<ConeHit>& all, double end, 
     if (!span.bounded) return INFINITY;
     settled = std::max(settled, (span.distance + merge_slack_) / span.steep * (1 + 1e-9));
     if (o_.surface_merge && p.surface != kNoSurface) {
-      const Surface& sf = scene_.surfaces[p.surface];
+      const TessellatedSurface& sf = scene_.surfaces[p.surface];
       settled = std::max(settled, (dot(sf.bound_center - cone.apex, cone.frame.w) + sf.bound_radius) * (1 + 1e-9));
     }
   }

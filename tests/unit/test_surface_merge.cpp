@@ -181,7 +181,7 @@ TEST(SurfaceMerge, SurfaceBoundsHoldEveryFacet) {
   EXPECT_EQ(s.polygons.back().surface, kNoSurface);
   for (const Polygon& p : s.polygons) {
     if (p.surface == kNoSurface) continue;
-    const Surface& sf = s.surfaces[p.surface];
+    const TessellatedSurface& sf = s.surfaces[p.surface];
     for (uint32_t i = 0; i < p.count; ++i)
       EXPECT_LE(length(s.vertices[p.first + i] - sf.bound_center), sf.bound_radius * (1 + 1e-12));
   }
