@@ -20,7 +20,7 @@ WarnockCounters& WarnockCounters::operator+=(const WarnockCounters& o) {
   return *this;
 }
 
-WarnockDriver::WarnockDriver(const Scene& scene, const Accel& root_accel, const CameraModel& camera,
+WarnockDriver::WarnockDriver(const Scene& scene, const Accel& root_accel, const Camera& camera,
                              WarnockOptions options)
     : scene_(scene), root_accel_(root_accel), camera_(camera), o_(options) {
   o_.min_block = std::max(1, o_.min_block);

@@ -49,7 +49,7 @@ struct WarnockBlock {
 
 class WarnockDriver {
  public:
-  WarnockDriver(const Scene& scene, const Accel& root_accel, const CameraModel& camera, WarnockOptions options);
+  WarnockDriver(const Scene& scene, const Accel& root_accel, const Camera& camera, WarnockOptions options);
 
   // Visits every pixel of the image exactly once, through `leaf` (called concurrently from
   // worker threads; blocks are disjoint). Returns the block-level counters.
@@ -67,7 +67,7 @@ class WarnockDriver {
 
   const Scene& scene_;
   const Accel& root_accel_;
-  const CameraModel& camera_;
+  const Camera& camera_;
   WarnockOptions o_;
 };
 

@@ -14,7 +14,7 @@ double footprint_radius_in_pixels(Footprint f) {
   return 1.0;
 }
 
-CameraModel::CameraModel(const Camera& cam, int width, int height, Footprint footprint)
+Camera::Camera(const CameraSpec& cam, int width, int height, Footprint footprint)
     : width_(width > 0 ? width : cam.width), height_(height > 0 ? height : cam.height) {
   eye_ = cam.from;
   forward_ = normalize(cam.at - cam.from);
@@ -29,13 +29,13 @@ CameraModel::CameraModel(const Camera& cam, int width, int height, Footprint foo
   hither_ = cam.hither;
 }
 
-Vec3 CameraModel::direction(double px, double py) const {
+Vec3 Camera::direction(double px, double py) const {
   const double sx = (px - 0.5 * (width_ - 1)) * pixel_width_;
   const double sy = (0.5 * (height_ - 1) - py) * pixel_width_;
   return normalize(forward_ + right_ * sx + up_ * sy);
 }
 
-Cone CameraModel::primary_cone(int x, int y) const {
+Cone Camera::primary_cone(int x, int y) const {
   Cone c;
   c.origin = eye_;
   c.dir = direction(x, y);
@@ -46,7 +46,7 @@ Cone CameraModel::primary_cone(int x, int y) const {
   return c;
 }
 
-Cone CameraModel::block_cone(int x0, int y0, int x1, int y1) const {
+Cone Camera::block_cone(int x0, int y0, int x1, int y1) const {
   // Axis through the block's centre; spread = the widest angle from it to any corner
   // pixel's axis plus that pixel cone's own spread (corners are the extremes because the
   // set of screen points within a given angle of the axis is convex, an ellipse, so the
@@ -69,7 +69,7 @@ Cone CameraModel::block_cone(int x0, int y0, int x1, int y1) const {
   return c;
 }
 
-double CameraModel::min_hither_distance(int x0, int y0, int x1, int y1) const {
+double Camera::min_hither_distance(int x0, int y0, int x1, int y1) const {
   // t_min = hither / cos(angle to the view direction): smallest at the pixel nearest the
   // image centre.
   const double cx = std::clamp(0.5 * (width_ - 1), double(x0), double(x1 - 1));

@@ -18,10 +18,10 @@ constexpr std::span<const EnumName<Footprint>> enum_names(Footprint) { return kF
 
 double footprint_radius_in_pixels(Footprint f);
 
-class CameraModel {
+class Camera {
  public:
   // `width`/`height` override the camera's resolution when > 0.
-  CameraModel(const Camera& cam, int width, int height, Footprint footprint);
+  Camera(const CameraSpec& cam, int width, int height, Footprint footprint);
 
   int width() const { return width_; }
   int height() const { return height_; }

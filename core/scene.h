@@ -19,7 +19,9 @@ namespace ct {
 // image edges, pixel width = 2 tan(fov/2) / res. Both apply to the larger image dimension.
 enum class FovConvention { pixel_centers, image_edges };
 
-struct Camera {
+// The camera as a scene file gives it; Camera (core/camera.h) is the pinhole model made
+// from it for a render.
+struct CameraSpec {
   Vec3 from{0, 0, 0};
   Vec3 at{0, 0, -1};
   Vec3 up{0, 0, 1};  // z up, as in every SPD scene and the JSON format's default
@@ -105,7 +107,7 @@ struct Overloaded : F... {
 
 struct Scene {
   std::string path;
-  Camera camera;
+  CameraSpec camera;
   Vec3 background{0, 0, 0};
   SourceLoc background_loc;
   std::vector<Material> materials;

@@ -298,7 +298,7 @@ void Reader::read_camera(const Value& v) {
   const std::string what = "the camera";
   require_object(v, what);
   check_keys(v, {"from", "at", "up", "fov_deg", "fov_convention", "resolution", "hither"}, what);
-  Camera& c = scene_.camera;
+  CameraSpec& c = scene_.camera;
   c.loc = v.loc;
   c.from = point_key(v, "from", "camera");
   c.at = point_key(v, "at", "camera");

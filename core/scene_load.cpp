@@ -74,7 +74,7 @@ void frame_default_view(Scene& scene) {
     center = b.center();
     radius = std::fmax(0.5 * length(b.extent()), 1e-6 * std::fmax(1.0, length(center)));
   }
-  Camera& c = scene.camera;
+  CameraSpec& c = scene.camera;
   c.fov_deg = 45;
   c.fov_convention = FovConvention::image_edges;
   c.up = {0, 0, 1};

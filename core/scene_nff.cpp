@@ -151,7 +151,7 @@ void NffReader::read_view(const Token& start) {
   // Counted as seen even if it turns out broken: its own error is enough, the objects
   // after it should not each report a missing view.
   view_line_ = start.line;
-  Camera& c = scene_.camera;
+  CameraSpec& c = scene_.camera;
   keyword(e, "from", "eye position");
   c.from = vec3(e, "from x", "from y", "from z");
   keyword(e, "at", "look-at point");

@@ -96,7 +96,7 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
   // A mesh given directly has its camera and light made from its geometry: when that is
   // out of range, they are too, and saying so would only repeat it.
   check.throw_if_any();
-  const Camera& c = scene.camera;
+  const CameraSpec& c = scene.camera;
   check.coordinate(c.loc, "the camera's from", c.from);
   check.coordinate(c.loc, "the camera's at", c.at);
   check.coordinate(c.loc, "the camera's up", c.up);

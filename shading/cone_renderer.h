@@ -14,7 +14,7 @@ namespace ct {
 
 class ConeRenderer final : public PixelRenderer {
  public:
-  ConeRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
+  ConeRenderer(const Scene& scene, const Accel& accel, const Camera& camera, const RenderOptions& o)
       : scene_(scene), accel_(accel), camera_(camera), o_(o), merge_slack_(merge_slack(scene)), id_(next_id_++) {}
 
   PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override;
@@ -70,7 +70,7 @@ class ConeRenderer final : public PixelRenderer {
 
   const Scene& scene_;
   const Accel& accel_;
-  const CameraModel& camera_;
+  const Camera& camera_;
   RenderOptions o_;
   double merge_slack_;  // see merge_slack()
   uint64_t id_;         // unique per renderer, for the per-thread caches

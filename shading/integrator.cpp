@@ -33,12 +33,12 @@ ConeCounters RenderCounters::total() const {
   return t;
 }
 
-CameraModel make_camera(const Scene& scene, const RenderOptions& o) {
-  return CameraModel(scene.camera, o.width, o.height, o.footprint);
+Camera make_camera(const Scene& scene, const RenderOptions& o) {
+  return Camera(scene.camera, o.width, o.height, o.footprint);
 }
 
 static std::unique_ptr<PixelRenderer> make_renderer(const Scene& scene, const Accel& accel,
-                                                    const CameraModel& camera, const RenderOptions& o) {
+                                                    const Camera& camera, const RenderOptions& o) {
   return o.mode == RenderMode::cone ? make_cone_renderer(scene, accel, camera, o)
                                     : make_ray_renderer(scene, accel, camera, o);
 }
@@ -58,7 +58,7 @@ void store_pixel(Film& film, int x, int y, const PixelResult& px) {
 
 RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress) {
   if (o.warnock && o.mode == RenderMode::cone) return render_warnock(scene, accel, o, progress);
-  const CameraModel camera = make_camera(scene, o);
+  const Camera camera = make_camera(scene, o);
   const std::unique_ptr<PixelRenderer> renderer = make_renderer(scene, accel, camera, o);
   RenderResult result{Film(camera.width(), camera.height()), {}, {}, 0};
   Film& film = result.film;
@@ -94,7 +94,7 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions&
 
 void trace_pixel(const Scene& scene, const Accel& accel, const RenderOptions& o, int x, int y,
                  std::ostream& out) {
-  const CameraModel camera = make_camera(scene, o);
+  const Camera camera = make_camera(scene, o);
   const std::unique_ptr<PixelRenderer> renderer = make_renderer(scene, accel, camera, o);
   RenderCounters counters;
   PixelTrace trace;

@@ -93,11 +93,11 @@ class PixelRenderer {
 };
 
 std::unique_ptr<PixelRenderer> make_cone_renderer(const Scene& scene, const Accel& accel,
-                                                  const CameraModel& camera, const RenderOptions& o);
+                                                  const Camera& camera, const RenderOptions& o);
 std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel& accel,
-                                                 const CameraModel& camera, const RenderOptions& o);
+                                                 const Camera& camera, const RenderOptions& o);
 
-CameraModel make_camera(const Scene& scene, const RenderOptions& o);
+Camera make_camera(const Scene& scene, const RenderOptions& o);
 
 inline bool cancelled(const RenderOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
 

@@ -382,7 +382,7 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderCounters& cou
 
 
 std::unique_ptr<PixelRenderer> make_cone_renderer(const Scene& scene, const Accel& accel,
-                                                  const CameraModel& camera, const RenderOptions& o) {
+                                                  const Camera& camera, const RenderOptions& o) {
   return std::make_unique<ConeRenderer>(scene, accel, camera, o);
 }
 

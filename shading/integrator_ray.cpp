@@ -25,7 +25,7 @@ double pixel_rotation(int x, int y) {
 
 class RayRenderer final : public PixelRenderer {
  public:
-  RayRenderer(const Scene& scene, const Accel& accel, const CameraModel& camera, const RenderOptions& o)
+  RayRenderer(const Scene& scene, const Accel& accel, const Camera& camera, const RenderOptions& o)
       : scene_(scene), accel_(accel), camera_(camera), o_(o) {}
 
   PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override {
@@ -68,14 +68,14 @@ class RayRenderer final : public PixelRenderer {
  private:
   const Scene& scene_;
   const Accel& accel_;
-  const CameraModel& camera_;
+  const Camera& camera_;
   RenderOptions o_;
 };
 
 }  // namespace
 
 std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel& accel,
-                                                 const CameraModel& camera, const RenderOptions& o) {
+                                                 const Camera& camera, const RenderOptions& o) {
   return std::make_unique<RayRenderer>(scene, accel, camera, o);
 }
 

@@ -13,7 +13,7 @@
 namespace ct {
 
 RenderResult render_warnock(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress) {
-  const CameraModel camera = make_camera(scene, o);
+  const Camera camera = make_camera(scene, o);
   const ConeRenderer renderer(scene, accel, camera, o);
   RenderResult result{Film(camera.width(), camera.height()), {}, {}, 0};
   Film& film = result.film;

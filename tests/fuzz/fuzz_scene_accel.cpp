@@ -33,7 +33,7 @@ void render_everywhere(const ct::Scene& scene) {
   ct::RenderOptions o;
   o.width = o.height = 4;
   o.threads = 1;
-  const ct::CameraModel camera = ct::make_camera(scene, o);
+  const ct::Camera camera = ct::make_camera(scene, o);
   const ct::CullingHints hints{camera.eye(), camera.tan_spread(), false};
 
   const std::unique_ptr<ct::Accel> brute = ct::make_brute_force_accel(scene);

@@ -75,7 +75,7 @@ inline bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v
 
 // What every stage after loading relies on.
 inline void check_loaded_scene(const Scene& s) {
-  const Camera& c = s.camera;
+  const CameraSpec& c = s.camera;
   CT_FUZZ_CHECK(finite(c.from) && finite(c.at) && finite(c.up), "camera");
   CT_FUZZ_CHECK(std::isfinite(c.fov_deg) && c.fov_deg > 0 && c.fov_deg < 180, "fov");
   CT_FUZZ_CHECK(c.width > 0 && c.height > 0, "resolution");

@@ -15,7 +15,7 @@ namespace {
 CullingHints hints_at(const Scene& s, int res) {
   RenderOptions o;
   o.width = o.height = res;
-  const CameraModel cam = make_camera(s, o);
+  const Camera cam = make_camera(s, o);
   return {cam.eye(), cam.tan_spread()};
 }
 

@@ -30,7 +30,7 @@ std::vector<uint32_t> hits_of(const Scene& s, const Accel& a, const ConeFrame& f
 void expect_same_as_brute(const Scene& scene, int res, const char* name) {
   RenderOptions o;
   o.width = o.height = res;
-  const CameraModel cam = make_camera(scene, o);
+  const Camera cam = make_camera(scene, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   const std::unique_ptr<Accel> brute = make_brute_force_accel(scene);
   const RenderResult ref = render(scene, *brute, o, nullptr);
@@ -75,7 +75,7 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
 void expect_packets_match_single_cones(const Scene& scene, int res, const char* name) {
   RenderOptions o;
   o.width = o.height = res;
-  const CameraModel cam = make_camera(scene, o);
+  const Camera cam = make_camera(scene, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_fatray, scene, hints);
   ASSERT_TRUE(accel->batches_primary_cones()) << name;
@@ -184,7 +184,7 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
   s.finalize();
   RenderOptions o;
   o.width = o.height = 64;
-  const CameraModel cam = make_camera(s, o);
+  const Camera cam = make_camera(s, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
     const std::unique_ptr<Accel> accel = make_accel(k, s, hints);
@@ -231,7 +231,7 @@ TEST(CylinderMerges, SameHitsDepthFirstAndTestingEveryCandidate) {
   constexpr int kRes = 32;
   RenderOptions o;
   o.width = o.height = kRes;
-  const CameraModel cam = make_camera(s, o);
+  const Camera cam = make_camera(s, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   RenderOptions whole = o, every = o;
   whole.depth_first = false;
@@ -269,7 +269,7 @@ TEST(Counting, CandidatesAreWhatCullingHandsOver) {
   const Scene scene = load_scene(std::string(CT_SHARED_DIR) + "/spd/teapot.nff");
   RenderOptions o;
   o.width = o.height = 24;
-  const CameraModel cam = make_camera(scene, o);
+  const Camera cam = make_camera(scene, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   for (AccelKind k : {AccelKind::brute, AccelKind::embree_box, AccelKind::embree_fatray}) {
     const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);

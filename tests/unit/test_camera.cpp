@@ -9,14 +9,14 @@ namespace ct {
 namespace {
 
 TEST(Camera, NffPixelWidthSpansPixelCentres) {
-  Camera c;
+  CameraSpec c;
   c.from = {0, 0, 0};
   c.at = {0, 0, -1};
   c.up = {0, 1, 0};
   c.fov_deg = 45;
   c.fov_convention = FovConvention::pixel_centers;
   c.width = c.height = 513;
-  const CameraModel cam(c, 0, 0, Footprint::paper);
+  const Camera cam(c, 0, 0, Footprint::paper);
   EXPECT_NEAR(cam.pixel_width(), 2 * std::tan(M_PI / 8) / 512, 1e-15);
   // NFF: the angle spans the centres of the outer pixel columns.
   const Vec3 left = cam.direction(0, 256), right = cam.direction(512, 256);
@@ -28,18 +28,18 @@ TEST(Camera, NffPixelWidthSpansPixelCentres) {
 
 TEST(Camera, PaperFootprintRadiusIsOnePixelAtTheScreen) {
   Scene s = test::empty_scene(100, 10, 30);
-  const CameraModel paper(s.camera, 0, 0, Footprint::paper);
+  const Camera paper(s.camera, 0, 0, Footprint::paper);
   EXPECT_NEAR(paper.pixel_width(), 2 * std::tan(M_PI / 12) / 100, 1e-15);
   EXPECT_DOUBLE_EQ(paper.tan_spread(), paper.pixel_width());
-  const CameraModel half(s.camera, 0, 0, Footprint::half_pixel);
+  const Camera half(s.camera, 0, 0, Footprint::half_pixel);
   EXPECT_DOUBLE_EQ(half.tan_spread(), 0.5 * paper.pixel_width());
-  const CameraModel area(s.camera, 0, 0, Footprint::equal_area);
+  const Camera area(s.camera, 0, 0, Footprint::equal_area);
   EXPECT_NEAR(M_PI * area.tan_spread() * area.tan_spread(), paper.pixel_width() * paper.pixel_width(), 1e-18);
 }
 
 TEST(Camera, ResolutionOverrideKeepsTheFieldOfView) {
   Scene s = test::empty_scene(100, 10, 30);
-  const CameraModel cam(s.camera, 300, 200, Footprint::paper);
+  const Camera cam(s.camera, 300, 200, Footprint::paper);
   EXPECT_EQ(cam.width(), 300);
   EXPECT_EQ(cam.height(), 200);
   EXPECT_NEAR(cam.pixel_width(), 2 * std::tan(M_PI / 12) / 300, 1e-15);
@@ -47,7 +47,7 @@ TEST(Camera, ResolutionOverrideKeepsTheFieldOfView) {
 
 TEST(Camera, BlockConeEnclosesEveryPixelCone) {
   Scene s = test::empty_scene(64, 10, 50);
-  const CameraModel cam(s.camera, 0, 0, Footprint::paper);
+  const Camera cam(s.camera, 0, 0, Footprint::paper);
   const int blocks[][4] = {{0, 0, 64, 64}, {0, 0, 1, 1}, {5, 7, 13, 30}, {60, 0, 64, 4}, {31, 31, 33, 33}};
   for (const auto& b : blocks) {
     const Cone block = cam.block_cone(b[0], b[1], b[2], b[3]);

@@ -96,7 +96,7 @@ TEST(RenderAlpha, TessellatedDiskComesOutSolid) {
   s.finalize();
   const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
   const RenderResult r = render(s, *accel, small(32), nullptr);
-  const CameraModel cam = make_camera(s, small(32));
+  const Camera cam = make_camera(s, small(32));
   int interior = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {

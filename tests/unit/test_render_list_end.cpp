@@ -83,7 +83,7 @@ void expect_same_lists(const Scene& s, int res, const Config& c, const std::stri
   o.surface_merge = c.surface_merge;
   RenderOptions every = o;
   every.occlusion_cull = false;
-  const CameraModel cam = make_camera(s, o);
+  const Camera cam = make_camera(s, o);
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_fatray, s, {cam.eye(), cam.tan_spread()});
   const std::unique_ptr<PixelRenderer> culled = make_cone_renderer(s, *accel, cam, o),
                                        tested = make_cone_renderer(s, *accel, cam, every);

@@ -25,7 +25,7 @@ Scene twenty_spheres(int res) {
 }
 
 RenderResult render_with(const Scene& scene, AccelKind kind, RenderOptions o) {
-  const CameraModel camera = make_camera(scene, o);
+  const Camera camera = make_camera(scene, o);
   const CullingHints hints{camera.eye(), camera.tan_spread(), false};
   const std::unique_ptr<Accel> accel = make_accel(kind, scene, hints);
   return render(scene, *accel, o, nullptr);

@@ -217,7 +217,7 @@ TEST(JsonSceneErrors, DegeneratePolygonIsAWarning) {
   EXPECT_CONTAINS(s.warnings[0], "deg.json:7:1: dropped a degenerate polygon");
 }
 
-TEST(JsonSceneErrors, Camera) {
+TEST(JsonSceneErrors, CameraSpec) {
   auto cam = [](const std::string& c) {
     return load_error(write_file("cam.json", "{\"conetrace_scene\": 1,\n\"camera\": {" + c +
                                                  "},\n\"shapes\": []}"));

@@ -59,7 +59,7 @@ TEST(NffSpd, EveryDatabaseLoadsWithItsCounts) {
 
 TEST(NffSpd, ViewOfBalls) {
   const Scene s = load_scene(spd("balls.nff"));
-  const Camera& c = s.camera;
+  const CameraSpec& c = s.camera;
   EXPECT_EQ(c.from.x, 2.1);
   EXPECT_EQ(c.from.y, 1.3);
   EXPECT_EQ(c.from.z, 1.7);

@@ -26,7 +26,7 @@ TEST_P(SpdInvariant, PrimaryRaysHittingObjects) {
   o.spp = 1;
   o.width = o.height = 513;
   o.shadows = false;
-  const CameraModel cam = make_camera(scene, o);
+  const Camera cam = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_box, scene, {cam.eye(), cam.tan_spread()});
   const RenderResult r = render(scene, *accel, o, nullptr);
   EXPECT_EQ(r.counters.primary_rays, 513u * 513u);

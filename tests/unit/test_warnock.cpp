@@ -33,7 +33,7 @@ void expect_warnock_equals_per_pixel(const Scene& scene, int res, AccelKind kind
                                      const char* name) {
   RenderOptions o;
   o.width = o.height = res;
-  const CameraModel cam = make_camera(scene, o);
+  const Camera cam = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(kind, scene, {cam.eye(), cam.tan_spread()});
   const ConeRenderer renderer(scene, *accel, cam, o);
   const WarnockDriver driver(scene, *accel, cam, wo);
@@ -86,7 +86,7 @@ TEST(Warnock, OpaqueCoverPrunesHiddenPrimitivesExactly) {
   s.finalize();
   RenderOptions o;
   o.width = o.height = 48;
-  const CameraModel cam = make_camera(s, o);
+  const Camera cam = make_camera(s, o);
   const std::unique_ptr<Accel> brute = make_brute_force_accel(s);
   const WarnockDriver driver(s, *brute, cam, WarnockOptions{});
   const WarnockCounters c = driver.run([](const WarnockBlock&) {});
@@ -136,7 +136,7 @@ TEST(Warnock, BlockConesNeverLoseAPixelsCandidate) {
     const Scene s = random_scene(rng, 60);
     RenderOptions o;
     o.width = o.height = 32;
-    const CameraModel cam = make_camera(s, o);
+    const Camera cam = make_camera(s, o);
     const std::unique_ptr<Accel> brute = make_brute_force_accel(s);
     WarnockOptions wo;
     wo.opaque_cover = false;  // hidden primitives legitimately leave a covered block's list

@@ -31,7 +31,7 @@ constexpr int kRes = 513;
 
 struct Setup {
   Scene scene;
-  std::unique_ptr<CameraModel> camera;
+  std::unique_ptr<Camera> camera;
   std::map<AccelKind, std::unique_ptr<Accel>> accels;
 };
 
@@ -54,7 +54,7 @@ Setup& setup(const std::string& name) {
     s = std::make_unique<Setup>();
     const auto file = scene_files().find(name);
     s->scene = load_scene(file != scene_files().end() ? file->second : (spd_dir() / (name + ".nff")).string());
-    s->camera = std::make_unique<CameraModel>(s->scene.camera, kRes, kRes, Footprint::paper);
+    s->camera = std::make_unique<Camera>(s->scene.camera, kRes, kRes, Footprint::paper);
     const CullingHints hints{s->camera->eye(), s->camera->tan_spread()};
     for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) s->accels[k] = make_accel(k, s->scene, hints);
   }

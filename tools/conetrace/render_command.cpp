@@ -77,7 +77,7 @@ void parse_pixel(const std::string& s, int* x, int* y) {
 // built: the scene (already loaded), the accelerator, the film with its AOVs (twice: the
 // EXR writer's copy; one more channel set while Warnock adds its own), the PNG's display
 // encoding, and what the libraries map at start-up.
-void check_render_memory(const Scene& scene, AccelKind kind, const CameraModel& camera, bool film_needed,
+void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed,
                          bool warnock, bool png, uint64_t limit) {
   constexpr uint64_t kLibraries = uint64_t{160} << 20;
   const uint64_t pixels =
@@ -281,7 +281,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   for (const std::string& mesh : scene.mesh_files) inputs.push_back({"the scene's mesh", mesh});
   if (inputs.size() > 1) check_no_aliases(inputs, output_paths);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
-  const CameraModel camera = make_camera(scene, o);
+  const Camera camera = make_camera(scene, o);
   if (static_cast<long long>(camera.width()) * camera.height() > kMaxImagePixels) {
     // --res is checked when parsed: this is the scene's own resolution.
     const std::string message = "the scene's resolution " + std::to_string(camera.width()) + "x" +
