@@ -31,8 +31,10 @@ class Scanner {
     throw Problem{{{f_.path, tok_.end_line(), tok_.end_col()}, std::move(msg),
                    io::line_at(f_.data, tok_.end_offset())}};
   }
-  [[noreturn]] void fail_file(std::string msg) const {
-    throw Problem{{{f_.path, 0, 0}, std::move(msg), {}}};
+  // For what the whole file lacks: at its end (1:1 when it is empty).
+  [[noreturn]] void fail_at_end_of_file(std::string msg) const {
+    const SourceLoc end = io::end_of_file(f_);
+    throw Problem{{end, std::move(msg), io::line_number_text(f_.data, end.line, end.col)}};
   }
 
   // The next token of the current line (false at the line's end).
@@ -77,6 +79,7 @@ class Scanner {
     int size = 0;        // bytes of the scalar or of the list's items
     int count_size = 0;  // > 0 for a list: bytes of its count
     bool is_float = false, count_is_float = false;
+    Token declared;  // its name in the header: binary data has no lines to point at
   };
   struct Element {
     std::string name;
@@ -89,13 +92,13 @@ class Scanner {
   uint64_t vertices_ = 0, faces_ = 0, corners_ = 0;
 
  private:
-  void off_binary(size_t data_start);
+  void off_binary(const Token& header, size_t data_start);
 };
 
 // OBJ is line-based: a statement is a keyword and the rest of its line.
 void Scanner::obj() {
   static const char* kIgnored[] = {
-      "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech",
+      "vt", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech",
       "d_interp", "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg",
       "step", "bmat", "con", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp",
       "end", "bsp", "bzp", "cdc", "cdp", "res"};
@@ -114,6 +117,16 @@ void Scanner::obj() {
       }
       if (n < 3) fail(start, "a vertex (v) needs x y z, got " + std::to_string(n) + " numbers");
       ++vertices;
+    } else if (t.text == "vn") {
+      // Normals are not used (faces are flat), but a broken one is a broken file.
+      const Token start = t;
+      int n = 0;
+      while (same_line(t)) {
+        if (n == 3) fail(t, "a normal (vn) has 3 components (i j k); this is a 4th");
+        number(t, std::string(1, "ijk"[n]) + " component of the normal (vn)");
+        ++n;
+      }
+      if (n < 3) fail(start, "a normal (vn) needs i j k, got " + std::to_string(n) + " numbers");
     } else if (t.text == "f") {
       const Token start = t;
       long long n = 0;
@@ -152,15 +165,22 @@ void Scanner::obj() {
   if (max_index > vertices)
     fail(max_tok, "vertex index " + std::to_string(max_index) + " is out of range: the file has " +
                       std::to_string(vertices) + " vertices");
-  if (vertices == 0 || faces == 0)
-    fail_file(size() == 0 ? "the mesh file is empty" : "the mesh has no vertices or no faces");
+  if (size() == 0) fail_at_end_of_file("the mesh file is empty");
+  // Each face index was checked against the vertices read: faces imply vertices.
+  if (faces == 0)
+    fail_at_end_of_file("at end of file: the mesh has no faces" +
+                        (vertices == 0 ? std::string(" and no vertices")
+                         : vertices == 1 ? std::string(", only a vertex")
+                                         : ", only " + std::to_string(vertices) + " vertices"));
   vertices_ = static_cast<uint64_t>(vertices);
   faces_ = static_cast<uint64_t>(faces);
 }
 
 void Scanner::off() {
   Token t;
-  if (!peek(t)) fail_file("the mesh file is empty: expected an OFF header");
+  if (!peek(t))
+    fail_at_end_of_file(size() == 0 ? "the mesh file is empty: expected an OFF header"
+                                    : "at end of file: expected an OFF header");
   const Token header = t;
   bool colors = false, normals = false, texcoords = false;
   if (t.text.size() >= 3 && t.text.substr(t.text.size() - 3) == "OFF") {
@@ -173,7 +193,7 @@ void Scanner::off() {
     Token b;
     if (peek(b) && !b.first_on_line && b.text == "BINARY") {
       const size_t nl = f_.data.find('\n', b.offset);
-      return off_binary(nl == std::string::npos ? size() : nl + 1);  // CGAL reads the rest
+      return off_binary(header, nl == std::string::npos ? size() : nl + 1);  // CGAL reads the rest
     }
   }
   Token tv, tf, te;
@@ -243,9 +263,10 @@ void Scanner::off() {
 
 // Binary OFF (read by CGAL): the header's counts, big-endian int32, must fit the file
 // before CGAL sizes its arrays by them: a vertex takes 12 bytes (3 floats), a face at
-// least 16 (its count, 3 indices; then its colour count).
-void Scanner::off_binary(size_t pos) {
-  if (size() - pos < 12) fail_file("the binary OFF file ends in its header (vertex, face and edge counts)");
+// least 16 (its count, 3 indices; then its colour count). The counts follow the header
+// line in binary, so errors about them point at that line.
+void Scanner::off_binary(const Token& header, size_t pos) {
+  if (size() - pos < 12) fail(header, "the binary OFF file ends in its header (vertex, face and edge counts)");
   int32_t counts[3];
   for (int i = 0; i < 3; ++i) {
     const unsigned char* b = reinterpret_cast<const unsigned char*>(f_.data.data() + pos + 4 * i);
@@ -254,7 +275,7 @@ void Scanner::off_binary(size_t pos) {
   const uint64_t remaining = size() - pos - 12;
   if (counts[0] <= 0 || counts[1] <= 0 ||
       static_cast<uint64_t>(counts[0]) * 12 + static_cast<uint64_t>(counts[1]) * 16 > remaining)
-    fail_file("the binary OFF header declares " + std::to_string(counts[0]) + " vertices and " +
+    fail(header, "the binary OFF header declares " + std::to_string(counts[0]) + " vertices and " +
               std::to_string(counts[1]) + " faces, more than the " + std::to_string(remaining) +
               " bytes after it can hold (or none)");
   vertices_ = static_cast<uint64_t>(counts[0]);
@@ -275,7 +296,9 @@ static int ply_type_size(std::string_view t, bool& is_float) {
 
 void Scanner::ply() {
   Token t;
-  if (!next(t)) fail_file("the mesh file is empty: expected 'ply'");
+  if (!next(t))
+    fail_at_end_of_file(size() == 0 ? "the mesh file is empty: expected 'ply'"
+                                    : "at end of file: expected 'ply'");
   if (t.text != "ply") fail(t, "a PLY file starts with 'ply', got " + io::quote(t.text));
   if (!next(t) || t.text != "format") fail(t, "expected the 'format' line after 'ply'");
   Token fmt;
@@ -287,6 +310,7 @@ void Scanner::ply() {
                   "; expected ascii, binary_little_endian or binary_big_endian");
   skip_line();
   size_t data_start = 0;
+  Token end_header;
   for (;;) {
     if (!next(t)) fail_end("the file ends inside the PLY header: expected 'end_header'");
     if (t.text == "comment" || t.text == "obj_info") {
@@ -322,6 +346,7 @@ void Scanner::ply() {
       Token name;
       if (!same_line(name)) fail(t, "the property has no name");
       p.name = std::string(name.text);
+      p.declared = name;
       // CGAL's reader takes a vertex coordinate only as a float or a double (another type
       // makes it dereference a null pointer).
       if (elements_.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z") &&
@@ -331,6 +356,7 @@ void Scanner::ply() {
       elements_.back().props.push_back(std::move(p));
       skip_line();
     } else if (t.text == "end_header") {
+      end_header = t;
       const size_t nl = f_.data.find('\n', t.offset);
       data_start = nl == std::string_view::npos ? size() : nl + 1;
       break;
@@ -339,10 +365,14 @@ void Scanner::ply() {
                   "; expected comment, element, property or end_header");
     }
   }
-  long long nv = -1;
+  const Element* vertex = nullptr;
   for (const Element& e : elements_)
-    if (e.name == "vertex") nv = e.count;
-  if (nv <= 0) fail_file("the PLY file has no vertex element (or no vertices)");
+    if (e.name == "vertex") vertex = &e;
+  if (!vertex) fail(end_header, "the PLY header ends without a vertex element");
+  const long long nv = vertex->count;
+  if (nv == 0)
+    throw Problem{{{f_.path, vertex->line, 0}, "the PLY file has no vertices (element 'vertex' 0)",
+                   io::line_number_text(f_.data, vertex->line, 0)}};
   vertices_ = static_cast<uint64_t>(nv);
   for (const Element& e : elements_)
     if (e.name == "face") faces_ = static_cast<uint64_t>(e.count);
@@ -423,28 +453,29 @@ void Scanner::ply_binary(size_t pos, bool big) {
   const size_t n = size();
   for (const Element& e : elements_) {
     for (long long r = 0; r < e.count; ++r) {
-      auto where = [&] {
+      auto where = [&](const Property& p) {
         return "element '" + e.name + "' row " + std::to_string(r + 1) + " of " +
-               std::to_string(e.count) + " (byte " + std::to_string(pos) + ")";
+               std::to_string(e.count) + " (binary data at byte " + std::to_string(pos) +
+               "; the line shown declares property '" + p.name + "')";
       };
       for (const Property& p : e.props) {
         if (!p.count_size) {
-          if (n - pos < static_cast<size_t>(p.size)) fail_file("the file ends in " + where());
+          if (n - pos < static_cast<size_t>(p.size)) fail(p.declared, "the file ends in " + where(p));
           if (p.is_float) {
             const double v = p.size == 4 ? read_scalar<float>(d + pos, big) : read_scalar<double>(d + pos, big);
-            if (!std::isfinite(v)) fail_file(p.name + " is not finite in " + where());
+            if (!std::isfinite(v)) fail(p.declared, p.name + " is not finite in " + where(p));
           }
           pos += static_cast<size_t>(p.size);
           continue;
         }
-        if (n - pos < static_cast<size_t>(p.count_size)) fail_file("the file ends in " + where());
+        if (n - pos < static_cast<size_t>(p.count_size)) fail(p.declared, "the file ends in " + where(p));
         const double k = read_count(d + pos, p.count_size, p.count_is_float, big);
         if (!(k >= 0 && k <= kMaxPolygonVertices))
-          fail_file("absurd list count in " + where());
+          fail(p.declared, "absurd list count in " + where(p));
         pos += static_cast<size_t>(p.count_size);
         if (e.name == "face") corners_ += static_cast<uint64_t>(k);
         const size_t bytes = static_cast<size_t>(k) * static_cast<size_t>(p.size);
-        if (n - pos < bytes) fail_file("the file ends in " + where());
+        if (n - pos < bytes) fail(p.declared, "the file ends in " + where(p));
         pos += bytes;
       }
     }

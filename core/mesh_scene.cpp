@@ -88,8 +88,12 @@ void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
                                              " needed a fan: self-intersecting or very large"
                                        : std::string()) +
                              ")");
-  if (kept == 0)
+  if (kept == 0 && soup.face_lines.empty())
     io::fail({file.path, 0, 0}, "every face of the mesh is degenerate (zero area)");
+  if (kept == 0)
+    io::fail({file.path, soup.face_lines[0], 0},
+             "every face of the mesh is degenerate (zero area); this is the first",
+             io::line_number_text(file.data, soup.face_lines[0], 0));
 }
 
 Scene load_mesh_scene(const std::string& path, const SceneLoadOptions& options) {

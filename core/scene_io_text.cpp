@@ -190,6 +190,18 @@ SourceLine line_number_text(std::string_view data, int line, int col) {
   return line_at(data, std::min(line_end, pos + static_cast<size_t>(std::max(col - 1, 0))));
 }
 
+SourceLoc end_of_file(const TextFile& file) {
+  const std::string_view d = file.data;
+  size_t end = d.size();
+  if (end > 0 && d[end - 1] == '\n') --end;
+  if (end > 0 && d[end - 1] == '\r') --end;
+  const size_t nl_before = end == 0 ? std::string_view::npos : d.rfind('\n', end - 1);
+  const size_t line_start = nl_before == std::string_view::npos ? 0 : nl_before + 1;
+  const auto lines_before = std::count(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(line_start), '\n');
+  const auto clamp = [](size_t n) { return static_cast<int>(std::min<size_t>(n, INT32_MAX)); };
+  return {file.path, clamp(static_cast<size_t>(lines_before) + 1), clamp(end - line_start + 1)};
+}
+
 std::string join_names(const std::vector<std::string>& names) {
   std::string s;
   for (size_t i = 0; i < names.size(); ++i) {

@@ -52,6 +52,12 @@ SourceLine line_at(std::string_view data, std::size_t offset);
 // of the file: error paths only.
 SourceLine line_number_text(std::string_view data, int line, int col);
 
+// Where the file ends: just after its last character (a final newline ends the last line
+// rather than starting another), 1:1 when the file is empty. Errors about what the whole
+// file lacks ("no view in the file") point here and say "at end of file", as a compiler
+// does for a missing closing brace. Scans the whole file: error paths only.
+SourceLoc end_of_file(const TextFile& file);
+
 // "a, b, c" for an error that lists the valid names.
 std::string join_names(const std::vector<std::string>& names);
 // The closest name by edit distance when it is close enough to be a likely typo, else "".

@@ -437,7 +437,11 @@ Scene NffReader::read() {
     sink_.error(whole, file_.data.empty() ? "the file is empty: expected NFF entities"
                                           : "the file has only comments: expected NFF entities");
   } else if (!view_line_ && !sink_.any()) {
-    sink_.error(whole, "no view (v) in the file; NFF requires one before the objects");
+    // Reached only when the file has no object either (each object reports the missing
+    // view itself), so the end of the file is where the view was still awaited.
+    const SourceLoc end = io::end_of_file(file_);
+    sink_.error(end, "at end of file: no view (v) in the file; NFF requires one before the objects",
+                io::line_number_text(file_.data, end.line, end.col));
   }
   sink_.throw_if_any();
 

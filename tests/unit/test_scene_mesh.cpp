@@ -130,5 +130,51 @@ TEST(MeshErrors, EmptyAndMissing) {
   EXPECT_CONTAINS(load_error(data_path("cube.obj"), o), "mesh files have no parameters");
 }
 
+// What the whole file lacks is reported where the file ends ("at end of file"), 1:1 when it
+// is empty; a binary PLY's bad value at the header line that declares its property.
+TEST(MeshErrors, WholeFileProblemsHaveALine) {
+  EXPECT_CONTAINS(load_error(test::write_file("empty2.obj", "")),
+                  "empty2.obj:1:1: error: the mesh file is empty");
+  EXPECT_CONTAINS(load_error(test::write_file("empty2.off", "")), "empty2.off:1:1: error: the mesh file is empty");
+  EXPECT_CONTAINS(load_error(test::write_file("empty2.ply", "")), "empty2.ply:1:1: error: the mesh file is empty");
+  EXPECT_CONTAINS(load_error(test::write_file("vertex_only.obj", "v 0 0 0\n")),
+                  "vertex_only.obj:1:8: error: at end of file: the mesh has no faces, only a vertex");
+  EXPECT_CONTAINS(load_error(test::write_file("comment_only.obj", "# nothing\n\n")),
+                  "comment_only.obj:2:1: error: at end of file: the mesh has no faces and no vertices");
+  EXPECT_CONTAINS(load_error(test::write_file("comment_only.off", "# nothing")),
+                  "comment_only.off:1:10: error: at end of file: expected an OFF header");
+  EXPECT_CONTAINS(load_error(test::write_file("no_vertex_element.ply",
+                                              "ply\nformat ascii 1.0\nelement face 0\nend_header\n")),
+                  "no_vertex_element.ply:4:1: error: the PLY header ends without a vertex element");
+  EXPECT_CONTAINS(load_error(test::write_file("short_header.off", std::string("OFF BINARY\n\0\0\0\1", 15))),
+                  "short_header.off:1:1: error: the binary OFF file ends in its header");
+  EXPECT_CONTAINS(load_error(test::write_file("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n")),
+                  "flat.obj:4: error: every face of the mesh is degenerate (zero area)");
+
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nend_header\n";
+  const size_t data = ply.size();
+  const float xyz[9] = {0, 0, 0, std::nanf(""), 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  const std::string e = load_error(test::write_file("nan_binary.ply", ply));
+  EXPECT_CONTAINS(e, "nan_binary.ply:4:16: error: x is not finite in element 'vertex' row 2 of 3 "
+                     "(binary data at byte " + std::to_string(data + 12) +
+                         "; the line shown declares property 'x')\n    property float x\n"
+                         "                   ^");
+  EXPECT_CONTAINS(load_error(data_path("truncated_binary.ply")), "truncated_binary.ply:");
+}
+
+TEST(MeshErrors, ObjNormalsAreChecked) {
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_CONTAINS(load_error(test::write_file("inf_normal.obj", head + "vn 0 -inf 1\nf 1 2 3\n")),
+                  "inf_normal.obj:4:6: error: expected a number for the j component of the normal "
+                  "(vn), got '-inf', which is not finite");
+  EXPECT_CONTAINS(load_error(test::write_file("short_normal.obj", head + "vn 0 1\nf 1 2 3\n")),
+                  "short_normal.obj:4:1: error: a normal (vn) needs i j k, got 2 numbers");
+  EXPECT_CONTAINS(load_error(test::write_file("long_normal.obj", head + "vn 0 0 1 1\nf 1 2 3\n")),
+                  "long_normal.obj:4:10: error: a normal (vn) has 3 components");
+  EXPECT_EQ(load_scene(test::write_file("normal.obj", head + "vn 0 0 1\nf 1 2 3\n")).polygons.size(), 1u);
+}
+
 }  // namespace
 }  // namespace ct

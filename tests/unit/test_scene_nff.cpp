@@ -258,6 +258,9 @@ TEST(NffErrors, ViewRules) {
   EXPECT_CONTAINS(k, "expected the 'at' keyword");
   EXPECT_EQ(k.find("before the view"), std::string::npos) << k;  // no cascade
   EXPECT_CONTAINS(load_error(write_file("noview.nff", "s 0 0 0 1\n")), "before the view");
+  // Without objects, the view is still missing where the file ends.
+  EXPECT_CONTAINS(load_error(write_file("noview2.nff", "b 0 0 0\nl 1 1 1\n# end\n")),
+                  "noview2.nff:3:6: error: at end of file: no view (v) in the file");
   EXPECT_CONTAINS(nff_error("second.nff", "s 0 0 0 1\nv\n"),
                   "second.nff:9:1: error: a second view (v); the first is at line 1");
   EXPECT_CONTAINS(nff_error("latelight.nff", "s 0 0 0 1\nl 1 1 1\n"),
