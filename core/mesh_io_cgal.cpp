@@ -66,21 +66,12 @@ uint64_t mesh_memory_estimate(const MeshScan& s) {
   return cgal + ours + scene;
 }
 
-}  // namespace
-
-PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, uint64_t max_bytes) {
-  const SourceLoc where{file.path, 0, 0};
-  MeshScan scan = scan_mesh_file(file, ext);
-  if (scan.problem) throw SceneError({*scan.problem});
-  const uint64_t needed = mesh_memory_estimate(scan);
-  if (needed > max_bytes)
-    io::fail(where, "the mesh (" + std::to_string(scan.vertices) + " vertices, " + std::to_string(scan.faces) +
-                        " faces) " + over_memory_limit(needed, "reading it into the scene", max_bytes));
-
-  std::vector<Kernel::Point_3> points;
-  std::vector<std::vector<std::size_t>> faces;
+// CGAL's reader for `ext` over the bytes in memory. On failure, `said` is what CGAL gave
+// as the reason (an exception's text, what it wrote to std::cerr) on one line, cut short.
+bool read_with_cgal(const io::TextFile& file, const std::string& ext,
+                    std::vector<Kernel::Point_3>& points,
+                    std::vector<std::vector<std::size_t>>& faces, std::string& said) {
   bool ok = false;
-  std::string said;
   {
     MemoryBuf buf(file.data.data(), file.data.size());
     std::istream in(&buf);
@@ -100,7 +91,24 @@ PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, 
   for (char& c : said)
     if (c == '\n') c = ';';
   if (said.size() > 200) said = said.substr(0, 200) + "...";
-  if (!ok)
+  return ok;
+}
+
+}  // namespace
+
+PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, uint64_t max_bytes) {
+  const SourceLoc where{file.path, 0, 0};
+  MeshScan scan = scan_mesh_file(file, ext);
+  if (scan.problem) throw SceneError({*scan.problem});
+  const uint64_t needed = mesh_memory_estimate(scan);
+  if (needed > max_bytes)
+    io::fail(where, "the mesh (" + std::to_string(scan.vertices) + " vertices, " + std::to_string(scan.faces) +
+                        " faces) " + over_memory_limit(needed, "reading it into the scene", max_bytes));
+
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> faces;
+  std::string said;
+  if (!read_with_cgal(file, ext, points, faces, said))
     io::fail(where, "CGAL could not read the mesh" +
                         (said.empty() ? std::string(" (it gave no reason)") : ": " + said));
 

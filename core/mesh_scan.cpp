@@ -24,12 +24,45 @@ class Scanner {
  public:
   explicit Scanner(const io::TextFile& f) : f_(f), tok_(f.data) {}
 
+  void obj();
+  void off();
+  void ply();
+
+  // What the scan found (read also after a problem: the counts so far).
+  std::vector<int> face_lines_;
+  uint64_t vertices_ = 0, faces_ = 0, corners_ = 0;
+
+ private:
+  struct Property {
+    std::string name;
+    int size = 0;        // bytes of the scalar or of the list's items
+    int count_size = 0;  // > 0 for a list: bytes of its count
+    bool is_float = false, count_is_float = false;
+    Token declared;  // its name in the header: binary data has no lines to point at
+  };
+  struct Element {
+    std::string name;
+    long long count = 0;
+    int line = 0;
+    std::vector<Property> props;
+  };
+  // An OBJ file's counts so far: indices are checked against them as faces come.
+  struct ObjCounts {
+    long long vertices = 0, faces = 0;
+    long long max_index = 0;
+    Token max_tok;  // where max_index is
+  };
+
   [[noreturn]] void fail(const Token& t, std::string msg) const {
     throw Problem{{{f_.path, t.line, t.col}, std::move(msg), io::line_at(f_.data, t.offset)}};
   }
   [[noreturn]] void fail_end(std::string msg) const {
     throw Problem{{{f_.path, tok_.end_line(), tok_.end_col()}, std::move(msg),
                    io::line_at(f_.data, tok_.end_offset())}};
+  }
+  // At a header line as a whole (no column).
+  [[noreturn]] void fail_line(int line, std::string msg) const {
+    throw Problem{{{f_.path, line, 0}, std::move(msg), io::line_number_text(f_.data, line, 0)}};
   }
   // For what the whole file lacks: at its end (1:1 when it is empty).
   [[noreturn]] void fail_at_end_of_file(std::string msg) const {
@@ -64,35 +97,29 @@ class Scanner {
   }
   size_t size() const { return f_.data.size(); }
 
-  void obj();
-  void off();
-  void ply();
+  void obj_vertex(const Token& start);
+  void obj_normal(const Token& start);
+  void obj_face(const Token& start, ObjCounts& counts);
 
- private:
-  void ply_binary(size_t data_start, bool big_endian);
+  void off_vertices(long long count, int extra_values, const Token& header);
+  void off_faces(long long count, long long vertices, const Token& header);
+  void off_binary(const Token& header, size_t data_start);
+
+  bool ply_format();  // true for ASCII; sets big_endian_
+  size_t ply_header();  // the offset where the data starts
+  void ply_element(const Token& start);
+  void ply_property(const Token& start);
+  long long ply_vertex_count(const Token& end_header);
+  void ply_check_row_counts(size_t data_start, bool ascii) const;
+  void ply_ascii(long long vertices);
+  void ply_ascii_list(const Property& p, const Token& count, bool face_indices,
+                      long long vertices, const std::string& where);
+  void ply_binary(size_t data_start);
+
   const io::TextFile& f_;
   nff::Tokenizer tok_;
-
- public:
-  struct Property {
-    std::string name;
-    int size = 0;        // bytes of the scalar or of the list's items
-    int count_size = 0;  // > 0 for a list: bytes of its count
-    bool is_float = false, count_is_float = false;
-    Token declared;  // its name in the header: binary data has no lines to point at
-  };
-  struct Element {
-    std::string name;
-    long long count = 0;
-    int line = 0;
-    std::vector<Property> props;
-  };
   std::vector<Element> elements_;
-  std::vector<int> face_lines_;
-  uint64_t vertices_ = 0, faces_ = 0, corners_ = 0;
-
- private:
-  void off_binary(const Token& header, size_t data_start);
+  bool big_endian_ = false;
 };
 
 // OBJ is line-based: a statement is a keyword and the rest of its line.
@@ -102,57 +129,16 @@ void Scanner::obj() {
       "d_interp", "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg",
       "step", "bmat", "con", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp",
       "end", "bsp", "bzp", "cdc", "cdp", "res"};
-  long long vertices = 0, faces = 0;
-  long long max_index = 0;
-  Token max_tok;
+  ObjCounts counts;
   Token t;
   while (next(t)) {
     if (t.text == "v") {
-      const Token start = t;
-      int n = 0;
-      while (same_line(t)) {
-        number(t, n < 3 ? std::string("xyz")[static_cast<size_t>(n)] + std::string(" coordinate")
-                        : std::string("vertex value"));
-        ++n;
-      }
-      if (n < 3) fail(start, "a vertex (v) needs x y z, got " + std::to_string(n) + " numbers");
-      ++vertices;
+      obj_vertex(t);
+      ++counts.vertices;
     } else if (t.text == "vn") {
-      // Normals are not used (faces are flat), but a broken one is a broken file.
-      const Token start = t;
-      int n = 0;
-      while (same_line(t)) {
-        if (n == 3) fail(t, "a normal (vn) has 3 components (i j k); this is a 4th");
-        number(t, std::string(1, "ijk"[n]) + " component of the normal (vn)");
-        ++n;
-      }
-      if (n < 3) fail(start, "a normal (vn) needs i j k, got " + std::to_string(n) + " numbers");
+      obj_normal(t);
     } else if (t.text == "f") {
-      const Token start = t;
-      long long n = 0;
-      while (same_line(t)) {
-        // "i", "i/j", "i//k" or "i/j/k": only the vertex index i matters here.
-        const std::string_view ref = t.text.substr(0, t.text.find('/'));
-        Token it = t;
-        it.text = ref;
-        const long long i = integer(it, "vertex index of face corner " + std::to_string(n + 1));
-        if (i == 0) fail(t, "OBJ vertex indices start at 1; got 0");
-        // i < -vertices, not -i > vertices: -i overflows for the most negative index.
-        if (i < 0 && i < -vertices)
-          fail(t, "the relative vertex index " + std::to_string(i) + " reaches before the first "
-                  "vertex (only " + std::to_string(vertices) + " defined so far)");
-        if (i > max_index) {
-          max_index = i;
-          max_tok = t;
-        }
-        ++n;
-        if (n > kMaxPolygonVertices)
-          fail(start, "a face with more than " + std::to_string(kMaxPolygonVertices) + " vertices");
-      }
-      if (n < 3) fail(start, "a face (f) needs at least 3 vertices, got " + std::to_string(n));
-      ++faces;
-      corners_ += static_cast<uint64_t>(n);
-      face_lines_.push_back(start.line);
+      obj_face(t, counts);
     } else {
       bool ignored = false;
       for (const char* k : kIgnored) ignored = ignored || t.text == k;
@@ -162,20 +148,75 @@ void Scanner::obj() {
       skip_line();
     }
   }
-  if (max_index > vertices)
-    fail(max_tok, "vertex index " + std::to_string(max_index) + " is out of range: the file has " +
-                      std::to_string(vertices) + " vertices");
+  if (counts.max_index > counts.vertices)
+    fail(counts.max_tok, "vertex index " + std::to_string(counts.max_index) +
+                             " is out of range: the file has " + std::to_string(counts.vertices) +
+                             " vertices");
   if (size() == 0) fail_at_end_of_file("the mesh file is empty");
   // Each face index was checked against the vertices read: faces imply vertices.
-  if (faces == 0)
+  if (counts.faces == 0)
     fail_at_end_of_file("at end of file: the mesh has no faces" +
-                        (vertices == 0 ? std::string(" and no vertices")
-                         : vertices == 1 ? std::string(", only a vertex")
-                                         : ", only " + std::to_string(vertices) + " vertices"));
-  vertices_ = static_cast<uint64_t>(vertices);
-  faces_ = static_cast<uint64_t>(faces);
+                        (counts.vertices == 0 ? std::string(" and no vertices")
+                         : counts.vertices == 1
+                             ? std::string(", only a vertex")
+                             : ", only " + std::to_string(counts.vertices) + " vertices"));
+  vertices_ = static_cast<uint64_t>(counts.vertices);
+  faces_ = static_cast<uint64_t>(counts.faces);
 }
 
+void Scanner::obj_vertex(const Token& start) {
+  Token t;
+  int n = 0;
+  while (same_line(t)) {
+    number(t, n < 3 ? std::string("xyz")[static_cast<size_t>(n)] + std::string(" coordinate")
+                    : std::string("vertex value"));
+    ++n;
+  }
+  if (n < 3) fail(start, "a vertex (v) needs x y z, got " + std::to_string(n) + " numbers");
+}
+
+// Normals are not used (faces are flat), but a broken one is a broken file.
+void Scanner::obj_normal(const Token& start) {
+  Token t;
+  int n = 0;
+  while (same_line(t)) {
+    if (n == 3) fail(t, "a normal (vn) has 3 components (i j k); this is a 4th");
+    number(t, std::string(1, "ijk"[n]) + " component of the normal (vn)");
+    ++n;
+  }
+  if (n < 3) fail(start, "a normal (vn) needs i j k, got " + std::to_string(n) + " numbers");
+}
+
+void Scanner::obj_face(const Token& start, ObjCounts& counts) {
+  Token t;
+  long long n = 0;
+  while (same_line(t)) {
+    // "i", "i/j", "i//k" or "i/j/k": only the vertex index i matters here.
+    const std::string_view ref = t.text.substr(0, t.text.find('/'));
+    Token it = t;
+    it.text = ref;
+    const long long i = integer(it, "vertex index of face corner " + std::to_string(n + 1));
+    if (i == 0) fail(t, "OBJ vertex indices start at 1; got 0");
+    // i < -vertices, not -i > vertices: -i overflows for the most negative index.
+    if (i < 0 && i < -counts.vertices)
+      fail(t, "the relative vertex index " + std::to_string(i) + " reaches before the first "
+              "vertex (only " + std::to_string(counts.vertices) + " defined so far)");
+    if (i > counts.max_index) {
+      counts.max_index = i;
+      counts.max_tok = t;
+    }
+    ++n;
+    if (n > kMaxPolygonVertices)
+      fail(start, "a face with more than " + std::to_string(kMaxPolygonVertices) + " vertices");
+  }
+  if (n < 3) fail(start, "a face (f) needs at least 3 vertices, got " + std::to_string(n));
+  ++counts.faces;
+  corners_ += static_cast<uint64_t>(n);
+  face_lines_.push_back(start.line);
+}
+
+// The header ("OFF", "COFF", "NOFF", "STOFF"... or none) and its counts, then the vertices
+// and faces; a binary OFF only has its counts checked (CGAL reads the rest).
 void Scanner::off() {
   Token t;
   if (!peek(t))
@@ -193,7 +234,7 @@ void Scanner::off() {
     Token b;
     if (peek(b) && !b.first_on_line && b.text == "BINARY") {
       const size_t nl = f_.data.find('\n', b.offset);
-      return off_binary(header, nl == std::string::npos ? size() : nl + 1);  // CGAL reads the rest
+      return off_binary(header, nl == std::string::npos ? size() : nl + 1);
     }
   }
   Token tv, tf, te;
@@ -212,10 +253,19 @@ void Scanner::off() {
     fail(tv, "the header declares " + std::string(tv.text) + " vertices and " +
                  std::string(tf.text) + " faces, more than a " + std::to_string(size()) +
                  "-byte file can hold");
-  const int extra_max = 3 * normals + 4 * colors + 2 * texcoords;
-  for (long long i = 0; i < nv; ++i) {
+  off_vertices(nv, 3 * normals + 4 * colors + 2 * texcoords, header);
+  off_faces(nf, nv, header);
+  if (nv == 0 || nf == 0) fail(tv, "the mesh has no vertices or no faces");
+  vertices_ = static_cast<uint64_t>(nv);
+  faces_ = static_cast<uint64_t>(nf);
+}
+
+// Each vertex on its line: x y z, then at most `extra_values` + 4 more numbers.
+void Scanner::off_vertices(long long count, int extra_values, const Token& header) {
+  Token t;
+  for (long long i = 0; i < count; ++i) {
     if (!next(t))
-      fail_end("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
+      fail_end("the file ends after " + std::to_string(i) + " of " + std::to_string(count) +
                " vertices (header at line " + std::to_string(header.line) + ")");
     const Token start = t;
     number(t, "x coordinate of vertex " + std::to_string(i));
@@ -226,12 +276,17 @@ void Scanner::off() {
     int extra = 0;
     while (same_line(t)) {
       number(t, "value of vertex " + std::to_string(i));
-      if (++extra > extra_max + 4) fail(t, "too many values on the line of vertex " + std::to_string(i));
+      if (++extra > extra_values + 4) fail(t, "too many values on the line of vertex " + std::to_string(i));
     }
   }
-  for (long long i = 0; i < nf; ++i) {
+}
+
+// Each face on its line: its vertex count k, k indices, then up to 4 colour values.
+void Scanner::off_faces(long long count, long long vertices, const Token& header) {
+  Token t;
+  for (long long i = 0; i < count; ++i) {
     if (!next(t))
-      fail_end("the file ends after " + std::to_string(i) + " of " + std::to_string(nf) +
+      fail_end("the file ends after " + std::to_string(i) + " of " + std::to_string(count) +
                " faces (header at line " + std::to_string(header.line) + ")");
     const long long k = integer(t, "vertex count of face " + std::to_string(i));
     face_lines_.push_back(t.line);
@@ -246,9 +301,9 @@ void Scanner::off() {
         fail(start, "face " + std::to_string(i) + " lists fewer than its " + std::to_string(k) +
                         " vertex indices on its line");
       const long long idx = integer(t, "vertex index of face " + std::to_string(i));
-      if (idx < 0 || idx >= nv)
+      if (idx < 0 || idx >= vertices)
         fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." +
-                    std::to_string(nv - 1));
+                    std::to_string(vertices - 1));
     }
     int extra = 0;
     while (same_line(t)) {
@@ -256,9 +311,6 @@ void Scanner::off() {
       if (++extra > 4) fail(t, "too many values on the line of face " + std::to_string(i));
     }
   }
-  if (nv == 0 || nf == 0) fail(tv, "the mesh has no vertices or no faces");
-  vertices_ = static_cast<uint64_t>(nv);
-  faces_ = static_cast<uint64_t>(nf);
 }
 
 // Binary OFF (read by CGAL): the header's counts, big-endian int32, must fit the file
@@ -294,7 +346,18 @@ static int ply_type_size(std::string_view t, bool& is_float) {
   return 0;
 }
 
+// The header (format, elements and their properties), the counts it declares against the
+// file's size, then the rows: ASCII ones token by token, binary ones by their sizes.
 void Scanner::ply() {
+  const bool ascii = ply_format();
+  const size_t data_start = ply_header();
+  ply_check_row_counts(data_start, ascii);
+  if (ascii) ply_ascii(static_cast<long long>(vertices_));
+  else ply_binary(data_start);
+}
+
+// "ply" and the format line.
+bool Scanner::ply_format() {
   Token t;
   if (!next(t))
     fail_at_end_of_file(size() == 0 ? "the mesh file is empty: expected 'ply'"
@@ -304,81 +367,97 @@ void Scanner::ply() {
   Token fmt;
   if (!same_line(fmt)) fail(t, "the format line needs ascii, binary_little_endian or binary_big_endian");
   const bool ascii = fmt.text == "ascii";
-  const bool big = fmt.text == "binary_big_endian";
-  if (!ascii && !big && fmt.text != "binary_little_endian")
+  big_endian_ = fmt.text == "binary_big_endian";
+  if (!ascii && !big_endian_ && fmt.text != "binary_little_endian")
     fail(fmt, "unknown PLY format " + io::quote(fmt.text) +
                   "; expected ascii, binary_little_endian or binary_big_endian");
   skip_line();
-  size_t data_start = 0;
-  Token end_header;
+  return ascii;
+}
+
+// The header's lines up to end_header; sets the vertex and face counts.
+size_t Scanner::ply_header() {
+  Token t;
   for (;;) {
     if (!next(t)) fail_end("the file ends inside the PLY header: expected 'end_header'");
     if (t.text == "comment" || t.text == "obj_info") {
       skip_line();
     } else if (t.text == "element") {
-      Element e;
-      Token name, count;
-      if (!same_line(name) || !same_line(count)) fail(t, "expected 'element <name> <count>'");
-      e.name = std::string(name.text);
-      e.count = integer(count, "count of element '" + e.name + "'");
-      e.line = t.line;
-      if (e.count < 0) fail(count, "a negative element count");
-      elements_.push_back(std::move(e));
-      skip_line();
+      ply_element(t);
     } else if (t.text == "property") {
-      if (elements_.empty()) fail(t, "a property before any element");
-      Property p;
-      Token type;
-      if (!same_line(type)) fail(t, "expected 'property <type> <name>'");
-      if (type.text == "list") {
-        Token ct, it;
-        if (!same_line(ct) || !same_line(it)) fail(t, "expected 'property list <count type> <item type> <name>'");
-        p.count_size = ply_type_size(ct.text, p.count_is_float);
-        if (!p.count_size) fail(ct, "unknown PLY type " + io::quote(ct.text));
-        p.size = ply_type_size(it.text, p.is_float);
-        if (!p.size) fail(it, "unknown PLY type " + io::quote(it.text));
-      } else {
-        p.size = ply_type_size(type.text, p.is_float);
-        if (!p.size)
-          fail(type, "unknown PLY type " + io::quote(type.text) +
-                         "; expected char, uchar, short, ushort, int, uint, float, double or list");
-      }
-      Token name;
-      if (!same_line(name)) fail(t, "the property has no name");
-      p.name = std::string(name.text);
-      p.declared = name;
-      // CGAL's reader takes a vertex coordinate only as a float or a double (another type
-      // makes it dereference a null pointer).
-      if (elements_.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z") &&
-          (p.count_size || !p.is_float))
-        fail(name, "vertex coordinate '" + p.name + "' must be a float or a double property, got " +
-                       io::quote(type.text));
-      elements_.back().props.push_back(std::move(p));
-      skip_line();
+      ply_property(t);
     } else if (t.text == "end_header") {
-      end_header = t;
-      const size_t nl = f_.data.find('\n', t.offset);
-      data_start = nl == std::string_view::npos ? size() : nl + 1;
       break;
     } else {
       fail(t, "unknown PLY header line " + io::quote(t.text) +
                   "; expected comment, element, property or end_header");
     }
   }
+  vertices_ = static_cast<uint64_t>(ply_vertex_count(t));
+  for (const Element& e : elements_)
+    if (e.name == "face") faces_ = static_cast<uint64_t>(e.count);
+  const size_t nl = f_.data.find('\n', t.offset);
+  return nl == std::string_view::npos ? size() : nl + 1;
+}
+
+void Scanner::ply_element(const Token& start) {
+  Element e;
+  Token name, count;
+  if (!same_line(name) || !same_line(count)) fail(start, "expected 'element <name> <count>'");
+  e.name = std::string(name.text);
+  e.count = integer(count, "count of element '" + e.name + "'");
+  e.line = start.line;
+  if (e.count < 0) fail(count, "a negative element count");
+  elements_.push_back(std::move(e));
+  skip_line();
+}
+
+void Scanner::ply_property(const Token& start) {
+  if (elements_.empty()) fail(start, "a property before any element");
+  Property p;
+  Token type;
+  if (!same_line(type)) fail(start, "expected 'property <type> <name>'");
+  if (type.text == "list") {
+    Token ct, it;
+    if (!same_line(ct) || !same_line(it)) fail(start, "expected 'property list <count type> <item type> <name>'");
+    p.count_size = ply_type_size(ct.text, p.count_is_float);
+    if (!p.count_size) fail(ct, "unknown PLY type " + io::quote(ct.text));
+    p.size = ply_type_size(it.text, p.is_float);
+    if (!p.size) fail(it, "unknown PLY type " + io::quote(it.text));
+  } else {
+    p.size = ply_type_size(type.text, p.is_float);
+    if (!p.size)
+      fail(type, "unknown PLY type " + io::quote(type.text) +
+                     "; expected char, uchar, short, ushort, int, uint, float, double or list");
+  }
+  Token name;
+  if (!same_line(name)) fail(start, "the property has no name");
+  p.name = std::string(name.text);
+  p.declared = name;
+  // CGAL's reader takes a vertex coordinate only as a float or a double (another type
+  // makes it dereference a null pointer).
+  if (elements_.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z") &&
+      (p.count_size || !p.is_float))
+    fail(name, "vertex coordinate '" + p.name + "' must be a float or a double property, got " +
+                   io::quote(type.text));
+  elements_.back().props.push_back(std::move(p));
+  skip_line();
+}
+
+// The count of the (last) vertex element, which must exist and be positive.
+long long Scanner::ply_vertex_count(const Token& end_header) {
   const Element* vertex = nullptr;
   for (const Element& e : elements_)
     if (e.name == "vertex") vertex = &e;
   if (!vertex) fail(end_header, "the PLY header ends without a vertex element");
-  const long long nv = vertex->count;
-  if (nv == 0)
-    throw Problem{{{f_.path, vertex->line, 0}, "the PLY file has no vertices (element 'vertex' 0)",
-                   io::line_number_text(f_.data, vertex->line, 0)}};
-  vertices_ = static_cast<uint64_t>(nv);
-  for (const Element& e : elements_)
-    if (e.name == "face") faces_ = static_cast<uint64_t>(e.count);
-  // A row takes at least one byte per value (two in ASCII): counts beyond that are lies.
-  // A row of no values still counts one byte, so that a huge count of empty rows is refused
-  // here instead of being read, each in no time, for hours.
+  if (vertex->count == 0) fail_line(vertex->line, "the PLY file has no vertices (element 'vertex' 0)");
+  return vertex->count;
+}
+
+// A row takes at least one byte per value (two in ASCII): counts beyond that are lies.
+// A row of no values still counts one byte, so that a huge count of empty rows is refused
+// here instead of being read, each in no time, for hours.
+void Scanner::ply_check_row_counts(size_t data_start, bool ascii) const {
   const size_t remaining = size() - data_start;
   for (const Element& e : elements_) {
     size_t row = 0;
@@ -386,12 +465,13 @@ void Scanner::ply() {
     if (ascii) row = 2 * e.props.size();
     row = std::max<size_t>(row, 1);
     if (static_cast<unsigned long long>(e.count) > remaining / row)
-      throw Problem{{{f_.path, e.line, 0},
-                     "element '" + e.name + "' declares " + std::to_string(e.count) +
-                         " rows, more than the rest of the file can hold",
-                     io::line_number_text(f_.data, e.line, 0)}};
+      fail_line(e.line, "element '" + e.name + "' declares " + std::to_string(e.count) +
+                            " rows, more than the rest of the file can hold");
   }
-  if (!ascii) return ply_binary(data_start, big);
+}
+
+void Scanner::ply_ascii(long long vertices) {
+  Token t;
   for (const Element& e : elements_) {
     const bool faces = e.name == "face";
     for (long long r = 0; r < e.count; ++r) {
@@ -402,25 +482,32 @@ void Scanner::ply() {
       for (const Property& p : e.props) {
         if (!next(t)) fail_end("the file ends in " + where + ": expected " + p.name);
         if (p.count_size) {
-          const long long k = integer(t, "list count of " + p.name + " in " + where);
-          if (k < 0 || k > kMaxPolygonVertices) fail(t, "absurd list count " + std::to_string(k) + " in " + where);
           const bool indices = faces && (p.name == "vertex_indices" || p.name == "vertex_index");
-          if (indices && k < 3) fail(t, "a face needs at least 3 vertices, got " + std::to_string(k));
-          if (indices) corners_ += static_cast<uint64_t>(k);
-          for (long long j = 0; j < k; ++j) {
-            if (!next(t)) fail_end("the file ends in " + where + ": expected item " + std::to_string(j + 1) + " of " + p.name);
-            if (indices) {
-              const long long idx = integer(t, "vertex index in " + where);
-              if (idx < 0 || idx >= nv)
-                fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." + std::to_string(nv - 1));
-            } else {
-              number(t, p.name + " in " + where);
-            }
-          }
+          ply_ascii_list(p, t, indices, vertices, where);
         } else {
           number(t, p.name + " in " + where);
         }
       }
+    }
+  }
+}
+
+// A list's items after its count; a face's vertex indices are checked against the vertices.
+void Scanner::ply_ascii_list(const Property& p, const Token& count, bool face_indices,
+                             long long vertices, const std::string& where) {
+  const long long k = integer(count, "list count of " + p.name + " in " + where);
+  if (k < 0 || k > kMaxPolygonVertices) fail(count, "absurd list count " + std::to_string(k) + " in " + where);
+  if (face_indices && k < 3) fail(count, "a face needs at least 3 vertices, got " + std::to_string(k));
+  if (face_indices) corners_ += static_cast<uint64_t>(k);
+  Token t;
+  for (long long j = 0; j < k; ++j) {
+    if (!next(t)) fail_end("the file ends in " + where + ": expected item " + std::to_string(j + 1) + " of " + p.name);
+    if (face_indices) {
+      const long long idx = integer(t, "vertex index in " + where);
+      if (idx < 0 || idx >= vertices)
+        fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." + std::to_string(vertices - 1));
+    } else {
+      number(t, p.name + " in " + where);
     }
   }
 }
@@ -448,7 +535,9 @@ static double read_count(const char* p, int size, bool is_float, bool big) {
   }
 }
 
-void Scanner::ply_binary(size_t pos, bool big) {
+// Every row's size, list counts in range and floats finite (CGAL would take NaN).
+void Scanner::ply_binary(size_t pos) {
+  const bool big = big_endian_;
   const char* d = f_.data.data();
   const size_t n = size();
   for (const Element& e : elements_) {

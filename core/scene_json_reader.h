@@ -88,6 +88,10 @@ class Reader {
   void read_lights(const json::Value& v);
   void read_shapes(const json::Value& v);  // scene_json_shapes.cpp
   void read_shape(const json::Value& v, const std::string& what);
+  void read_sphere(const json::Value& v, const std::string& what);
+  void read_plane(const json::Value& v, const std::string& what);
+  void read_polygon(const json::Value& v, const std::string& what, const std::string& index);
+  void read_cylinder_or_cone(const json::Value& v, const std::string& what, const std::string& type);
   void read_mesh(const json::Value& v, const std::string& what);
   void report_unused();
 

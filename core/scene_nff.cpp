@@ -81,12 +81,16 @@ class NffReader {
   void read_cone(const Token& start);
   void read_sphere(const Token& start);
   void read_polygon(const Token& start, bool patch);
+  // Its n vertices (with normals for a patch) onto the scene's arrays; none on an error.
+  void read_polygon_vertices(const Entity& e, long long n, bool patch);
   // The polygon just read (its vertices from `first` on) as triangles, with a warning.
   void split_polygon(const Token& start, const Entity& e, size_t first, bool patch);
 
   // Objects need the view and lights first (the spec's order) and a material.
   void begin_object(const Token& start);
   void resync(bool after_unknown);
+  // After the last entity: the summary warnings, the lights' SPD scaling, finalize().
+  Scene finish();
 
   const io::TextFile& file_;
   const SceneLoadOptions& options_;
@@ -306,6 +310,31 @@ void NffReader::read_polygon(const Token& start, bool patch) {
     scene_.normals.resize(scene_.vertices.size());
   }
   const size_t first = scene_.vertices.size();
+  read_polygon_vertices(e, n, patch);
+  const PolygonFate fate = polygon_fate(scene_.vertices.data() + first, static_cast<size_t>(n));
+  if (fate == PolygonFate::split_nonplanar) {
+    split_polygon(start, e, first, patch);
+    return;
+  }
+  if (fate == PolygonFate::drop_degenerate) {
+    if (degenerate_dropped_++ < kDegenerateWarningsShown)
+      scene_.warnings.push_back(loc(start).str() + ": dropped a degenerate " + e.noun +
+                                " (zero area)");
+    scene_.vertices.resize(first);
+    if (has_patch_normals_) scene_.normals.resize(first);
+    return;
+  }
+  Polygon p;
+  p.first = static_cast<uint32_t>(first);
+  p.count = static_cast<uint32_t>(n);
+  p.material = static_cast<uint32_t>(current_material_);
+  p.has_vertex_normals = patch;
+  scene_.polygons.push_back(p);
+  scene_.polygon_locs.push_back(loc(start));
+}
+
+void NffReader::read_polygon_vertices(const Entity& e, long long n, bool patch) {
+  const size_t first = scene_.vertices.size();
   try {
     for (long long i = 0; i < n; ++i) {
       Vec3 v;
@@ -334,26 +363,6 @@ void NffReader::read_polygon(const Token& start, bool patch) {
     if (has_patch_normals_) scene_.normals.resize(first);
     throw;
   }
-  const PolygonFate fate = polygon_fate(scene_.vertices.data() + first, static_cast<size_t>(n));
-  if (fate == PolygonFate::split_nonplanar) {
-    split_polygon(start, e, first, patch);
-    return;
-  }
-  if (fate == PolygonFate::drop_degenerate) {
-    if (degenerate_dropped_++ < kDegenerateWarningsShown)
-      scene_.warnings.push_back(loc(start).str() + ": dropped a degenerate " + e.noun +
-                                " (zero area)");
-    scene_.vertices.resize(first);
-    if (has_patch_normals_) scene_.normals.resize(first);
-    return;
-  }
-  Polygon p;
-  p.first = static_cast<uint32_t>(first);
-  p.count = static_cast<uint32_t>(n);
-  p.material = static_cast<uint32_t>(current_material_);
-  p.has_vertex_normals = patch;
-  scene_.polygons.push_back(p);
-  scene_.polygon_locs.push_back(loc(start));
 }
 
 void NffReader::split_polygon(const Token& start, const Entity& e, size_t first, bool patch) {
@@ -444,7 +453,10 @@ Scene NffReader::read() {
                 io::line_number_text(file_.data, end.line, end.col));
   }
   sink_.throw_if_any();
+  return finish();
+}
 
+Scene NffReader::finish() {
   if (degenerate_dropped_ > kDegenerateWarningsShown)
     scene_.warnings.push_back(*file_.path + ": dropped " + std::to_string(degenerate_dropped_) +
                               " degenerate polygons in all (the first " +
