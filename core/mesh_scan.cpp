@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/limits.h"
@@ -112,6 +113,7 @@ class Scanner {
   long long ply_vertex_count(const Token& end_header);
   void ply_check_row_counts(size_t data_start, bool ascii) const;
   void ply_ascii(long long vertices);
+  void ply_ascii_value(const Property& p, const Token& t, const std::string& where);
   void ply_ascii_list(const Property& p, const Token& count, bool face_indices,
                       long long vertices, const std::string& where);
   void ply_binary(size_t data_start);
@@ -485,11 +487,20 @@ void Scanner::ply_ascii(long long vertices) {
           const bool indices = faces && (p.name == "vertex_indices" || p.name == "vertex_index");
           ply_ascii_list(p, t, indices, vertices, where);
         } else {
-          number(t, p.name + " in " + where);
+          ply_ascii_value(p, t, where);
         }
       }
     }
   }
+}
+
+// A number CGAL can read as the property's type: a float beyond float's range makes its
+// stream fail, with no reason given.
+void Scanner::ply_ascii_value(const Property& p, const Token& t, const std::string& where) {
+  const double v = number(t, p.name + " in " + where);
+  if (p.is_float && p.size == 4 && !(std::fabs(v) <= std::numeric_limits<float>::max()))
+    fail(t, "expected a float for the " + p.name + " in " + where + ", got " + io::quote(t.text) +
+                ", beyond a float's range (the header declares it float)");
 }
 
 // A list's items after its count; a face's vertex indices are checked against the vertices.
@@ -507,7 +518,7 @@ void Scanner::ply_ascii_list(const Property& p, const Token& count, bool face_in
       if (idx < 0 || idx >= vertices)
         fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." + std::to_string(vertices - 1));
     } else {
-      number(t, p.name + " in " + where);
+      ply_ascii_value(p, t, where);
     }
   }
 }

@@ -441,16 +441,15 @@ Scene NffReader::read() {
     }
     check_scene_memory(scene_, file_.data.capacity(), options_.max_memory, loc(t));
   }
-  const SourceLoc whole{file_.path, 0, 0};
-  if (!any_entity) {
-    sink_.error(whole, file_.data.empty() ? "the file is empty: expected NFF entities"
-                                          : "the file has only comments: expected NFF entities");
-  } else if (!view_line_ && !sink_.any()) {
-    // Reached only when the file has no object either (each object reports the missing
-    // view itself), so the end of the file is where the view was still awaited.
+  // What the whole file lacks is reported where it ends. A missing view is reached only
+  // when the file has no object either (each object reports the missing view itself).
+  if (!any_entity || (!view_line_ && !sink_.any())) {
     const SourceLoc end = io::end_of_file(file_);
-    sink_.error(end, "at end of file: no view (v) in the file; NFF requires one before the objects",
-                io::line_number_text(file_.data, end.line, end.col));
+    const std::string problem =
+        any_entity ? "at end of file: no view (v) in the file; NFF requires one before the objects"
+        : file_.data.empty() ? "the file is empty: expected NFF entities"
+                             : "at end of file: the file has only comments: expected NFF entities";
+    sink_.error(end, problem, io::line_number_text(file_.data, end.line, end.col));
   }
   sink_.throw_if_any();
   return finish();

@@ -162,6 +162,14 @@ TEST(MeshErrors, WholeFileProblemsHaveALine) {
                          "; the line shown declares property 'x')\n    property float x\n"
                          "                   ^");
   EXPECT_CONTAINS(load_error(data_path("truncated_binary.ply")), "truncated_binary.ply:");
+  // CGAL's reader fails, giving no reason, on a float property beyond float's range.
+  EXPECT_CONTAINS(load_error(test::write_file("huge_float.ply",
+                                              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                              "property float y\nproperty double z\nelement face 1\n"
+                                              "property list uchar int vertex_indices\nend_header\n"
+                                              "0 0 1e300\n1 -1e300 0\n0 1 0\n3 0 1 2\n")),
+                  "huge_float.ply:11:3: error: expected a float for the y in element 'vertex' row 2 of 3 "
+                  "(declared at line 3), got '-1e300', beyond a float's range");
 }
 
 TEST(MeshErrors, ObjNormalsAreChecked) {

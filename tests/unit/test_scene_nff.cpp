@@ -271,8 +271,9 @@ TEST(NffErrors, ViewRules) {
 }
 
 TEST(NffErrors, EmptyGarbageAndMissingFiles) {
-  EXPECT_CONTAINS(load_error(write_file("empty.nff", "")), "empty.nff: error: the file is empty");
-  EXPECT_CONTAINS(load_error(write_file("comments.nff", "# nothing\n")), "only comments");
+  EXPECT_CONTAINS(load_error(write_file("empty.nff", "")), "empty.nff:1:1: error: the file is empty");
+  EXPECT_CONTAINS(load_error(write_file("comments.nff", "# nothing\n")),
+                  "comments.nff:1:10: error: at end of file: the file has only comments");
   std::string garbage;
   for (int i = 0; i < 100000; ++i) garbage += static_cast<char>((i * 7919) % 256);
   const std::string g = load_error(write_file("garbage.nff", garbage));
