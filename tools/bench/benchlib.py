@@ -1,5 +1,6 @@
 """Shared by the benchmark scripts: run conetrace with --stats, read the JSON, describe
 the machine, print markdown tables. Benchmarks measure; they never assert."""
+import hashlib
 import json
 import os
 import platform
@@ -41,6 +42,11 @@ def render(scene, *args, out_name="bench.exr", timeout=7200, binary=None):
         if proc.returncode != 0:
             sys.exit(f"failed: {' '.join(cmd)}\n{proc.stderr}")
         return json.loads(stats.read_text())
+
+
+def binary_hash(binary):
+    """A short hash of a binary's bytes: the key of a cache of its renders or counts."""
+    return hashlib.sha256(Path(binary).read_bytes()).hexdigest()[:16]
 
 
 def table(header, rows):

@@ -19,7 +19,6 @@ within 3e-5) so that the next run against the same base runs only NEW_BIN.
 """
 import argparse
 import concurrent.futures
-import hashlib
 import json
 import re
 import shutil
@@ -28,7 +27,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from benchlib import ROOT, SHARED, table
+from benchlib import ROOT, SHARED, binary_hash, table
 
 SCENES = {"tetra": SHARED / "spd" / "tetra.nff", "tree": SHARED / "spd" / "tree.nff",
           "six_spheres": ROOT / "scenes" / "six_spheres.json"}
@@ -71,7 +70,7 @@ def main():
             sys.exit(f"no such binary: {binary}")
     runs = [(name, warnock, which) for name in SCENES for warnock in (False, True) for which in ("base", "new")]
     with tempfile.TemporaryDirectory() as tmp, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        cache = a.base_cache / hashlib.sha256(a.base.read_bytes()).hexdigest()[:16] if a.base_cache else None
+        cache = a.base_cache / binary_hash(a.base) if a.base_cache else None
 
         def run(key):
             name, warnock, which = key

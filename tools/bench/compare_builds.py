@@ -32,7 +32,6 @@ half/float/uint channels); it needs no Python packages.
 """
 import argparse
 import concurrent.futures
-import hashlib
 import json
 import math
 import struct
@@ -43,7 +42,7 @@ import time
 import zlib
 from pathlib import Path
 
-from benchlib import ROOT, SHARED, table
+from benchlib import ROOT, SHARED, binary_hash, table
 
 ACCELS = ["brute", "embree-box", "embree-fatray", "auto"]
 RESOLUTIONS = [129, 257]
@@ -242,10 +241,6 @@ def cached_render(binary, scene, res, accel, warnock, threads, out_dir):
     if exr.is_file() and stats.is_file():
         return (exr, stats), None, 0.0
     return render(binary, scene, res, accel, warnock, threads, out_dir)
-
-
-def binary_hash(binary):
-    return hashlib.sha256(Path(binary).read_bytes()).hexdigest()[:16]
 
 
 def run_config(config, base, new, threads, work, base_cache):
