@@ -28,8 +28,6 @@ struct Cone {
   double t_max = INFINITY;
 
   Vec3 apex() const { return origin - dir * virtual_offset; }
-  double radius_at(double t) const { return (t + virtual_offset) * tan_spread; }
-  Ray axis_ray() const { return {origin, dir, t_min, t_max}; }
 };
 
 // What every coverage kernel needs about one cone, computed once per cone so that the

@@ -37,8 +37,6 @@ PolygonFate polygon_fate(const Vec3* v, size_t n);
 // intersecting outlines) or the polygon has more than 256 vertices (this ear clipping is
 // O(n^3): hostile faces must not hang the loader).
 // Returns index triples into v. `used_fallback` says whether the fan was needed.
-// (core/polygon_triangulate.h splits planar scene polygons for the Embree ray scene; this
-// one works in the face's best-fit plane and reports when it had to give up.)
 std::vector<uint32_t> triangulate_mesh_face(const Vec3* v, size_t n, bool& used_fallback);
 
 }  // namespace ct

@@ -166,7 +166,6 @@ bool intersect_primitive(const Scene& scene, uint32_t prim, const Ray& ray, RayH
         double t;
         if (!polygon_t(scene, p, ray, &t) || !closer(t)) return false;
         hit->normal = facing(polygon_shading_normal(scene, p, hit->point), ray.dir);
-        if (dot(hit->normal, ray.dir) > 0) hit->normal = facing(p.normal, ray.dir);
         return true;
       },
       [&](const Plane& pl) {

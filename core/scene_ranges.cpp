@@ -72,13 +72,12 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
     check.size(loc, "the sphere's radius", s.radius);
   }
   std::set<uint32_t> surfaces_reported;  // a cylinder's facets share one message
-  const uint32_t first_polygon = static_cast<uint32_t>(scene.spheres.size());
   for (size_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& p = scene.polygons[i];
     const Vec3* v = scene.polygon_vertices(p);
     for (uint32_t k = 0; k < p.count; ++k) {
       if (within_coordinate_range(v[k])) continue;
-      const SourceLoc& loc = scene.loc_of(first_polygon + static_cast<uint32_t>(i));
+      const SourceLoc& loc = scene.loc_of(scene.first_polygon() + static_cast<uint32_t>(i));
       if (p.surface != kNoSurface) {
         if (surfaces_reported.insert(p.surface).second)
           check.coordinate(loc, "a facet of the cylinder or cone has a vertex whose", v[k]);
@@ -89,9 +88,10 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
       break;
     }
   }
-  const uint32_t first_plane = first_polygon + static_cast<uint32_t>(scene.polygons.size());
-  for (size_t i = 0; i < scene.planes.size(); ++i)
-    check.coordinate(scene.loc_of(first_plane + static_cast<uint32_t>(i)), "the plane's point", scene.planes[i].point);
+  for (size_t i = 0; i < scene.planes.size(); ++i) {
+    const SourceLoc& loc = scene.loc_of(scene.first_plane() + static_cast<uint32_t>(i));
+    check.coordinate(loc, "the plane's point", scene.planes[i].point);
+  }
 
   // A mesh given directly has its camera and light made from its geometry: when that is
   // out of range, they are too, and saying so would only repeat it.
