@@ -13,7 +13,7 @@ import argparse
 import os
 import sys
 
-from benchlib import SHARED, render
+from benchlib import SHARED, best_of, render
 
 
 def main():
@@ -29,12 +29,10 @@ def main():
     extra = a.extra or ["--res", "513x513", "--threads", "1"]
     for scene in a.scenes.split(","):
         path = scene if os.path.exists(scene) else SHARED / "spd" / f"{scene}.nff"
-        best = {b: float("inf") for b in bins}
-        for _ in range(a.repeat):
-            for b in bins:
-                best[b] = min(best[b], render(path, *extra, binary=b)["time"]["render_s"])
-        base = best[bins[0]]
-        print(scene, " ".join(f"{b}={best[b]:.3f} ({base / best[b]:.2f}x)" for b in bins), flush=True)
+        best = best_of(a.repeat, {b: (lambda b=b: render(path, *extra, binary=b)) for b in bins})
+        seconds = {b: best[b]["time"]["render_s"] for b in bins}
+        base = seconds[bins[0]]
+        print(scene, " ".join(f"{b}={seconds[b]:.3f} ({base / seconds[b]:.2f}x)" for b in bins), flush=True)
 
 
 if __name__ == "__main__":

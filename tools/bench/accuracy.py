@@ -5,7 +5,7 @@ for cone mode as is and with each listed option. Mean absolute and RMS error ove
 alpha, from `conetrace compare`, beside render time and the counts that explain it.
 
     python3 tools/bench/accuracy.py [--scenes tree,rings] [--res 513] [--spp 256]
-                                    [--variants="--no-surface-merge;--hitlist 64"]
+                                    [--variants="--no-surface-merge;--hitlist 64"] [--json FILE]
 """
 import argparse
 import json
@@ -13,7 +13,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from benchlib import BIN, SHARED, machine, table
+from benchlib import BIN, SHARED, Table, add_json_option, emit, machine
 
 
 def run(scene, out, stats, *args):
@@ -38,10 +38,14 @@ def main():
     p.add_argument("--res", type=int, default=513)
     p.add_argument("--spp", type=int, default=256)
     p.add_argument("--variants", default="--no-surface-merge;--hitlist 64;--no-surface-merge --hitlist 64")
+    add_json_option(p)
     a = p.parse_args()
     print(f"machine: {machine()}")
     print(f"resolution {a.res}x{a.res}, reference: --mode ray --spp {a.spp}, threads all\n")
-    rows = []
+    t = Table("accuracy", f"{a.res}x{a.res} against --mode ray --spp {a.spp}",
+              [("scene", ""), ("options", ""), ("render s", "{:.3f}"), ("RGB mean abs err", "{:.5f}"),
+               ("RGB rms", "{:.4f}"), ("alpha mean abs err", "{:.5f}"), ("alpha rms", "{:.4f}"), ("K overflows", ""),
+               ("shadow rays", ""), ("cov/cone", "{:.2f}")])
     with tempfile.TemporaryDirectory() as d:
         for scene in a.scenes.split(","):
             path = SHARED / "spd" / f"{scene}.nff"
@@ -54,11 +58,9 @@ def main():
                 rgb, rgb_rms = errors(img, ref, "RGB", d)
                 alpha, alpha_rms = errors(img, ref, "A", d)
                 c = s["counters"]
-                rows.append([scene, variant or "(default)", f"{s['time']['render_s']:.3f}", f"{rgb:.5f}",
-                             f"{rgb_rms:.4f}", f"{alpha:.5f}", f"{alpha_rms:.4f}", c["hitlist_overflows"],
-                             c["rays"]["shadow"], f"{c['per_primary_cone']['coverage_evals']:.2f}"])
-    table(["scene", "options", "render s", "RGB mean abs err", "RGB rms", "alpha mean abs err", "alpha rms",
-           "K overflows", "shadow rays", "cov/cone"], rows)
+                t.add(scene, variant or "(default)", s["time"]["render_s"], rgb, rgb_rms, alpha, alpha_rms,
+                      c["hitlist_overflows"], c["rays"]["shadow"], c["per_primary_cone"]["coverage_evals"])
+    emit(a, [t], settings={"res": a.res, "spp": a.spp})
 
 
 if __name__ == "__main__":

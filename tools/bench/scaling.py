@@ -15,17 +15,16 @@ spheres in every cone, so per-cone figures grow with the scene's density as well
 the accelerator's depth; per-candidate figures separate the two.
 
     python3 tools/bench/scaling.py [--res 513,2049] [--max-depth 6] [--accels embree-fatray,embree-box] [--repeat 3]
+                                   [--json FILE]
 """
 import argparse
-import json
 import math
 import subprocess
 import tempfile
 from pathlib import Path
 
-from benchlib import ROOT, machine, per_cone, render, table
-
-BENCH_CULLING = ROOT / "build" / "bin" / "bench_culling"
+from benchlib import ROOT, Table, add_json_option, best_render, emit, machine, per_cone
+from culling import BENCH_CULLING, culling
 
 
 def median_sphere_pixels(scene, res):
@@ -46,17 +45,6 @@ def median_sphere_pixels(scene, res):
     return diameters[len(diameters) // 2]
 
 
-def culling_alone(scenes):
-    """bench_culling's ns per cone and candidates per cone, by (scene stem, strategy)."""
-    proc = subprocess.run([str(BENCH_CULLING), "--benchmark_format=json", *map(str, scenes)],
-                          capture_output=True, text=True, check=True)
-    out = {}
-    for b in json.loads(proc.stdout)["benchmarks"]:
-        scene, strategy = b["name"].split("/")[:2]
-        out[(scene, strategy)] = (b["ns/cone"] * 1e9, b["cand/cone"])  # JSON holds seconds per cone
-    return out
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--res", default="513,2049", help="resolutions, comma-separated (square frames)")
@@ -65,49 +53,55 @@ def main():
     p.add_argument("--accels", default="embree-fatray,embree-box")
     p.add_argument("--repeat", type=int, default=3,
                    help="best of N renders per row (depth 1's short render sets every ratio)")
+    add_json_option(p)
     a = p.parse_args()
     resolutions = [int(r) for r in a.res.split(",")]
     print(f"machine: {machine()}\nthreads {a.threads or 'all'}, best of {a.repeat}\n")
-    scenes = []
+    scenes, tables = [], []
     with tempfile.TemporaryDirectory() as d:
         for depth in range(1, a.max_depth + 1):
             scene = Path(d) / f"balls-{depth}.nff"
             scenes.append(scene)
             subprocess.run([str(ROOT / "tools" / "sphereflake"), str(depth), "-o", str(scene)], check=True)
         for res in resolutions:
-            print(f"Resolution {res}x{res}\n")
-            rows, base = [], {}
+            t = Table(f"scaling_{res}", f"Sphereflakes at {res}x{res}, threads {a.threads or 'all'}, best of {a.repeat}",
+                      [("depth", ""), ("primitives", ""), ("median px", "{:.2f}"), ("accel", ""), ("build s", "{:.3f}"),
+                       ("accel bytes/prim", "{:.0f}"), ("render s", "{:.3f}"), ("us/cone", "{:.3f}"),
+                       ("vs depth 1", "{:.2f}"), ("cand/cone", "{:.2f}"), ("hits/cone", "{:.2f}"), ("us/hit", "{:.3f}"),
+                       ("peak MiB", "{:.0f}")])
+            base = {}
             for depth, scene in enumerate(scenes, 1):
                 px = median_sphere_pixels(scene, res)
                 for accel in a.accels.split(","):
-                    runs = [render(scene, "--res", f"{res}x{res}", "--accel", accel, "--threads", a.threads)
-                            for _ in range(a.repeat)]
-                    s = min(runs, key=lambda r: r["time"]["render_s"])
+                    s = best_render(a.repeat, scene, "--res", f"{res}x{res}", "--accel", accel, "--threads", a.threads)
                     prims = s["scene"]["spheres"] + s["scene"]["polygons"]
                     cones = s["counters"]["by_kind"]["primary"]["cones"]
                     us = s["time"]["render_s"] / cones * 1e6
                     base.setdefault(accel, us)
                     hits = per_cone(s, "hits")
-                    rows.append([depth, prims, f"{px:.2f}", accel, f"{s['accel']['build_s']:.3f}",
-                                 f"{s['accel']['memory_bytes'] / prims:.0f}", f"{s['time']['render_s']:.3f}",
-                                 f"{us:.3f}", f"{us / base[accel]:.2f}", f"{per_cone(s, 'candidates'):.2f}",
-                                 f"{hits:.2f}", f"{us / max(hits, 1e-9):.3f}", f"{s['memory']['peak_rss_mib']:.0f}"])
-            table(["depth", "primitives", "median px", "accel", "build s", "accel bytes/prim", "render s",
-                   "us/cone", "vs depth 1", "cand/cone", "hits/cone", "us/hit", "peak MiB"], rows)
-            print()
-        if not BENCH_CULLING.exists():
-            print(f"\n(no {BENCH_CULLING}: culling alone not measured)")
-            return
-        print("Culling alone (bench_culling: every pixel of a 513x513 frame once, one thread)\n")
-        cull = culling_alone(scenes)
-        rows, first = [], {}
-        for depth, scene in enumerate(scenes, 1):
-            for strategy in ("embree-fatray-packets", "embree-fatray", "embree-box"):
-                ns, cand = cull[(scene.stem, strategy)]
-                first.setdefault(strategy, (ns, ns / cand))
-                rows.append([depth, strategy, f"{ns:.0f}", f"{ns / first[strategy][0]:.2f}", f"{cand:.2f}",
-                             f"{ns / cand:.1f}", f"{ns / cand / first[strategy][1]:.2f}"])
-        table(["depth", "culling", "ns/cone", "vs depth 1", "cand/cone", "ns/candidate", "vs depth 1"], rows)
+                    t.add(depth, prims, px, accel, s["accel"]["build_s"], s["accel"]["memory_bytes"] / prims,
+                          s["time"]["render_s"], us, us / base[accel], per_cone(s, "candidates"), hits,
+                          us / max(hits, 1e-9), s["memory"]["peak_rss_mib"])
+            tables.append(t)
+        if BENCH_CULLING.exists():
+            tables.append(culling_table(scenes))
+        else:
+            print(f"(no {BENCH_CULLING}: culling alone not measured)\n")
+    emit(a, tables, settings={"res": resolutions, "max_depth": a.max_depth, "threads": a.threads, "repeat": a.repeat})
+
+
+def culling_table(scenes):
+    cull = culling(scenes)
+    t = Table("scaling_culling", "Culling alone on the same flakes (bench_culling: every pixel of a 513x513 frame once, "
+              "one thread)", [("depth", ""), ("culling", ""), ("ns/cone", "{:.0f}"), ("ns/cone vs depth 1", "{:.2f}"),
+                              ("cand/cone", "{:.2f}"), ("ns/candidate", "{:.1f}"), ("ns/candidate vs depth 1", "{:.2f}")])
+    first = {}
+    for depth, scene in enumerate(scenes, 1):
+        for strategy in ("embree-fatray-packets", "embree-fatray", "embree-box"):
+            ns, cand = cull[(scene.stem, strategy)]
+            first.setdefault(strategy, (ns, ns / cand))
+            t.add(depth, strategy, ns, ns / first[strategy][0], cand, ns / cand, ns / cand / first[strategy][1])
+    return t
 
 
 if __name__ == "__main__":

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Writes BENCHMARKS.md: runs every benchmark script of tools/bench (each with --json),
+records the commit, the machine and its load average before and after every step, and
+assembles the tables, the command that made each, and the targets of issues 2 to 4 as
+computed from this run's numbers. Build Release first (tools/test, or a build/ configured
+with -DCONETRACE_TESTS=ON -DCONETRACE_BENCHMARKS=ON: it needs conetrace, test_coverage,
+bench_coverage and bench_culling). About 17 minutes on an idle 2-core machine.
+
+    python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--from-runs]
+
+Each step's JSON and raw output go to RUNS/STEP.json and RUNS/STEP.log, and the run's own
+record (commit, machine, times, loads) to RUNS/run.json; --from-runs writes the report from
+those files again without measuring (after a change to this script's text).
+"""
+import argparse
+import json
+import subprocess
+import sys
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+from benchlib import BUILD_BIN, ROOT, Table, load_average, machine_facts
+import report_text
+
+BENCH = Path(__file__).resolve().parent
+# (step, script and arguments). The order is the report's; the arguments are the defaults
+# spelled out where a section's text depends on them.
+STEPS = [
+    ("coverage_accuracy", ["coverage_accuracy.py"]),
+    ("kernels", ["kernels.py", "--min-time", "0.5", "--repetitions", "3"]),
+    ("default_scene", ["default_scene.py", "--res", "1024", "--repeat", "3"]),
+    ("threads", ["threads.py", "--res", "1024", "--threads", "2", "--repeat", "5"]),
+    ("spd", ["spd_table.py", "--res", "513", "--repeat", "5"]),
+    ("culling", ["culling.py"]),
+    ("scaling", ["scaling.py", "--res", "513,2049", "--max-depth", "6", "--repeat", "3"]),
+    ("accuracy", ["accuracy.py", "--res", "513", "--spp", "256"]),
+    ("warnock", ["warnock_table.py", "--res", "256,512,1024", "--spd-res", "129"]),
+    # SPD at 513x513 too: brute force per pixel makes it the longest step (~7 minutes).
+    ("warnock_513", ["warnock_table.py", "--res", "", "--spd-res", "513", "--min-blocks", ""]),
+]
+
+
+def git(*args):
+    return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True).stdout.rstrip()
+
+
+def package_versions(names):
+    out = subprocess.run(["dpkg-query", "-W", "-f=${Package} ${Version}\n", *names], capture_output=True, text=True)
+    return dict(line.split(" ", 1) for line in out.stdout.splitlines() if " " in line)
+
+
+def build_facts():
+    cache = ROOT / "build" / "CMakeCache.txt"
+    facts = {}
+    if cache.is_file():
+        for line in cache.read_text().splitlines():
+            for key in ("CMAKE_BUILD_TYPE", "CMAKE_CXX_COMPILER"):
+                if line.startswith(key + ":"):
+                    facts[key] = line.split("=", 1)[1]
+    compiler = facts.get("CMAKE_CXX_COMPILER", "c++")
+    version = subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout.splitlines()
+    return {"build_type": facts.get("CMAKE_BUILD_TYPE", "?"), "compiler": version[0] if version else compiler,
+            "packages": package_versions(["libembree-dev", "libopenimageio-dev", "libopencolorio-dev",
+                                          "libtbb-dev", "libcgal-dev"])}
+
+
+def now():
+    return datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+
+
+def measure(runs, steps):
+    """Runs each step into RUNS and returns the run's record."""
+    runs.mkdir(parents=True, exist_ok=True)
+    changed = git("status", "--porcelain", "--untracked-files=no", "--", ".", ":!BENCHMARKS.md")
+    # The code measured is named by the last commit outside tools/bench (the scripts' own
+    # commits change nothing they measure, and a rebase of them keeps that commit).
+    code = ["--", ".", ":(exclude)tools/bench", ":(exclude)BENCHMARKS.md"]
+    record = {"commit": git("log", "-1", "--format=%h", *code), "commit_date": git("log", "-1", "--format=%cs", *code),
+              "subject": git("log", "-1", "--format=%s", *code)[:100], "head": git("rev-parse", "--short", "HEAD"),
+              "uncommitted": changed.splitlines(),
+              "machine": machine_facts(), "build": build_facts(), "start": now(), "load_start": load_average(),
+              "steps": {}}
+    start = time.monotonic()
+    for name, (script, *args) in steps:
+        print(f"== {name}: {script} {' '.join(args)}", file=sys.stderr, flush=True)
+        step = {"start": now(), "load_start": load_average()}
+        t0 = time.monotonic()
+        with open(runs / f"{name}.log", "w") as log:
+            proc = subprocess.run([sys.executable, str(BENCH / script), *args, "--json", str(runs / f"{name}.json")],
+                                  stdout=log, stderr=subprocess.STDOUT, cwd=ROOT)
+        step.update(seconds=round(time.monotonic() - t0, 1), load_end=load_average(), exit=proc.returncode)
+        if proc.returncode != 0:
+            print(f"   {name} failed (exit {proc.returncode}): see {runs / (name + '.log')}", file=sys.stderr)
+        record["steps"][name] = step
+    record.update(end=now(), load_end=load_average(), seconds=round(time.monotonic() - start))
+    (runs / "run.json").write_text(json.dumps(record, indent=1) + "\n")
+    return record
+
+
+def load_results(runs, record):
+    """Each step's document (command, settings, tables by key), for the steps that ran."""
+    results = {}
+    for name, step in record["steps"].items():
+        path = runs / f"{name}.json"
+        if step["exit"] == 0 and path.is_file():
+            doc = json.loads(path.read_text())
+            doc["tables"] = {t["key"]: Table.from_json(t) for t in doc["tables"]}
+            doc["step"] = step
+            results[name] = doc
+    return results
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", type=Path, help="default BENCHMARKS.md, or RUNS/BENCHMARKS.md with --only")
+    p.add_argument("--runs", type=Path, default=ROOT / "out" / "bench", help="where each step's JSON and log go")
+    p.add_argument("--only", help="comma-separated steps to run (the report then holds only those)")
+    p.add_argument("--from-runs", action="store_true", help="write the report from RUNS without measuring")
+    a = p.parse_args()
+    steps = [s for s in STEPS if not a.only or s[0] in a.only.split(",")]
+    if a.from_runs:
+        record = json.loads((a.runs / "run.json").read_text())
+    else:
+        missing = [b for b in ("conetrace", "test_coverage", "bench_coverage", "bench_culling")
+                   if not (BUILD_BIN / b).is_file()]
+        if missing:
+            sys.exit(f"missing in {BUILD_BIN}: {', '.join(missing)} (build Release with tests and benchmarks first)")
+        record = measure(a.runs, steps)
+    whole = set(record["steps"]) == {name for name, _ in STEPS}
+    out = a.out or (ROOT / "BENCHMARKS.md" if whole else a.runs / "BENCHMARKS.md")
+    out.write_text(report_text.report(record, load_results(a.runs, record)))
+    print(f"wrote {out} ({record['seconds'] // 60}m{record['seconds'] % 60:02d}s of measuring)", file=sys.stderr)
+    failed = [n for n, s in record["steps"].items() if s["exit"] != 0]
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,396 @@
+"""The text of BENCHMARKS.md around the tables: what each section measures and why, the
+targets of issues 2 to 4 computed from the run's tables, and the figures measured once
+that the README and the code cite. report.py supplies the run's record and results."""
+
+
+def fmt_load(load):
+    return " / ".join(f"{v:.2f}" for v in load) if load else "?"
+
+
+def minutes(seconds):
+    return f"{int(seconds) // 60}m{int(seconds) % 60:02d}s"
+
+
+def table(results, step, key):
+    doc = results.get(step)
+    return doc["tables"].get(key) if doc else None
+
+
+def rows(t, **where):
+    """The rows of t (as dicts by column name) whose columns equal `where`."""
+    if t is None:
+        return []
+    out = [dict(zip(t.names, r)) for r in t.rows]
+    return [r for r in out if all(r[k] == v for k, v in where.items())]
+
+
+def span(rs, column, name="scene", fmt="{:.2f}"):
+    """'low (name) to high (name)' of a column over rows."""
+    lo, hi = min(rs, key=lambda r: r[column]), max(rs, key=lambda r: r[column])
+    return f"{fmt.format(lo[column])} ({lo[name]}) to {fmt.format(hi[column])} ({hi[name]})"
+
+
+# ---- the header ----
+
+def short(subject, width=72):
+    return subject if len(subject) <= width else subject[:subject.rfind(" ", 0, width)] + " …"
+
+def header(record):
+    m, b = record["machine"], record["build"]
+    pk = b.get("packages", {})
+    version = lambda name: pk.get(name, "?").split("+")[0].split("-")[0]
+    uncommitted = (f" **with uncommitted changes to {', '.join(line[3:] for line in record['uncommitted'])}**"
+                   if record["uncommitted"] else "")
+    return f"""# Benchmarks
+
+Written by `tools/bench/run_all.sh` (it runs `tools/bench/report.py`); rerun it rather than
+edit this file. Every figure below comes from one run:
+
+- **Code:** {record['commit']} ({record['commit_date']}, "{short(record['subject'])}"), the last commit outside `tools/bench/`{uncommitted}.
+- **Run:** {record['start']} to {record['end']} ({minutes(record['seconds'])}).
+- **Machine:** {m['cpu']}{f" ({m['mhz']} MHz)" if m.get('mhz') else ''}, {m['cores']} cores, {m['memory_gib']:.0f} GiB, {m['kernel']}.
+- **Load average** (1, 5, 15 minutes): {fmt_load(record['load_start'])} at the start, {fmt_load(record['load_end'])} at the end; each section gives its own.
+- **Build:** {b['build_type']} (CMake's `-O3`, no `-march`; the coverage-mask builders pick AVX2 at run time where the CPU has it), {b['compiler']}; Embree {version('libembree-dev')}, OpenImageIO {version('libopenimageio-dev')}, OpenColorIO {version('libopencolorio-dev')}, TBB {version('libtbb-dev')}, CGAL {version('libcgal-dev')}.
+
+**How to read it.** Counts (tests, candidates, hits, rays) are exact: every run gives the
+same. Times are wall clock on a machine whose two cores other work shares: best of N where
+a table says so, the settings taking turns run by run so that a busy moment falls on all of
+them alike. A ratio of two times measured in the same run (cone over ray, 2 threads over 1,
+approx over exact) keeps its meaning under load, since both sides meet the same machine; an
+absolute time does not, and moves by ±15% from run to run here (more below 0.1 s). Two
+threads suffer most: another process takes a core from a 2-thread run and not from a
+1-thread one. Each step's raw output is in `out/bench/` (not committed); how the figures
+came about is in git's history.
+"""
+
+
+def step_line(doc):
+    s = doc["step"]
+    return (f"```sh\n{doc['command']}\n```\n\n({minutes(s['seconds'])} from {s['start'][11:16]} UTC, load average "
+            f"{fmt_load(s['load_start'])} before and {fmt_load(s['load_end'])} after.)\n")
+
+
+def tables_md(results, step, keys, intros=None):
+    doc = results.get(step)
+    if not doc:
+        return f"*Not measured in this run (step `{step}` failed or was not run).*\n"
+    parts = [step_line(doc)]
+    for key in keys:
+        t = doc["tables"].get(key)
+        if t is None:
+            continue
+        if intros and key in intros:
+            parts.append(intros[key])
+        parts.append(f"{t.title}:\n\n{t.markdown()}\n")
+    return "\n".join(parts)
+
+
+# ---- targets ----
+
+def met(ok):
+    return "**yes**" if ok else "**no**"
+
+
+def targets(results):
+    out = []
+    acc = rows(table(results, "coverage_accuracy", "coverage_accuracy"))
+    if acc:
+        worst = max(acc, key=lambda r: r["exact"])
+        out.append(("#2", "exact coverage within 1e-6 of an independent oracle",
+                    f"worst {worst['exact']:.1e} ({worst['shape']}, {worst['spread a']})", met(worst["exact"] <= 1e-6)))
+    spd = rows(table(results, "spd", "spd"), accel="embree-fatray")
+    if spd:
+        worst = max(r["cone/ray"] for r in spd)
+        repeat = results["spd"]["settings"]["repeat"]
+        out.append(("#3", "cone mode / Embree ray mode (1 spp) ≤ 4 on the SPD scenes",
+                    f"fat rays, best of {repeat}: {span(spd, 'cone/ray')}", met(worst <= 4)))
+        worst = max(r["cand/touched"] for r in spd)
+        out.append(("#3", "culling tightness: candidates per cone / touched per cone ≤ 2",
+                    f"fat rays {span(spd, 'cand/touched')}", met(worst <= 2)))
+    for res in (2049, 513):
+        flakes = rows(table(results, "scaling", f"scaling_{res}"), accel="embree-fatray")
+        if flakes:
+            deepest = max(flakes, key=lambda r: r["depth"])
+            out.append(("#3", f"time per cone ≤ 3x from 10 to ~600,000 primitives, at {res}x{res}",
+                        f"fat rays, {flakes[0]['primitives']:,} to {deepest['primitives']:,} primitives: "
+                        f"{deepest['vs depth 1']:.2f}x (smallest spheres {deepest['median px']:.2f} px across)",
+                        met(deepest["vs depth 1"] <= 3)))
+    threads = rows(table(results, "threads", "threads"))
+    if threads:
+        low = min(threads, key=lambda r: r["speed-up"])
+        under = sum(r["speed-up"] < 1.8 for r in threads)
+        load = results["threads"]["step"]["load_start"]
+        out.append(("#3", "2 threads over 1 thread ≥ 1.8",
+                    f"{low['speed-up']:.2f} ({low['scene']}, {low['mode']}) to "
+                    f"{max(r['speed-up'] for r in threads):.2f}; {under} of {len(threads)} rows under 1.8 "
+                    f"(load average {load[0]:.2f} at the start)", met(under == 0)))
+    havran = rows(table(results, "spd", "havran"))
+    if havran:
+        worst = max(havran, key=lambda r: abs(r["difference %"]))
+        out.append(("#3", "Havran's `UsedIntPrimRay` within 0.1%",
+                    f"worst {worst['difference %']:+.4f}% ({worst['scene']})", met(abs(worst["difference %"]) <= 0.1)))
+    six = rows(table(results, "warnock", "six_spheres"))
+    if six:
+        ratios = [r["brute / warnock"] for r in six]
+        growing = all(b > a for a, b in zip(ratios, ratios[1:]))
+        out.append(("#4", "Warnock ≥ 10x fewer tests than brute force per pixel on six_spheres, growing with "
+                    "resolution", ", ".join(f"{r['brute / warnock']:.1f}x ({r['res']}²)" for r in six),
+                    met(min(ratios) >= 10 and growing)))
+    lines = ["## Targets at a glance", "",
+             "Each target of issues 2 to 4, with this run's figure (computed from the tables below).", "",
+             "| issue | target | measured | met? |", "|---|---|---|---|"]
+    lines += [f"| {' | '.join(r)} |" for r in out]
+    return "\n".join(lines) + "\n"
+
+
+# ---- sections ----
+
+def coverage_accuracy(results):
+    acc = rows(table(results, "coverage_accuracy", "coverage_accuracy"))
+    after = ""
+    if acc:
+        worst = max(acc, key=lambda r: r["exact"])
+        approx_column = "approx (the paper's polynomials)"
+        approx = max(acc, key=lambda r: r[approx_column])
+        after = (f"\nThe exact kernels' worst case ({worst['exact']:.1e}, {worst['shape']}, {worst['spread a']}) is "
+                 "double precision's limit on a cap overlap that narrow. `approx`, the paper's planar model, suits "
+                 "primary cones (spreads around 1e-3) and is poor for wide ones (up to "
+                 f"{approx[approx_column]:.2f} at {approx['spread a']}), which is why `exact` "
+                 "is the default.\n")
+    return f"""## Coverage accuracy (issue #2)
+
+For 4000 seeded random configurations per shape (spreads log-uniform in [1e-9, 1.4] rad,
+distances 1e-4 to 1e7, grazing planes, apex inside spheres), the largest |kernel − oracle|
+by spread `a`. The oracle is an independent adaptive quadrature in long double over the
+cone's disk of directions (its own error estimate ≤ 1e-13; itself checked against
+stratified Monte Carlo and, for spheres, a polar-angle integral:
+`tests/unit/test_coverage_oracle.cpp`). Seeded, so every run gives these figures.
+
+{tables_md(results, "coverage_accuracy", ["coverage_accuracy"])}{after}"""
+
+
+def kernels(results):
+    return f"""## Coverage kernel throughput (issue #2)
+
+`bench_coverage` over 4096 seeded configurations, spreads log-uniform in [1e-4, 0.3] rad.
+"Partial" configurations have 0 < coverage < 1 (the kernels' whole work); "in or out" ones
+are wholly inside or outside (early exits). "+ mask" also builds the 64-sample coverage
+mask of crack-free compositing; "one spread" gives every cone a 512-pixel image's primary
+spread, as in a render, where the mask's sample positions come from a per-thread cache.
+In renders the exact/approx difference mostly vanishes (next section): most primary cones
+are wholly in or out, and the quick test decides those. Debian's libbenchmark warns
+"Library was built as DEBUG": that is the harness, not our Release code.
+
+{tables_md(results, "kernels", ["kernels", "inout"])}"""
+
+
+def default_scene(results):
+    rs = rows(table(results, "default_scene", "default_scene"))
+    after = ""
+    if rs:
+        overhead = [r["total s (load+build+render+write)"] - r["render s"] for r in rs]
+        startup = results["default_scene"].get("startup_s")
+        after = (f"\n`--accel auto` (the default) takes brute force here (six primitives). Loading, building and "
+                 f"writing the EXR add {min(overhead):.3f} to {max(overhead):.3f} s to the render. Before any of "
+                 "that, the process starts: the dynamic loader resolves the ~260 shared libraries that Debian's OIIO "
+                 "pulls in" + (f" (`conetrace --help` alone takes {startup:.2f} s, best of 5)" if startup else "") +
+                 ".\n")
+    return f"""## Default scene: render time, cones per second, peak memory (issue #2)
+
+`scenes/six_spheres.json` at 1024x1024 (1,048,576 primary cones). "Peak MiB" is the
+process's peak resident set (`memory.peak_rss_mib`): most of it is what OIIO, OCIO and
+Embree map at start-up; the 1024² film with its AOVs is about 36 MiB.
+
+{tables_md(results, "default_scene", ["default_scene"])}{after}"""
+
+
+def threads(results):
+    rs = rows(table(results, "threads", "threads"))
+    after = ""
+    if rs:
+        after = (f"\nSpeed-ups {span(rs, 'speed-up')}. Tiles of 16x16 pixels scheduled by TBB; images and counts "
+                 "are bit-identical for any thread count (`test_render_determinism`). A row under 1.8 is worth "
+                 "rerunning before it is believed: a 2-thread best 10–30% slower than usual beside a normal "
+                 "1-thread time is a neighbour taking one of the two cores, which the VM's steal counter does "
+                 "not show.\n")
+    return f"""## Threads: 2 over 1 (issue #3)
+
+Render time on one thread over render time on two, cone mode (fat rays) and ray mode
+(Embree `rtcIntersect1`, 1 spp), the 1-thread and 2-thread runs alternating.
+
+{tables_md(results, "threads", ["threads"])}{after}"""
+
+
+def spd(results):
+    fat = rows(table(results, "spd", "spd"), accel="embree-fatray")
+    box = rows(table(results, "spd", "spd"), accel="embree-box")
+    after = ""
+    if fat and box:
+        after = (f"\nWith fat rays (what `auto` takes at this resolution) cone over ray is {span(fat, 'cone/ray')} "
+                 f"and tightness {span(fat, 'cand/touched')}; the cone BVH's boxes are looser "
+                 f"({span(box, 'cand/touched')}). After the in/out test both reach "
+                 f"{min(r['kept/touched'] for r in fat + box):.2f}–{max(r['kept/touched'] for r in fat + box):.2f}. "
+                 "A cone does inherently more than a ray: it keeps every hit it touches, computes exact coverage "
+                 "and a 64-sample mask for each partial hit, shades each visible hit with its own shadow rays, and "
+                 "composites. Havran's N_IT counts every ray of a full ray-traced image, ours primary cones only: "
+                 "the columns stand beside each other for scale, not against.\n")
+    havran_intro = {"havran": "The published invariant for primary rays (`test_spd_invariants` asserts it within "
+                              "0.1%), from the ray-mode runs above. Rings and tree tessellate NFF cylinders and cones "
+                              "into 16 facets whose mean silhouette width equals the true diameter (rho = r π / "
+                              "(N sin(π/N)), `core/tessellate.h`), so that counts of hitting rays are unbiased on "
+                              "average; teapot's shortfall has no tessellation in it and is the same with "
+                              "`--ray-precision float` and `exact`.\n"}
+    return f"""## SPD scenes at 513x513: cones against rays, culling tightness (issue #3)
+
+Cone mode with each culling strategy beside Embree ray mode (1 spp, the centre ray) of the
+same scene in the same run, all threads; ray mode and each strategy take turns run by run.
+Both modes shade with hard shadow rays through Embree.
+
+- **cand/cone**: primitives culling hands to the quick in/out test per primary cone;
+  **cov/cone**: exact coverage evaluations per cone in the default run;
+- **touched/cone**: primitives with coverage > 0 per cone, from a run that tests every
+  candidate (`--no-occlusion-cull --no-surface-merge`: every facet a cone touches counts);
+  **cand/touched** is the issue's tightness, **kept/touched** the same after the in/out test;
+- **cone/ray**: cone-mode render time over ray-mode render time, the issue's target;
+- **N_IT**: Havran's published intersection tests per ray, the best grid and the best
+  octree of all his configurations (`../shared/spd/havran_stats_*.txt`);
+- **build s**, **accel B/prim**: the accelerator's build time and memory per primitive
+  (Embree's memory monitor plus our arrays): the cone BVH, the ray scene and, for fat rays,
+  the fat-ray scene.
+
+{tables_md(results, "spd", ["spd", "havran"], havran_intro)}{after}"""
+
+
+def culling(results):
+    return f"""## Culling alone (issue #3)
+
+`bench_culling`: every primary cone of a 513x513 image once through the culling stage
+only, one thread, over the cone's whole depth (renders cull depth first, hence the SPD
+table's lower candidate counts). Packets are the axis rays of 8 neighbouring pixels as one
+`rtcOccluded8`, as renders send them.
+
+{tables_md(results, "culling", ["culling"])}"""
+
+
+def scaling(results):
+    after = []
+    for res in (513, 2049):
+        rs = rows(table(results, "scaling", f"scaling_{res}"), accel="embree-fatray")
+        if rs:
+            d1, dn = rs[0], max(rs, key=lambda r: r["depth"])
+            after.append(f"at {res}² {dn['vs depth 1']:.2f}x ({dn['cand/cone']:.2f} candidates and "
+                         f"{dn['hits/cone']:.2f} hits per cone at depth {dn['depth']}, against {d1['cand/cone']:.2f} "
+                         f"and {d1['hits/cone']:.2f} at depth 1)")
+    summary = f"\nTime per cone with fat rays from depth 1 to the deepest flake: {'; '.join(after)}.\n" if after else ""
+    return f"""## Scaling with primitive count: sphereflakes (issue #3)
+
+Sphereflakes of depth 1 to 6 (SPD's balls recursion, 10 to 597,871 spheres plus SPD's floor
+polygon, made by `tools/sphereflake`), cone mode, the default view, all threads, at 513x513
+and 2049x2049. "median px" is the median sphere's diameter in pixels (nine in ten of a
+flake's spheres are its smallest). At 2049² the deepest flake's smallest spheres are about a
+pixel across and the ratio measures the accelerator's growth with the count; at 513² they
+are a third of a pixel, each cone holds several, and the ratio measures the scene's density
+per pixel as much (meeting 3x there needs level of detail, a later stage). "us/hit" is the
+time per cone over the hits per cone; the culling table separates per-cone from
+per-candidate cost.
+
+{tables_md(results, "scaling", ["scaling_513", "scaling_2049", "scaling_culling"])}{summary}"""
+
+
+def accuracy(results):
+    return f"""## Image error against an area-sampled reference
+
+Cone mode against Embree ray mode at 256 rays per pixel spread over each pixel's cone
+footprint (the same filter as the cone's coverage), on the two scenes of NFF cylinders: as
+is, without merging a cylinder's facets into one hit (`--no-surface-merge`), and with a hit
+list of 64 instead of 8 (where "K overflows" counts cones that had more hits than the
+list holds). The default's merging makes the image closer to the reference, not further.
+
+{tables_md(results, "accuracy", ["accuracy"])}"""
+
+
+def warnock(results):
+    six = rows(table(results, "warnock", "six_spheres"))
+    after = ""
+    if six:
+        after = ("\nCoherence alone removes " + ", ".join(f"{100 * r['removed vs brute']:.1f}%" for r in six) +
+                 " of brute force's tests at " + ", ".join(f"{r['res']}²" for r in six) +
+                 " (the paper's order of magnitude). Against per-pixel fat rays, which hand each pixel little more "
+                 "than what its cone touches, the Warnock driver can do more tests (a pixel tests its whole "
+                 "block's list) and still save time where empty blocks skip their pixels' cones altogether.\n")
+    intros = {
+        "spd_129": "\nEvery SPD scene, shadows off (the paper's Warnock case counts primary visibility only, and "
+                   "brute-force shadow rays would dominate the brute-force times). At 129² few pixels share a "
+                   "block's tests and every level of the recursion re-tests its parent's list.\n",
+        "min_block": "\nSmaller blocks move tests from the pixels to the block level; a mesh's triangles are small "
+                     "against a large block, so a large leaf block hands each pixel a long list.\n"}
+    return f"""## Warnock screen subdivision: what image coherence removes (issue #4)
+
+"Tests" are every quick in/out test plus every exact coverage evaluation of the run, block
+level included. Two comparisons: **coherence alone** (the paper's setting), brute force per
+pixel against the Warnock driver over a brute-force root, both testing every candidate
+(`--no-occlusion-cull`); and **against the best per-pixel culling**, Embree fat rays per
+pixel against the Warnock driver over an Embree root, both with their defaults. "Removed"
+is 1 − Warnock tests / baseline tests (negative: Warnock did more). Images and hit lists
+are identical to the per-pixel path's (`test_warnock`). Default `--warnock-min-block 4`.
+Times are single runs; the counts are exact.
+
+{tables_md(results, "warnock", ["six_spheres", "spd_129", "min_block"], intros)}{after}
+SPD scenes at 513x513 (brute force per pixel takes minutes here):
+
+{tables_md(results, "warnock_513", ["spd_513"])}
+Shadows are hard shadow rays, traced per hit with and without `--warnock`; coherence for
+secondary cones waits for shadow cones.
+"""
+
+
+MEASURED_ONCE = """## Measured once
+
+Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
+the commit it measured and its command: figures of earlier code, to rerun before relying
+on them.
+
+**`--accel auto`'s choice** (`choose_accel` in `accel/accel.cpp`, cf6f39d). Render time of
+`conetrace render SCENE --res NxN --threads 1 --accel embree-box` over the same with
+`--accel embree-fatray`, best of 3, on 3197383 (B4 and B6 are `tools/sphereflake 4` and `6`):
+
+| scene | 33x33 | 65x65 | 129x129 | 257x257 |
+|---|---|---|---|---|
+| balls | 1.26 | 1.40 | 1.50 | 1.62 |
+| gears | 0.95 | 1.02 | 1.11 | 1.17 |
+| mount | 0.81 | 1.02 | 1.33 | 1.64 |
+| rings | 0.94 | 1.05 | 1.32 | 1.59 |
+| teapot | 0.98 | 1.14 | 1.34 | 1.54 |
+| tetra | 0.75 | 0.84 | 0.93 | 1.16 |
+| tree | 0.69 | 0.80 | 0.89 | 1.01 |
+| B4 (7,381 spheres) | 1.25 | 1.40 | 1.51 | 1.60 |
+| B6 | 1.00 | 1.03 | 1.12 | 1.32 |
+
+Below 1 the cone BVH is faster: thumbnails of mesh scenes, whose cones are wider than most
+polygons, so that every prism is mostly fat and the axis crosses dozens. `auto` takes the
+cone BVH when most primitives are polygons and their median fattening (the cone's radius
+at a polygon over the polygon's bounding radius) exceeds 1.5: tetra, mount and gears at
+33x33, tree up to 257x257. It errs towards fat rays: tetra at 65x65 and 129x129 and rings
+at 33x33 would be 1.06–1.19x faster with the cone BVH.
+
+**A million polygons** (78a0e44, single runs, 2 threads): tree with
+`--cylinder-segments 256` (1,048,321 facets and 4,095 spheres) at 513x513,
+`conetrace render ../shared/spd/tree.nff --cylinder-segments 256 --res 513x513 --accel A --stats S.json`.
+Fat rays build in 2.53 s, take 502 bytes per primitive and peak at 1,112 MiB; the cone
+BVH alone builds in 0.85 s, takes 157 bytes and peaks at 548 MiB. Render times are close
+(13.2 s and 13.7 s): the facets are sub-pixel, so the prisms save little (60 candidates per
+cone against 94). Hence the README's advice of `--accel embree-box` for meshes of many
+millions of polygons.
+
+**Fat rays through grown boxes** (`python3 tools/bench/spd_table.py` in the run_all of
+e15611d, before the prisms of `accel/fat_prism.h`): fat rays that pierced axis-aligned boxes
+grown by the cone's radius handed the in/out test 1.35 (gears) to 6.43 (rings) candidates
+per touched primitive, where the prisms hand what the SPD table's fat-ray rows show.
+"""
+
+
+def report(record, results):
+    parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
+             threads(results), spd(results), culling(results), scaling(results), accuracy(results),
+             warnock(results), MEASURED_ONCE]
+    return "\n".join(p.rstrip("\n") + "\n" for p in parts)
