@@ -37,7 +37,16 @@ def machine_facts():
             "mhz": round(float(mhz)) if mhz else None,
             "cores": os.cpu_count(),
             "memory_gib": round(int(mem_kib.split()[0]) / 1024 / 1024, 1) if mem_kib else None,
-            "kernel": f"{platform.system()} {platform.release()}"}
+            "kernel": f"{platform.system()} {platform.release()}",
+            # Scheduling by session shares the cores between sessions, not threads (threads.py).
+            "sched_autogroup": _first_line("/proc/sys/kernel/sched_autogroup_enabled") == "1"}
+
+
+def _first_line(path):
+    try:
+        return Path(path).read_text().split("\n", 1)[0].strip()
+    except OSError:
+        return None
 
 
 def machine():
@@ -159,8 +168,8 @@ def emit(args, tables, **facts):
     for t in tables:
         print(f"{t.title}\n\n{t.markdown()}\n", flush=True)
     if args.json:
-        command = "python3 " + shlex.join([str(Path(sys.argv[0]).resolve().relative_to(ROOT))] +
-                                         [a for a in strip_json_option(sys.argv[1:])])
+        script = str(Path(sys.argv[0]).resolve().relative_to(ROOT))
+        command = "python3 " + shlex.join([script, *strip_json_option(sys.argv[1:])])
         doc = {"command": command, "machine": machine_facts(), **facts, "tables": [t.as_json() for t in tables]}
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(doc, indent=1) + "\n")

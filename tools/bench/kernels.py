@@ -7,7 +7,6 @@ configurations per second (the median of --repetitions runs).
 """
 import argparse
 import json
-import re
 import subprocess
 
 from benchlib import BUILD_BIN, Table, add_json_option, emit, machine

@@ -1,6 +1,7 @@
 """The text of BENCHMARKS.md around the tables: what each section measures and why, the
 targets of issues 2 to 4 computed from the run's tables, and the figures measured once
 that the README and the code cite. report.py supplies the run's record and results."""
+from benchlib import machine_facts
 
 
 def fmt_load(load):
@@ -55,12 +56,16 @@ edit this file. Every figure below comes from one run:
 **How to read it.** Counts (tests, candidates, hits, rays) are exact: every run gives the
 same. Times are wall clock on a machine whose two cores other work shares: best of N where
 a table says so, the settings taking turns run by run so that a busy moment falls on all of
-them alike. A ratio of two times measured in the same run (cone over ray, 2 threads over 1,
-approx over exact) keeps its meaning under load, since both sides meet the same machine; an
-absolute time does not, and moves by ±15% from run to run here (more below 0.1 s). Two
-threads suffer most: another process takes a core from a 2-thread run and not from a
-1-thread one. Each step's raw output is in `out/bench/` (not committed); how the figures
-came about is in git's history.
+them alike. A ratio of two times of the same run on the same thread count (cone over ray,
+approx over exact, one depth over another) is far less sensitive to load than an absolute
+time, since both sides meet the same machine, though not immune to it: a figure near its
+target under load is worth a quiet rerun. An absolute time moves by ±15% from run to run
+here even when the machine is quiet (more below 0.1 s). Two threads over one is the exception:
+another process takes a core from a 2-thread run and not from a 1-thread one, so that
+ratio measures the code only while the load average (which counts the benchmark's own
+threads, about 1.5 on an idle machine) stays under about 2. Each section gives the load
+around it. Each step's raw output is in `out/bench/` (not committed); how
+the figures came about is in git's history.
 """
 
 
@@ -97,16 +102,16 @@ def targets(results):
     if acc:
         worst = max(acc, key=lambda r: r["exact"])
         out.append(("#2", "exact coverage within 1e-6 of an independent oracle",
-                    f"worst {worst['exact']:.1e} ({worst['shape']}, {worst['spread a']})", met(worst["exact"] <= 1e-6)))
+                    f"worst {worst['exact']:.1e} ({worst['shape']}, {worst['spread a']})", met(worst["exact"] <= 1e-6), None))
     spd = rows(table(results, "spd", "spd"), accel="embree-fatray")
     if spd:
         worst = max(r["cone/ray"] for r in spd)
         repeat = results["spd"]["settings"]["repeat"]
         out.append(("#3", "cone mode / Embree ray mode (1 spp) ≤ 4 on the SPD scenes",
-                    f"fat rays, best of {repeat}: {span(spd, 'cone/ray')}", met(worst <= 4)))
+                    f"fat rays, best of {repeat}: {span(spd, 'cone/ray')}", met(worst <= 4), "spd"))
         worst = max(r["cand/touched"] for r in spd)
         out.append(("#3", "culling tightness: candidates per cone / touched per cone ≤ 2",
-                    f"fat rays {span(spd, 'cand/touched')}", met(worst <= 2)))
+                    f"fat rays {span(spd, 'cand/touched')}", met(worst <= 2), None))
     for res in (2049, 513):
         flakes = rows(table(results, "scaling", f"scaling_{res}"), accel="embree-fatray")
         if flakes:
@@ -114,32 +119,41 @@ def targets(results):
             out.append(("#3", f"time per cone ≤ 3x from 10 to ~600,000 primitives, at {res}x{res}",
                         f"fat rays, {flakes[0]['primitives']:,} to {deepest['primitives']:,} primitives: "
                         f"{deepest['vs depth 1']:.2f}x (smallest spheres {deepest['median px']:.2f} px across)",
-                        met(deepest["vs depth 1"] <= 3)))
+                        met(deepest["vs depth 1"] <= 3), "scaling"))
     threads = rows(table(results, "threads", "threads"))
     if threads:
         low = min(threads, key=lambda r: r["speed-up"])
         under = sum(r["speed-up"] < 1.8 for r in threads)
         load = results["threads"]["step"]["load_start"]
+        verdict = met(under == 0)
+        if under and max(load[0], results["threads"]["step"]["load_end"][0]) > 2:
+            verdict += " (loaded machine: not a measure of the code)"
         out.append(("#3", "2 threads over 1 thread ≥ 1.8",
                     f"{low['speed-up']:.2f} ({low['scene']}, {low['mode']}) to "
-                    f"{max(r['speed-up'] for r in threads):.2f}; {under} of {len(threads)} rows under 1.8 "
-                    f"(load average {load[0]:.2f} at the start)", met(under == 0)))
+                    f"{max(r['speed-up'] for r in threads):.2f}; {under} of {len(threads)} rows under 1.8",
+                    verdict, "threads"))
     havran = rows(table(results, "spd", "havran"))
     if havran:
         worst = max(havran, key=lambda r: abs(r["difference %"]))
         out.append(("#3", "Havran's `UsedIntPrimRay` within 0.1%",
-                    f"worst {worst['difference %']:+.4f}% ({worst['scene']})", met(abs(worst["difference %"]) <= 0.1)))
+                    f"worst {worst['difference %']:+.4f}% ({worst['scene']})", met(abs(worst["difference %"]) <= 0.1), None))
     six = rows(table(results, "warnock", "six_spheres"))
     if six:
         ratios = [r["brute / warnock"] for r in six]
         growing = all(b > a for a, b in zip(ratios, ratios[1:]))
         out.append(("#4", "Warnock ≥ 10x fewer tests than brute force per pixel on six_spheres, growing with "
                     "resolution", ", ".join(f"{r['brute / warnock']:.1f}x ({r['res']}²)" for r in six),
-                    met(min(ratios) >= 10 and growing)))
+                    met(min(ratios) >= 10 and growing), None))
     lines = ["## Targets at a glance", "",
-             "Each target of issues 2 to 4, with this run's figure (computed from the tables below).", "",
-             "| issue | target | measured | met? |", "|---|---|---|---|"]
-    lines += [f"| {' | '.join(r)} |" for r in out]
+             "Each target of issues 2 to 4, with this run's figure (computed from the tables below). \"Load\" is "
+             "the 1-minute load average before and after the step of a timed figure.", "",
+             "| issue | target | measured | met? | load |", "|---|---|---|---|---|"]
+    for issue, target, measured, verdict, step in out:
+        s = results[step]["step"] if step else None
+        load = f"{s['load_start'][0]:.1f} → {s['load_end'][0]:.1f}" if s else "not timed"
+        if s and verdict == met(False) and max(s["load_start"][0], s["load_end"][0]) > 2:
+            verdict += " (under load: worth a quiet rerun)"
+        lines.append(f"| {issue} | {target} | {measured} | {verdict} | {load} |")
     return "\n".join(lines) + "\n"
 
 
@@ -206,13 +220,20 @@ Embree map at start-up; the 1024² film with its AOVs is about 36 MiB.
 
 def threads(results):
     rs = rows(table(results, "threads", "threads"))
+    autogroup = results.get("threads", {}).get("machine", {}).get("sched_autogroup")
+    if autogroup is None:  # recorded before machine_facts held it: read by --from-runs on the same machine
+        autogroup = machine_facts()["sched_autogroup"]
     after = ""
     if rs:
-        after = (f"\nSpeed-ups {span(rs, 'speed-up')}. Tiles of 16x16 pixels scheduled by TBB; images and counts "
+        for r in rs:
+            r["row"] = f"{r['scene']} {r['mode']}"
+        after = (f"\nSpeed-ups {span(rs, 'speed-up', name='row')}. Tiles of 16x16 pixels scheduled by TBB; images and counts "
                  "are bit-identical for any thread count (`test_render_determinism`). A row under 1.8 is worth "
-                 "rerunning before it is believed: a 2-thread best 10–30% slower than usual beside a normal "
-                 "1-thread time is a neighbour taking one of the two cores, which the VM's steal counter does "
-                 "not show.\n")
+                 "rerunning on a quiet machine before it is believed: a 2-thread best 10–30% slower than usual "
+                 "beside a normal 1-thread time is a neighbour taking one of the two cores." +
+                 (" This kernel schedules by session (`/proc/sys/kernel/sched_autogroup_enabled` = 1): while "
+                  "other sessions keep both cores busy, the benchmark's session gets its share of the machine "
+                  "whatever its thread count, so under load the speed-up tends to 1." if autogroup else "") + "\n")
     return f"""## Threads: 2 over 1 (issue #3)
 
 Render time on one thread over render time on two, cone mode (fat rays) and ray mode
@@ -298,15 +319,30 @@ per-candidate cost.
 
 
 def accuracy(results):
+    rs = rows(table(results, "accuracy", "accuracy"))
+    after = []
+    for scene in dict.fromkeys(r["scene"] for r in rs):
+        by = {r["options"]: r["RGB mean abs err"] for r in rs if r["scene"] == scene}
+        if "(default)" in by and "--no-surface-merge" in by:
+            after.append(f"{scene} {by['(default)']:.4f} merged against {by['--no-surface-merge']:.4f} facet by facet")
+    summary = (f"\nMean RGB error at the default K = 8: {'; '.join(after)}. Where nothing overflows (K = 64), "
+               "merging trades the facets' flat-shaded colours for one shade per sheet per pixel.\n" if after else "")
     return f"""## Image error against an area-sampled reference
 
 Cone mode against Embree ray mode at 256 rays per pixel spread over each pixel's cone
 footprint (the same filter as the cone's coverage), on the two scenes of NFF cylinders: as
-is, without merging a cylinder's facets into one hit (`--no-surface-merge`), and with a hit
-list of 64 instead of 8 (where "K overflows" counts cones that had more hits than the
-list holds). The default's merging makes the image closer to the reference, not further.
+is (the facets of one cylinder that face the eye the same way merge into one hit), facet by
+facet (`--no-surface-merge`), and with a hit list of 64 instead of 8 ("K overflows" counts
+the cones that had more hits than their list holds).
 
-{tables_md(results, "accuracy", ["accuracy"])}"""
+{tables_md(results, "accuracy", ["accuracy"])}{summary}"""
+
+
+def warnock_time(r):
+    faster = r["warnock(embree) s"] < r["embree s"]
+    return (f"At {r['res']}² Warnock over an Embree root took {r['warnock(embree) s']:.3f} s against "
+            f"{r['embree s']:.3f} s per pixel (single runs)" +
+            (": empty blocks skip their pixels' cones altogether." if faster else "."))
 
 
 def warnock(results):
@@ -316,8 +352,9 @@ def warnock(results):
         after = ("\nCoherence alone removes " + ", ".join(f"{100 * r['removed vs brute']:.1f}%" for r in six) +
                  " of brute force's tests at " + ", ".join(f"{r['res']}²" for r in six) +
                  " (the paper's order of magnitude). Against per-pixel fat rays, which hand each pixel little more "
-                 "than what its cone touches, the Warnock driver can do more tests (a pixel tests its whole "
-                 "block's list) and still save time where empty blocks skip their pixels' cones altogether.\n")
+                 "than what its cone touches, per-pixel tests over Warnock's are " +
+                 ", ".join(f"{r['embree / warnock']:.2f}" for r in six) + " (below 1 Warnock does more: a pixel tests "
+                 "its whole block's list). " + warnock_time(six[-1]) + "\n")
     intros = {
         "spd_129": "\nEvery SPD scene, shadows off (the paper's Warnock case counts primary visibility only, and "
                    "brute-force shadow rays would dominate the brute-force times). At 129² few pixels share a "
