@@ -71,7 +71,7 @@ class Accel {
   // Calls `sink` once for every primitive that culling keeps for the cone: a superset of
   // those that touch it within its depth range. Adds them to `counters.candidates`
   // (DESIGN.md: what culling hands to the quick in/out test, brute force: every primitive).
-  // The caller runs the in/out test (see ConeRenderer::render for when).
+  // The caller runs the in/out test (see ConeTracer::test_front_to_back for when).
   // Culling's own box tests are not counted (its time is).
   virtual void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                                ConeCounters& counters) const = 0;

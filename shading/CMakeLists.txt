@@ -2,7 +2,11 @@
 add_library(ct_shading STATIC
   composite.cpp
   list_end.cpp
+  merge_index.cpp
   phong.cpp
+  render_counters.cpp
+  cone_tracer.cpp
+  tile_loop.cpp
   integrator.cpp
   integrator_cone.cpp
   integrator_ray.cpp

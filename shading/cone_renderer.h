@@ -1,80 +1,50 @@
-// Cone mode for one pixel: candidates (from the accelerator, or an inherited Warnock
-// list) go through the quick in/out test and the coverage kernel; the K closest hits are
-// shaded at their representative points and composited front to back over the background.
+// Cone mode for runs of pixels: each pixel's primary cone goes through ConeTracer's stages
+// (gather, test front to back, cut off, build the hit list), then its hits are shaded at
+// their representative points and composited front to back over the background.
+// Depth-first culling and fat-ray packets reuse what the pixels before settled, as the
+// tile loop hands it on (PixelRun, RenderScratch).
 #pragma once
 
-#include <atomic>
-#include <cmath>
 #include <span>
-#include <vector>
 
-#include "shading/integrator.h"
+#include "shading/cone_tracer.h"
+#include "shading/pixel_renderer.h"
 
 namespace ct {
 
 class ConeRenderer final : public PixelRenderer {
  public:
-  ConeRenderer(const Scene& scene, const Accel& accel, const Camera& camera, const RenderOptions& o)
-      : scene_(scene), accel_(accel), camera_(camera), o_(o), merge_slack_(merge_slack(scene)), id_(next_id_++) {}
+  explicit ConeRenderer(const RenderSetup& setup);
 
-  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override;
-  // The same pixel, testing exactly `candidates` instead of asking the accelerator.
-  PixelResult render_pixel_from(int x, int y, std::span<const uint32_t> candidates, RenderCounters& counters,
-                                PixelTrace* trace) const;
+  void render_run(const PixelRun& run, RenderScratch& scratch, RenderCounters& counters, PixelResult* out,
+                  PixelTrace* traces) const override;
   // A pixel that no primitive can reach: background, no cone traced.
   PixelResult background() const;
 
  private:
-  // gather(frame, visit, counters, first_pass) calls visit(prim) for each candidate and
-  // counts them; depth_limited: it heeds frame.z_far (culling does, an inherited list does
-  // not), and the first pass then stops at first_depth.
-  // `cone` is pixel (x, y)'s primary cone and `frame` its ConeFrame.
-  template <class Gather>
-  PixelResult render(int x, int y, const Cone& cone, const ConeFrame& frame, Gather&& gather,
-                     bool depth_limited, double first_depth, RenderCounters& counters, PixelTrace* trace) const;
-  // The settled depth of the last pixel this thread rendered, by renderer id (a renderer
-  // made later at the same address must not read an earlier one's).
-  struct Settled {
-    uint64_t renderer = 0;
-    int x = -2, y = -2;
-    double depth = INFINITY;
-  };
-  static Settled& settled_left();
-  // Where the first culling pass of pixel (x, y) stops: its left neighbour's settled
+  // One pixel's primary cone through every stage.
+  PixelResult render_cone(int x, const Cone& cone, const ConeFrame& frame, const CandidateSource& source,
+                          double first_depth, RenderScratch& s, RenderCounters& counters, PixelTrace* trace) const;
+  // Where the first culling pass of the run's pixel x stops: its left neighbour's settled
   // depth, grown by a margin; INFINITY when there is none.
-  double first_pass_depth(int x, int y) const;
-  // Per column, the settled depth of the last row this thread rendered there.
-  struct SettledRow {
-    uint64_t renderer = 0;
-    std::vector<int> row;
-    std::vector<double> depth;
-  };
-  static SettledRow& settled_above();
-  // The settled depth of the pixel above, grown by the margin, when this thread rendered it
-  // within the same tile; `fallback` otherwise.
-  double first_pass_depth_from_above(int x, int y, double fallback) const;
-  // Pixel (x, y)'s candidates from its packet of neighbouring cones (culled when the
-  // packet's first pixel asks), the depth its first pass stopped at, and its cone and
-  // frame as the packet made them; nullptr when the accelerator could not cull them as a
-  // packet.
-  struct PacketCone {
-    const std::vector<uint32_t>* candidates;
-    double first_depth;
-    const Cone* cone;
-    const ConeFrame* frame;
-  };
-  PacketCone packet_candidates(int x, int y) const;
-  double settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const;
-  static double merge_slack(const Scene& scene);
+  double depth_from_left(const PixelRun& run, int x, const RenderScratch& s) const;
+  // The same from the pixel above, when the run below_previous; `fallback` otherwise.
+  double depth_from_above(const PixelRun& run, int x, const RenderScratch& s, double fallback) const;
+  // Culls the packet of pixels from x (to the next multiple of kConeBatch or the run's
+  // end); packet.n = 0 when the accelerator could not cull them as a packet.
+  void cull_packet(const PixelRun& run, int x, RenderScratch& s) const;
+  // Shades each visible hit of the list and composites them over the background.
+  void composite(const HitList& hits, const Cone& cone, RenderCounters& counters, PixelResult& px,
+                 PixelTrace* trace) const;
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
 
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;
-  RenderOptions o_;
-  double merge_slack_;  // see merge_slack()
-  uint64_t id_;         // unique per renderer, for the per-thread caches
-  static std::atomic<uint64_t> next_id_;
+  const RenderOptions& o_;
+  ConeTracer tracer_;
+  bool packets_;      // neighbouring cones culled as one packet
+  bool depth_first_;  // culled cones stop their first pass where the neighbours settled
 };
 
 }  // namespace ct

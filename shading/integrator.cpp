@@ -1,46 +1,19 @@
 #include "shading/integrator.h"
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <iomanip>
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+
+#include "shading/pixel_renderer.h"
+#include "shading/tile_loop.h"
 
 namespace ct {
 
-RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
-  for (int k = 0; k < static_cast<int>(ConeKind::count); ++k) cones[k] += o.cones[k];
-  primary_rays += o.primary_rays;
-  shadow_rays += o.shadow_rays;
-  ray_tests += o.ray_tests;
-  ray_hits += o.ray_hits;
-  hitlist_overflows += o.hitlist_overflows;
-  behind_list_end += o.behind_list_end;
-  merged_hits += o.merged_hits;
-  surface_merged_hits += o.surface_merged_hits;
-  hidden_back_facets += o.hidden_back_facets;
-  depth_first_repeats += o.depth_first_repeats;
-  return *this;
-}
-
-ConeCounters RenderCounters::total() const {
-  ConeCounters t;
-  for (const ConeCounters& c : cones) t += c;
-  return t;
-}
-
 Camera make_camera(const Scene& scene, const RenderOptions& o) {
   return Camera(scene.camera, o.width, o.height, o.footprint);
-}
-
-static std::unique_ptr<PixelRenderer> make_renderer(const Scene& scene, const Accel& accel,
-                                                    const Camera& camera, const RenderOptions& o) {
-  return o.mode == RenderMode::cone ? make_cone_renderer(scene, accel, camera, o)
-                                    : make_ray_renderer(scene, accel, camera, o);
 }
 
 void store_pixel(Film& film, int x, int y, const PixelResult& px) {
@@ -56,49 +29,33 @@ void store_pixel(Film& film, int x, int y, const PixelResult& px) {
   f[kHits] = static_cast<float>(px.primary.hits);
 }
 
-RenderResult render(const Scene& scene, const Accel& accel, const RenderOptions& o, Progress* progress) {
-  if (o.warnock && o.mode == RenderMode::cone) return render_warnock(scene, accel, o, progress);
-  const Camera camera = make_camera(scene, o);
-  const std::unique_ptr<PixelRenderer> renderer = make_renderer(scene, accel, camera, o);
-  RenderResult result{Film(camera.width(), camera.height()), {}, {}, 0};
-  Film& film = result.film;
-  const int ts = std::max(1, o.tile_size);
-  const int tiles_x = (camera.width() + ts - 1) / ts;
-  const int tiles_y = (camera.height() + ts - 1) / ts;
-  tbb::enumerable_thread_specific<RenderCounters> counters;
-  std::atomic<uint64_t> pixels_done{0};
-  const Stopwatch clock;
-  const int threads = o.threads > 0 ? o.threads : tbb::task_arena::automatic;
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
+RenderResult render_pixels(const RenderSetup& setup, Progress* progress) {
+  const std::unique_ptr<PixelRenderer> renderer = make_pixel_renderer(setup);
+  TileLoop loop(setup, progress);
+  const int width = setup.camera.width(), height = setup.camera.height();
+  const int ts = std::max(1, setup.options.tile_size);
+  const int tiles_x = (width + ts - 1) / ts;
+  const int tiles_y = (height + ts - 1) / ts;
+  loop.run([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
-      RenderCounters& local = counters.local();
       for (int tile = r.begin(); tile != r.end(); ++tile) {
-        if (cancelled(o)) return;
         const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
-        const int x1 = std::min(x0 + ts, camera.width()), y1 = std::min(y0 + ts, camera.height());
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) {
-            store_pixel(film, x, y, renderer->render_pixel(x, y, local, nullptr));
-          }
-        pixels_done += static_cast<uint64_t>(x1 - x0) * (y1 - y0);
-        if (progress) progress->advance(static_cast<uint64_t>(x1 - x0) * (y1 - y0));
+        if (!loop.render_block(*renderer, {x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height)})) return;
       }
     });
   });
-  result.render_s = clock.seconds();
-  result.pixels_done = pixels_done;
-  for (const RenderCounters& c : counters) result.counters += c;
-  return result;
+  return loop.finish();
 }
 
-void trace_pixel(const Scene& scene, const Accel& accel, const RenderOptions& o, int x, int y,
-                 std::ostream& out) {
-  const Camera camera = make_camera(scene, o);
-  const std::unique_ptr<PixelRenderer> renderer = make_renderer(scene, accel, camera, o);
+void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
+  const std::unique_ptr<PixelRenderer> renderer = make_pixel_renderer(setup);
+  const RenderOptions& o = setup.options;
+  const Scene& scene = setup.scene;
+  RenderScratch scratch;
   RenderCounters counters;
   PixelTrace trace;
-  const PixelResult px = renderer->render_pixel(x, y, counters, &trace);
+  PixelResult px;
+  renderer->render_run({y, x, x + 1}, scratch, counters, &px, &trace);
   out << std::setprecision(9);
   out << "pixel " << x << "," << y << " (" << (o.mode == RenderMode::cone ? "cone" : "ray") << " mode)\n";
   const Cone& c = trace.cone;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "shading/integrator.h"
+#include "shading/pixel_renderer.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
 
@@ -25,10 +25,19 @@ double pixel_rotation(int x, int y) {
 
 class RayRenderer final : public PixelRenderer {
  public:
-  RayRenderer(const Scene& scene, const Accel& accel, const Camera& camera, const RenderOptions& o)
-      : scene_(scene), accel_(accel), camera_(camera), o_(o) {}
+  explicit RayRenderer(const RenderSetup& setup)
+      : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options) {}
 
-  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const override {
+  // Every ray is culled on its own: nothing passes from pixel to pixel, and Warnock lists
+  // (cone mode only) do not apply.
+  void render_run(const PixelRun& run, RenderScratch&, RenderCounters& counters, PixelResult* out,
+                  PixelTrace* traces) const override {
+    for (int x = run.x0; x < run.x1; ++x)
+      out[x - run.x0] = render_pixel(x, run.y, counters, traces ? &traces[x - run.x0] : nullptr);
+  }
+
+ private:
+  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
     const Cone cone = camera_.primary_cone(x, y);
     const ConeFrame frame = ConeFrame::from(cone);
     const int n = std::max(1, o_.spp);
@@ -65,18 +74,16 @@ class RayRenderer final : public PixelRenderer {
     return px;
   }
 
- private:
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;
-  RenderOptions o_;
+  const RenderOptions& o_;
 };
 
 }  // namespace
 
-std::unique_ptr<PixelRenderer> make_ray_renderer(const Scene& scene, const Accel& accel,
-                                                 const Camera& camera, const RenderOptions& o) {
-  return std::make_unique<RayRenderer>(scene, accel, camera, o);
+std::unique_ptr<PixelRenderer> make_ray_renderer(const RenderSetup& setup) {
+  return std::make_unique<RayRenderer>(setup);
 }
 
 }  // namespace ct

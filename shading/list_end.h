@@ -27,6 +27,7 @@
 #include "core/plane_groups.h"
 #include "core/scene.h"
 #include "shading/composite.h"
+#include "shading/merge_index.h"
 
 namespace ct {
 
@@ -42,15 +43,15 @@ class ListEnd {
   // A hit the cone found (also appended to the `all` later passed to skips).
   void add(const Scene& scene, const ConeHit& hit) {
     if (is_standalone(scene, hit.prim, merge_surfaces_)) add_standalone(hit.depth);
-    else if (keys_ready_) add_keys(scene, hit.prim);
   }
   // The K-th standalone hit's depth (infinite before there are K): nothing that merges
   // with no hit found so far and lies beyond it can enter the list.
   double depth() const { return count_ == k_ ? depths_[k_ - 1] : INFINITY; }
   // Whether a candidate with nearer depth bound `near` can be left out, given `all`, the
-  // hits found so far. Inline up to the first test, which most cones never pass.
-  bool skips(const Scene& scene, const std::vector<ConeHit>& all, uint32_t prim, double near) {
-    return count_ == k_ && near > depths_[k_ - 1] && skips_beyond(scene, all, prim);
+  // hits found so far, and `merges`, their index. Inline up to the first test, which most
+  // cones never pass.
+  bool skips(const Scene& scene, const std::vector<ConeHit>& all, MergeIndex& merges, uint32_t prim, double near) {
+    return count_ == k_ && near > depths_[k_ - 1] && skips_beyond(scene, all, merges, prim);
   }
 
  private:
@@ -58,14 +59,8 @@ class ListEnd {
   bool merge_surfaces_ = true;
   double depths_[kMaxHitList];  // the K nearest standalone hits' depths, in order
   int count_ = 0;
-  // The plane groups and surfaces of the hits so far: a candidate of neither merges with
-  // none of them, which spares a pass over every hit (mergeable reads each one's
-  // polygon). Gathered only once a non-standalone candidate lies beyond a full list.
-  bool keys_ready_ = false;
-  std::vector<uint32_t> groups_, surfaces_;
-  void add_keys(const Scene& scene, uint32_t prim);
   void add_standalone(double depth);
-  bool skips_beyond(const Scene& scene, const std::vector<ConeHit>& all, uint32_t prim);
+  bool skips_beyond(const Scene& scene, const std::vector<ConeHit>& all, MergeIndex& merges, uint32_t prim) const;
 };
 
 }  // namespace ct

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "accel/accel.h"
-#include "shading/integrator.h"
+#include "shading/render_counters.h"
 #include "shading/phong.h"
 
 namespace ct {

@@ -37,17 +37,17 @@ void render_everywhere(const ct::Scene& scene) {
   const ct::CullingHints hints{camera.eye(), camera.tan_spread(), false};
 
   const std::unique_ptr<ct::Accel> brute = ct::make_brute_force_accel(scene);
-  const ct::RenderResult reference = ct::render(scene, *brute, o, nullptr);
+  const ct::RenderResult reference = ct::render_pixels({scene, *brute, o}, nullptr);
   check_film(reference.film, "brute force");
   for (ct::AccelKind kind : {ct::AccelKind::embree_box, ct::AccelKind::embree_fatray}) {
     const std::unique_ptr<ct::Accel> accel = ct::make_embree_accel(kind, scene, hints);
-    const ct::RenderResult r = ct::render(scene, *accel, o, nullptr);
+    const ct::RenderResult r = ct::render_pixels({scene, *accel, o}, nullptr);
     check_film(r.film, ct::name_of(kind));
     CT_FUZZ_CHECK(same_pixels(r.film, reference.film), std::string(ct::name_of(kind)) + " differs from brute force");
   }
   o.mode = ct::RenderMode::ray;
   o.spp = 4;
-  check_film(ct::render(scene, *brute, o, nullptr).film, "ray mode");
+  check_film(ct::render_pixels({scene, *brute, o}, nullptr).film, "ray mode");
 }
 
 }  // namespace

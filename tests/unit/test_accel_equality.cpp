@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accel/accel.h"
+#include "row_traces.h"
 #include "scene_builders.h"
 #include "shading/integrator.h"
 
@@ -33,7 +34,7 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
   const Camera cam = make_camera(scene, o);
   const CullingHints hints{cam.eye(), cam.tan_spread()};
   const std::unique_ptr<Accel> brute = make_brute_force_accel(scene);
-  const RenderResult ref = render(scene, *brute, o, nullptr);
+  const RenderResult ref = render_pixels({scene, *brute, o}, nullptr);
   for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
     const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);
     int differing_pixels = 0;
@@ -43,7 +44,7 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
         differing_pixels += hits_of(scene, *brute, f) != hits_of(scene, *accel, f);
       }
     EXPECT_EQ(differing_pixels, 0) << name << " " << name_of(k);
-    const RenderResult img = render(scene, *accel, o, nullptr);
+    const RenderResult img = render_pixels({scene, *accel, o}, nullptr);
     double max_diff = 0;
     int worst_x = 0, worst_y = 0;
     for (int y = 0; y < res; ++y)
@@ -57,8 +58,8 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
     // culling over the whole depth at once evaluates exactly what brute force does.
     RenderOptions whole = o;
     whole.depth_first = false;
-    const RenderResult ref_whole = render(scene, *brute, whole, nullptr);
-    const RenderResult img_whole = render(scene, *accel, whole, nullptr);
+    const RenderResult ref_whole = render_pixels({scene, *brute, whole}, nullptr);
+    const RenderResult img_whole = render_pixels({scene, *accel, whole}, nullptr);
     const ConeCounters a = img_whole.counters.of(ConeKind::primary), b = ref_whole.counters.of(ConeKind::primary);
     EXPECT_EQ(a.hits, b.hits) << name << " " << name_of(k);
     EXPECT_LE(a.candidates, b.candidates) << name << " " << name_of(k);
@@ -104,7 +105,7 @@ void expect_packets_match_single_cones(const Scene& scene, int res, const char* 
   EXPECT_GT(lists, res * res / 10) << name;
   RenderOptions single = o;
   single.packets = false;
-  const RenderResult a = render(scene, *accel, o, nullptr), b = render(scene, *accel, single, nullptr);
+  const RenderResult a = render_pixels({scene, *accel, o}, nullptr), b = render_pixels({scene, *accel, single}, nullptr);
   for (int y = 0; y < res; ++y)
     for (int x = 0; x < res; ++x)
       for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name << " " << x << "," << y;
@@ -190,20 +191,20 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
     const std::unique_ptr<Accel> accel = make_accel(k, s, hints);
     RenderOptions whole = o;
     whole.depth_first = false;
-    const RenderResult a = render(s, *accel, o, nullptr), b = render(s, *accel, whole, nullptr);
+    const RenderResult a = render_pixels({s, *accel, o}, nullptr), b = render_pixels({s, *accel, whole}, nullptr);
     for (int y = 0; y < 64; ++y)
       for (int x = 0; x < 64; ++x)
         for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name_of(k) << " " << x << "," << y;
     EXPECT_GT(a.counters.merged_hits, 100u) << name_of(k);
-    // The hit lists themselves, pixel by pixel in row order (so that each cone but the
+    // The hit lists themselves, pixel by pixel, each row one run (so that each cone but the
     // first of a row is predicted from its left neighbour).
-    const std::unique_ptr<PixelRenderer> pa = make_cone_renderer(s, *accel, cam, o), pb = make_cone_renderer(s, *accel, cam, whole);
+    test::RowTraces pa(s, *accel, o), pb(s, *accel, whole);
     RenderCounters ca, cb;
-    for (int y = 0; y < 64; ++y)
+    for (int y = 0; y < 64; ++y) {
+      pa.render_row(y, ca);
+      pb.render_row(y, cb);
       for (int x = 0; x < 64; ++x) {
-        PixelTrace ta, tb;
-        pa->render_pixel(x, y, ca, &ta);
-        pb->render_pixel(x, y, cb, &tb);
+        const PixelTrace &ta = pa.trace(x), &tb = pb.trace(x);
         ASSERT_EQ(ta.hits.size(), tb.hits.size()) << name_of(k) << " " << x << "," << y;
         for (size_t i = 0; i < ta.hits.size(); ++i) {
           ASSERT_EQ(ta.hits[i].prim, tb.hits[i].prim) << name_of(k) << " " << x << "," << y;
@@ -212,6 +213,7 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
           ASSERT_EQ(ta.hits[i].depth, tb.hits[i].depth) << name_of(k) << " " << x << "," << y;
         }
       }
+    }
     EXPECT_GT(ca.depth_first_repeats, 0u) << name_of(k);
     EXPECT_GT(a.counters.depth_first_repeats, 0u) << name_of(k);
     EXPECT_EQ(b.counters.depth_first_repeats, 0u) << name_of(k);
@@ -238,16 +240,14 @@ TEST(CylinderMerges, SameHitsDepthFirstAndTestingEveryCandidate) {
   every.occlusion_cull = false;
   for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
     const std::unique_ptr<Accel> accel = make_accel(k, s, hints);
-    const std::unique_ptr<PixelRenderer> pa = make_cone_renderer(s, *accel, cam, o),
-                                         pb = make_cone_renderer(s, *accel, cam, whole),
-                                         pc = make_cone_renderer(s, *accel, cam, every);
+    test::RowTraces pa(s, *accel, o), pb(s, *accel, whole), pc(s, *accel, every);
     RenderCounters ca, cb, cc;
-    for (int y = 0; y < kRes; ++y)
+    for (int y = 0; y < kRes; ++y) {
+      pa.render_row(y, ca);
+      pb.render_row(y, cb);
+      pc.render_row(y, cc);
       for (int x = 0; x < kRes; ++x) {
-        PixelTrace ta, tb, tc;
-        pa->render_pixel(x, y, ca, &ta);
-        pb->render_pixel(x, y, cb, &tb);
-        pc->render_pixel(x, y, cc, &tc);
+        const PixelTrace &ta = pa.trace(x), &tb = pb.trace(x), &tc = pc.trace(x);
         for (const PixelTrace* t : {&tb, &tc}) {
           ASSERT_EQ(ta.hits.size(), t->hits.size()) << name_of(k) << " " << x << "," << y;
           for (size_t i = 0; i < ta.hits.size(); ++i) {
@@ -257,6 +257,7 @@ TEST(CylinderMerges, SameHitsDepthFirstAndTestingEveryCandidate) {
           }
         }
       }
+    }
     EXPECT_GT(ca.surface_merged_hits, 500u) << name_of(k);
     EXPECT_GT(ca.depth_first_repeats, 0u) << name_of(k);
     EXPECT_LT(ca.of(ConeKind::primary).coverage_evals, cc.of(ConeKind::primary).coverage_evals) << name_of(k);

@@ -72,54 +72,69 @@ TEST(ListEnd, SkipsOnlyBeyondKStandaloneHits) {
   const Prims p = make_prims();
   const Scene& s = p.scene;
   ListEnd le;
+  MergeIndex mi;
   le.reset(2, true);
+  mi.reset(true);
   std::vector<ConeHit> all;
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 100)) << "an empty list ends nowhere";
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 100)) << "an empty list ends nowhere";
   all.push_back(hit(p.sphere, 5));
   le.add(s, all.back());
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 100)) << "one of K = 2";
+  mi.add(s, all.back());
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 100)) << "one of K = 2";
   // A facet's hit is not standalone: it does not fill the list.
   all.push_back(hit(p.x1, 1));
   le.add(s, all.back());
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 100));
+  mi.add(s, all.back());
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 100));
   all.push_back(hit(p.sphere, 3));
   le.add(s, all.back());
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 4.9));
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 5.0)) << "a candidate at the K-th depth may tie with it";
-  EXPECT_TRUE(le.skips(s, all, p.sphere, 5.1));
+  mi.add(s, all.back());
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 4.9));
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 5.0)) << "a candidate at the K-th depth may tie with it";
+  EXPECT_TRUE(le.skips(s, all, mi, p.sphere, 5.1));
   // A nearer standalone hit moves the end forward; a farther one does not move it.
   le.add(s, hit(p.sphere, 7));
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 4.9));
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 4.9));
   le.add(s, hit(p.sphere, 4));
-  EXPECT_TRUE(le.skips(s, all, p.sphere, 4.5));
-  EXPECT_FALSE(le.skips(s, all, p.sphere, 3.9));
+  EXPECT_TRUE(le.skips(s, all, mi, p.sphere, 4.5));
+  EXPECT_FALSE(le.skips(s, all, mi, p.sphere, 3.9));
 }
 
 TEST(ListEnd, KeepsWhatMergesIntoAHitFoundSoFar) {
   const Prims p = make_prims();
   const Scene& s = p.scene;
   ListEnd le;
+  MergeIndex mi;
   le.reset(1, true);
+  mi.reset(true);
   std::vector<ConeHit> all{hit(p.sphere, 2)};
   le.add(s, all.back());
+  mi.add(s, all.back());
   // Nothing of theirs found yet: their entries would start behind the end.
-  EXPECT_TRUE(le.skips(s, all, p.tile_b, 3));
-  EXPECT_TRUE(le.skips(s, all, p.x2, 3));
+  EXPECT_TRUE(le.skips(s, all, mi, p.tile_b, 3));
+  EXPECT_TRUE(le.skips(s, all, mi, p.x2, 3));
   // Found after that question (the keys are gathered lazily, then kept up to date).
   all.push_back(hit(p.tile_a, 2.5));
   le.add(s, all.back());
+  mi.add(s, all.back());
   all.push_back(hit(p.x1, 2.6));
   le.add(s, all.back());
-  EXPECT_FALSE(le.skips(s, all, p.tile_b, 3)) << "coplanar with a hit: may merge into it";
-  EXPECT_FALSE(le.skips(s, all, p.x2, 3)) << "a facet of a cylinder hit: may merge into its sheet";
-  EXPECT_TRUE(le.skips(s, all, p.y1, 3)) << "another cylinder";
+  mi.add(s, all.back());
+  EXPECT_FALSE(le.skips(s, all, mi, p.tile_b, 3)) << "coplanar with a hit: may merge into it";
+  EXPECT_FALSE(le.skips(s, all, mi, p.x2, 3)) << "a facet of a cylinder hit: may merge into its sheet";
+  EXPECT_TRUE(le.skips(s, all, mi, p.y1, 3)) << "another cylinder";
   // Without surface merging, X's facets are standalone and never merge.
   ListEnd plain;
+  MergeIndex pmi;
   plain.reset(1, false);
+  pmi.reset(false);
   std::vector<ConeHit> some{hit(p.sphere, 2), hit(p.x1, 2.6)};
-  for (const ConeHit& h : some) plain.add(s, h);
-  EXPECT_TRUE(plain.skips(s, some, p.x2, 3));
-  EXPECT_FALSE(plain.skips(s, some, p.x2, 1.9));
+  for (const ConeHit& h : some) {
+    plain.add(s, h);
+    pmi.add(s, h);
+  }
+  EXPECT_TRUE(plain.skips(s, some, pmi, p.x2, 3));
+  EXPECT_FALSE(plain.skips(s, some, pmi, p.x2, 1.9));
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ AlphaError alpha_error(const Scene& scene, RenderOptions cone_opts, int ref_spp 
   RenderOptions ray_opts = cone_opts;
   ray_opts.mode = RenderMode::ray;
   ray_opts.spp = ref_spp;
-  const RenderResult cone = render(scene, *accel, cone_opts, nullptr);
-  const RenderResult ray = render(scene, *accel, ray_opts, nullptr);
+  const RenderResult cone = render_pixels({scene, *accel, cone_opts}, nullptr);
+  const RenderResult ray = render_pixels({scene, *accel, ray_opts}, nullptr);
   AlphaError e;
   const int w = cone.film.width(), h = cone.film.height();
   for (int y = 0; y < h; ++y)
@@ -95,7 +95,7 @@ TEST(RenderAlpha, TessellatedDiskComesOutSolid) {
   test::add_disk_fan(s, 2.2, 64, {0.05, -0.03, 0});
   s.finalize();
   const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
-  const RenderResult r = render(s, *accel, small(32), nullptr);
+  const RenderResult r = render_pixels({s, *accel, small(32)}, nullptr);
   const Camera cam = make_camera(s, small(32));
   int interior = 0;
   for (int y = 0; y < 32; ++y)

@@ -23,10 +23,10 @@ TEST(RenderDeterminism, AnyThreadCountGivesTheSameBits) {
     o.spp = mode == RenderMode::ray ? 9 : 1;
     o.threads = 1;
     o.tile_size = 16;
-    const RenderResult one = render(s, *accel, o, nullptr);
+    const RenderResult one = render_pixels({s, *accel, o}, nullptr);
     o.threads = 2;
     o.tile_size = 7;
-    const RenderResult two = render(s, *accel, o, nullptr);
+    const RenderResult two = render_pixels({s, *accel, o}, nullptr);
     ASSERT_EQ(one.film.data().size(), two.film.data().size());
     EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(), one.film.data().size() * sizeof(float)));
     EXPECT_EQ(one.counters.total().inout_tests, two.counters.total().inout_tests);

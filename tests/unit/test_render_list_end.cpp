@@ -13,6 +13,7 @@
 
 #include "accel/accel.h"
 #include "core/tessellate.h"
+#include "row_traces.h"
 #include "scene_builders.h"
 #include "shading/integrator.h"
 
@@ -85,14 +86,14 @@ void expect_same_lists(const Scene& s, int res, const Config& c, const std::stri
   every.occlusion_cull = false;
   const Camera cam = make_camera(s, o);
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_fatray, s, {cam.eye(), cam.tan_spread()});
-  const std::unique_ptr<PixelRenderer> culled = make_cone_renderer(s, *accel, cam, o),
-                                       tested = make_cone_renderer(s, *accel, cam, every);
+  test::RowTraces culled(s, *accel, o), tested(s, *accel, every);
   RenderCounters cc, ct;
-  for (int y = 0; y < res; ++y)
+  for (int y = 0; y < res; ++y) {
+    culled.render_row(y, cc);
+    tested.render_row(y, ct);
     for (int x = 0; x < res; ++x) {
-      PixelTrace a, b;
-      const PixelResult pa = culled->render_pixel(x, y, cc, &a);
-      const PixelResult pb = tested->render_pixel(x, y, ct, &b);
+      const PixelTrace &a = culled.trace(x), &b = tested.trace(x);
+      const PixelResult &pa = culled.result(x), &pb = tested.result(x);
       const std::string at = what + " pixel " + std::to_string(x) + "," + std::to_string(y);
       ASSERT_EQ(a.hits.size(), b.hits.size()) << at;
       for (size_t i = 0; i < a.hits.size(); ++i) {
@@ -106,6 +107,7 @@ void expect_same_lists(const Scene& s, int res, const Config& c, const std::stri
       ASSERT_EQ(pa.alpha, pb.alpha) << at;
       ASSERT_LE(a.hits_total, b.hits_total) << at;
     }
+  }
   EXPECT_EQ(ct.behind_list_end, 0u) << what;
   *skipped = cc.behind_list_end;
 }

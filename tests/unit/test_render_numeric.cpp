@@ -28,7 +28,7 @@ RenderResult render_with(const Scene& scene, AccelKind kind, RenderOptions o) {
   const Camera camera = make_camera(scene, o);
   const CullingHints hints{camera.eye(), camera.tan_spread(), false};
   const std::unique_ptr<Accel> accel = make_accel(kind, scene, hints);
-  return render(scene, *accel, o, nullptr);
+  return render_pixels({scene, *accel, o}, nullptr);
 }
 
 // What an accelerator must not change: RGB, alpha and depth (the counters it may).

@@ -61,9 +61,9 @@ TEST(RenderSurfaceMerge, CylindersAsCloseToTheReferenceAsTheirFacets) {
   RenderOptions ref = merged;
   ref.mode = RenderMode::ray;
   ref.spp = 256;
-  const RenderResult m = render(s, *accel, merged, nullptr);
-  const RenderResult f = render(s, *accel, facets, nullptr);
-  const RenderResult r = render(s, *accel, ref, nullptr);
+  const RenderResult m = render_pixels({s, *accel, merged}, nullptr);
+  const RenderResult f = render_pixels({s, *accel, facets}, nullptr);
+  const RenderResult r = render_pixels({s, *accel, ref}, nullptr);
   const double em = mean_rgb_error(m.film, r.film), ef = mean_rgb_error(f.film, r.film);
   std::printf("mean |rgb error| against 256 rays per pixel: merged %.5f, facets %.5f; mean rgb %.4f %.4f %.4f\n", em,
               ef, mean_rgb(m.film), mean_rgb(f.film), mean_rgb(r.film));

@@ -28,7 +28,7 @@ TEST_P(SpdInvariant, PrimaryRaysHittingObjects) {
   o.shadows = false;
   const Camera cam = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::embree_box, scene, {cam.eye(), cam.tan_spread()});
-  const RenderResult r = render(scene, *accel, o, nullptr);
+  const RenderResult r = render_pixels({scene, *accel, o}, nullptr);
   EXPECT_EQ(r.counters.primary_rays, 513u * 513u);
   const double rel = (double(r.counters.ray_hits) - double(inv.used_int_prim_ray)) / double(inv.used_int_prim_ray);
   std::printf("%-7s primary rays hitting objects: %llu (published %llu, %+.4f%%)\n", inv.scene,

@@ -35,19 +35,21 @@ void expect_warnock_equals_per_pixel(const Scene& scene, int res, AccelKind kind
   o.width = o.height = res;
   const Camera cam = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(kind, scene, {cam.eye(), cam.tan_spread()});
-  const ConeRenderer renderer(scene, *accel, cam, o);
+  const RenderSetup setup(scene, *accel, cam, o);
+  const ConeRenderer renderer(setup);
   const WarnockDriver driver(scene, *accel, cam, wo);
   std::mutex m;
   int visited = 0, differing_lists = 0;
   double max_diff = 0;
   driver.run([&](const WarnockBlock& b) {
+    RenderScratch scratch;  // this call's own: blocks render concurrently
     for (int y = b.y0; y < b.y1; ++y)
       for (int x = b.x0; x < b.x1; ++x) {
         RenderCounters c1, c2;
         PixelTrace t1, t2;
-        const PixelResult ref = renderer.render_pixel(x, y, c1, &t1);
-        const PixelResult got = b.candidates.empty() ? renderer.background()
-                                                     : renderer.render_pixel_from(x, y, b.candidates, c2, &t2);
+        PixelResult ref, got;
+        renderer.render_run({y, x, x + 1}, scratch, c1, &ref, &t1);
+        renderer.render_run({y, x, x + 1, false, false, &b.candidates}, scratch, c2, &got, &t2);
         const PixelHits h1 = hits_of(t1), h2 = hits_of(t2);
         bool same = h1.prims == h2.prims;
         for (size_t i = 0; same && i < h1.coverage.size(); ++i) same = std::fabs(h1.coverage[i] - h2.coverage[i]) <= 1e-12;

@@ -318,7 +318,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
     if (x < 0 || y < 0 || x >= camera.width() || y >= camera.height())
       throw UsageError("--pixel " + a.pixel + " lies outside the " + std::to_string(camera.width()) + "x" +
                        std::to_string(camera.height()) + " image");
-    trace_pixel(scene, *accel, o, x, y, std::cout);
+    trace_pixel(RenderSetup(scene, *accel, camera, o), x, y, std::cout);
     return 0;
   }
 
@@ -330,8 +330,9 @@ int run_render(const RenderArgs& a, const char* argv0) {
   Progress progress("render", static_cast<uint64_t>(camera.width()) * camera.height(),
                     verbose && Progress::stderr_is_terminal());
   o.cancel = render_cancel_flag();
+  const RenderSetup setup(scene, *accel, camera, o);
   begin_cancellable_render();
-  RenderResult result = render(scene, *accel, o, &progress);
+  RenderResult result = o.warnock ? render_warnock(setup, &progress) : render_pixels(setup, &progress);
   end_cancellable_render();
   progress.finish();
   if (const int sig = interrupting_signal()) return finish_interrupted(sig, partials, result);

@@ -1,0 +1,44 @@
+// What a render is asked to do: the mode, every speed-for-accuracy trade (each a CLI
+// option, reported in the stats JSON's settings) and how to stop it.
+#pragma once
+
+#include <atomic>
+
+#include "accel/warnock.h"
+#include "core/camera.h"
+#include "core/coverage.h"
+#include "shading/composite.h"
+
+namespace ct {
+
+enum class RenderMode { cone, ray };
+
+struct RenderOptions {
+  RenderMode mode = RenderMode::cone;
+  CoverageMethod coverage = CoverageMethod::exact;
+  CompositeMethod composite = CompositeMethod::mask;
+  Footprint footprint = Footprint::paper;
+  int hitlist = 8;         // K closest hits kept per cone
+  int spp = 1;             // rays per pixel in ray mode (1: the centre ray)
+  int threads = 0;         // 0: every core
+  int width = 0;           // 0: the scene's resolution
+  int height = 0;
+  bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
+  bool occlusion_cull = true;  // skip candidates hidden behind the hits found so far (exact)
+  bool depth_first = true;     // cull up to the previous cone's settled depth first (exact)
+  bool packets = true;         // neighbouring pixels' fat rays as one packet (same image)
+  bool shadows = true;
+  // Tessellated cylinders as objects: the facets of one that face the apex the same way are
+  // one hit, and back facets that only its own front could show are skipped.
+  bool surface_merge = true;
+  int tile_size = 16;
+  bool warnock = false;    // cone mode through the Warnock driver (the caller picks render_warnock)
+  WarnockOptions warnock_options;
+  // Set (by the CLI's signal handler) to stop: tiles not yet started are skipped, so the
+  // film holds the finished ones (RenderResult::pixels_done). Null: never stops.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+inline bool cancelled(const RenderOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
+
+}  // namespace ct

@@ -1,0 +1,63 @@
+// The loop both drivers share: worker threads in an arena of RenderOptions::threads, each
+// with its own counters and scratch (all the per-thread state of a render); blocks of
+// pixels (tiles, or Warnock's leaf blocks) rendered row by row, each row one run, into the
+// film; cancellation polled per block; pixels done and progress counted per block; the
+// counters summed once at the end.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
+
+#include "core/film.h"
+#include "core/progress.h"
+#include "core/stats.h"
+#include "shading/pixel_renderer.h"
+
+namespace ct {
+
+// Pixels [x0, x1) x [y0, y1), culled per pixel, or testing an inherited list (PixelRun).
+struct PixelBlock {
+  int x0, y0, x1, y1;
+  const std::span<const uint32_t>* inherited = nullptr;
+};
+
+class TileLoop {
+ public:
+  // `progress` may be null.
+  TileLoop(const RenderSetup& setup, Progress* progress);
+
+  Film& film() { return film_; }
+  // Runs `schedule` in the arena, timed; it calls render_block from any of the workers.
+  template <class Schedule>
+  void run(Schedule&& schedule) {
+    const Stopwatch clock;
+    arena_.execute(schedule);
+    render_s_ = clock.seconds();
+  }
+  // Renders the block through `renderer`, unless the render is cancelled: false then.
+  bool render_block(const PixelRenderer& renderer, const PixelBlock& block);
+  // The film, the counters of every worker summed, the time and the pixels done.
+  RenderResult finish();
+
+ private:
+  struct Worker {
+    RenderCounters counters;
+    RenderScratch scratch;
+    std::vector<PixelResult> row;
+    int last_x = -2, last_y = -2;  // the last pixel this worker rendered
+  };
+  const RenderSetup& setup_;
+  Progress* progress_;
+  Film film_;
+  tbb::task_arena arena_;
+  tbb::enumerable_thread_specific<Worker> workers_;
+  std::atomic<uint64_t> pixels_done_{0};
+  double render_s_ = 0;
+};
+
+}  // namespace ct
