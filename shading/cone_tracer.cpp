@@ -167,8 +167,14 @@ TracedCone ConeTracer::trace(const ConeFrame& frame, ConeKind kind, const Candid
   s.merges.reset(o_.surface_merge);
   s.behind_list = 0;
   const bool depth_first = source.kind != CandidateSource::inherited && o_.depth_first && o_.occlusion_cull;
-  ConeFrame first = frame;
-  if (depth_first) first.z_far = std::min(frame.z_far, first_depth);
+  // The first pass's frame: the cone itself, or a copy stopping at first_depth.
+  ConeFrame limited;
+  const bool limits = depth_first && first_depth < frame.z_far;
+  if (limits) {
+    limited = frame;
+    limited.z_far = first_depth;
+  }
+  const ConeFrame& first = limits ? limited : frame;
   s.arrived.clear();
   gather(first, kind, source, true, s.arrived, cc);
   test_front_to_back(frame, s, cc, counters);

@@ -57,14 +57,15 @@ void ConeRenderer::cull_packet(const PixelRun& run, int x, RenderScratch& s) con
 void ConeRenderer::render_run(const PixelRun& run, RenderScratch& s, RenderCounters& counters, PixelResult* out,
                               PixelTrace* traces) const {
   s.packet.n = 0;
+  // A background block of the Warnock driver: no cone to trace.
+  if (run.inherited && run.inherited->empty()) {
+    std::fill_n(out, run.x1 - run.x0, background());
+    return;
+  }
   for (int x = run.x0; x < run.x1; ++x) {
     PixelResult& px = out[x - run.x0];
     PixelTrace* trace = traces ? &traces[x - run.x0] : nullptr;
     if (run.inherited) {
-      if (run.inherited->empty()) {
-        px = background();
-        continue;
-      }
       const Cone cone = camera_.primary_cone(x, run.y);
       px = render_cone(x, cone, ConeFrame::from(cone), {CandidateSource::inherited, *run.inherited}, INFINITY, s,
                        counters, trace);
