@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/cone.h"
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 #include "core/enum_names.h"
-#include "core/ray_intersect.h"
+#include "core/geometry/ray_intersect.h"
 #include "core/scene.h"
 
 namespace ct {

@@ -17,7 +17,7 @@
 
 #include "accel/accel.h"
 #include "core/camera.h"
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 
 namespace ct {
 

@@ -1,45 +1,23 @@
-# core/: math, cones, coverage kernels, shapes, scene model and loaders, camera, film,
-# image I/O, stats. No Embree here.
+# core/: what every part of the renderer shares, one CMake library per folder, each
+# depending only on those listed before it. No Embree here.
+#   core/util       ct_util      resource limits, timing and memory readings, progress, atomic files
+#   core/           ct_base      vectors, cones, the scene model, source locations, camera, film
+#   core/coverage   ct_coverage  the coverage kernels: a cone's fraction covered by a shape, and its mask
+#   core/geometry   ct_geometry  cone and ray against one primitive: in/out test, hit, visibility
+#   core/scene_io   ct_scene_io  the loaders: JSON, NFF, meshes (CGAL), tessellation, range checks
+#   core/image_io   ct_image_io  writing the film (OpenImageIO's gateway)
+# ct_core is all of them.
 
-add_library(ct_base STATIC source_loc.cpp scene.cpp plane_groups.cpp resource_limits.cpp)
+add_subdirectory(util)
+
+add_library(ct_base STATIC source_loc.cpp scene.cpp plane_groups.cpp camera.cpp film.cpp)
 target_include_directories(ct_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ct_base PUBLIC ct_util)
 
-add_library(ct_coverage STATIC
-  coverage_sphere.cpp
-  coverage_plane.cpp
-  coverage_polygon.cpp
-  coverage_approx.cpp
-  coverage_mask.cpp
-  coverage_mask_avx2.cpp
-  coverage_cap.cpp
-  coverage_disk.cpp
-  coverage_polygon_clip.cpp)
-target_link_libraries(ct_coverage PUBLIC ct_base)
+add_subdirectory(coverage)
+add_subdirectory(geometry)
+add_subdirectory(scene_io)
+add_subdirectory(image_io)
 
-add_library(ct_scene_io STATIC
-  json_reader.cpp
-  scene_json.cpp
-  scene_json_shapes.cpp
-  scene_nff.cpp
-  scene_io_text.cpp
-  polygon_util.cpp
-  mesh_io_cgal.cpp
-  mesh_scan.cpp
-  mesh_scene.cpp
-  tessellate.cpp
-  scene_load.cpp
-  scene_ranges.cpp)
-target_link_libraries(ct_scene_io PUBLIC ct_base PRIVATE CGAL::CGAL)
-
-add_library(ct_core STATIC
-  camera.cpp
-  cone_hit.cpp
-  surface_visibility.cpp
-  ray_intersect.cpp
-  film.cpp
-  image_io_oiio.cpp
-  atomic_file.cpp
-  stats.cpp
-  progress.cpp)
-target_link_libraries(ct_core PUBLIC ct_base ct_coverage ct_scene_io
-  PRIVATE PkgConfig::OpenImageIO)
+add_library(ct_core INTERFACE)
+target_link_libraries(ct_core INTERFACE ct_base ct_util ct_coverage ct_geometry ct_scene_io ct_image_io)

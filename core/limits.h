@@ -1,7 +1,7 @@
 // The fixed limits of input and options, each with why. The CLI's ranges, the loaders'
 // checks, the help texts and the messages read them from here; README.md ("Limits") and
 // scenes/FORMAT.md ("Numeric ranges") quote them. The memory limit (--max-memory) and its
-// estimates are in core/resource_limits.h: they depend on the machine and the scene.
+// estimates are in core/util/resource_limits.h: they depend on the machine and the scene.
 #pragma once
 
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/resource_limits.h"
+#include "core/util/resource_limits.h"
 #include "core/source_loc.h"
 #include "core/vec3.h"
 

@@ -11,7 +11,7 @@
 #include <array>
 #include <vector>
 
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 #include "core/enum_names.h"
 #include "core/limits.h"
 #include "core/plane_groups.h"

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/surface_visibility.h"
+#include "core/geometry/surface_visibility.h"
 
 namespace ct {
 

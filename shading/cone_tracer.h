@@ -18,7 +18,7 @@
 
 #include "accel/accel.h"
 #include "core/cone.h"
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 #include "core/scene.h"
 #include "shading/composite.h"
 #include "shading/list_end.h"

@@ -7,7 +7,7 @@
 
 #include <ostream>
 
-#include "core/progress.h"
+#include "core/util/progress.h"
 #include "shading/render_counters.h"
 #include "shading/render_options.h"
 #include "shading/render_result.h"

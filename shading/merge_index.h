@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 #include "core/scene.h"
 
 namespace ct {

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 
 namespace ct {
 

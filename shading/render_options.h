@@ -6,7 +6,7 @@
 
 #include "accel/warnock.h"
 #include "core/camera.h"
-#include "core/coverage.h"
+#include "core/coverage/coverage.h"
 #include "shading/composite.h"
 
 namespace ct {

@@ -7,7 +7,7 @@
 
 #include "accel/warnock.h"
 #include "core/cone.h"
-#include "core/cone_hit.h"
+#include "core/geometry/cone_hit.h"
 #include "core/film.h"
 #include "shading/render_counters.h"
 

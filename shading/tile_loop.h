@@ -14,8 +14,8 @@
 #include <tbb/task_arena.h>
 
 #include "core/film.h"
-#include "core/progress.h"
-#include "core/stats.h"
+#include "core/util/progress.h"
+#include "core/util/stats.h"
 #include "shading/pixel_renderer.h"
 
 namespace ct {

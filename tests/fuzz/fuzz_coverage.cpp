@@ -1,4 +1,4 @@
-// Fuzzes the coverage kernels (core/coverage*.cpp) with cones and shapes decoded from the
+// Fuzzes the coverage kernels (core/coverage/*.cpp) with cones and shapes decoded from the
 // bytes. The first byte picks the kernel, the method, whether masks are wanted, and the
 // decoding:
 // - in range: spreads 1e-9..1.4 rad, coordinates and radii of 1e-6..1e8 (the kernels'
@@ -14,7 +14,7 @@
 #include <cstring>
 #include <vector>
 
-#include "core/coverage.h"
+#include "core/coverage/coverage.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// Fuzzes the JSON scene loader (core/scene_json*.cpp): any input either loads into a
+// Fuzzes the JSON scene loader (core/scene_io/json/scene_json*.cpp): any input either loads into a
 // scene that keeps every invariant the renderer relies on, or fails with a SceneError.
 #include "core/scene.h"
 #include "tests/fuzz/fuzz_support.h"

@@ -1,4 +1,4 @@
-// Fuzzes the NFF loader (core/scene_nff.cpp): any input either loads into a
+// Fuzzes the NFF loader (core/scene_io/nff/scene_nff.cpp): any input either loads into a
 // scene that keeps every invariant the renderer relies on, or fails with a SceneError.
 #include "core/scene.h"
 #include "tests/fuzz/fuzz_support.h"

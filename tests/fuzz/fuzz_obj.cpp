@@ -1,4 +1,4 @@
-// Fuzzes the OBJ mesh loader (core/mesh_*.cpp, CGAL's reader): any input either loads
+// Fuzzes the OBJ mesh loader (core/scene_io/mesh/mesh_*.cpp, CGAL's reader): any input either loads
 // into a scene that keeps every invariant the renderer relies on, or fails with a SceneError.
 #include "core/scene.h"
 #include "tests/fuzz/fuzz_support.h"

@@ -1,7 +1,5 @@
-# Unit test executables, one per module; each module's owner keeps its own list.
-include(${CMAKE_CURRENT_SOURCE_DIR}/coverage_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/scene_io_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/accel_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/warnock_tests.cmake OPTIONAL)
+# Unit test executables, one per folder of the code, in the folder that mirrors it. Each
+# lists its files: a renamed or missing file fails the configure instead of dropping a test.
+add_subdirectory(core)
+add_subdirectory(accel)
+add_subdirectory(shading)

@@ -15,7 +15,7 @@
 #include <random>
 #include <vector>
 
-#include "core/coverage.h"
+#include "core/coverage/coverage.h"
 
 namespace {
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/image_io.h"
+#include "core/util/atomic_file.h"
+#include "core/image_io/image_io.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/image_metrics.h"
 #include "tools/conetrace/output_paths.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/image_io.h"
+#include "core/image_io/image_io.h"
 
 namespace ct::cli {
 

@@ -4,7 +4,7 @@
 
 #include <csignal>
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 namespace ct::cli {
 

@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/scene_io_text.h"
+#include "core/scene_io/scene_io_text.h"
 #include "core/source_loc.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/interrupt.h"

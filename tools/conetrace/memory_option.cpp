@@ -1,6 +1,6 @@
 // --max-memory, shared by `render` and `compare`: the limit that every estimate is checked
-// against (core/resource_limits.h).
-#include "core/resource_limits.h"
+// against (core/util/resource_limits.h).
+#include "core/util/resource_limits.h"
 #include "tools/conetrace/commands.h"
 
 namespace ct::cli {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "tools/conetrace/commands.h"
 
 namespace ct::cli {

@@ -7,11 +7,11 @@
 #include <limits>
 
 #include "core/enum_names.h"
-#include "core/image_io.h"
+#include "core/image_io/image_io.h"
 #include "core/limits.h"
-#include "core/resource_limits.h"
+#include "core/util/resource_limits.h"
 #include "core/scene.h"
-#include "core/stats.h"
+#include "core/util/stats.h"
 #include "shading/color.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/interrupt.h"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <tbb/info.h>
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "tools/conetrace/commands.h"
 
 namespace ct::cli {

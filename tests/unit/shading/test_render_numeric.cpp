@@ -1,0 +1,181 @@
+// Render tests at the edges of the numeric range the loaders accept (core/scene_io/scene_ranges.h):
+// finite input gives finite output in every channel, with every accelerator, and cone and
+// ray mode agree; beyond the range, the accelerators refuse with an error, never an abort
+// inside Embree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "accel/accel.h"
+#include "core/scene_io/scene_ranges.h"
+#include "tests/unit/scene_builders.h"
+#include "shading/integrator.h"
+
+namespace ct {
+namespace {
+
+// Twenty ordinary spheres in front of a camera at (0, 0, 10) looking at the origin.
+Scene twenty_spheres(int res) {
+  Scene s = test::empty_scene(res, 10, 50);
+  for (int i = 0; i < 20; ++i)
+    test::add_sphere(s, {-3 + (i % 5) * 1.5, -1.5 + (i / 5) * 1.0, -0.5 * (i % 3)}, 0.3 + 0.025 * i);
+  return s;
+}
+
+RenderResult render_with(const Scene& scene, AccelKind kind, RenderOptions o) {
+  const Camera camera = make_camera(scene, o);
+  const CullingHints hints{camera.eye(), camera.tan_spread(), false};
+  const std::unique_ptr<Accel> accel = make_accel(kind, scene, hints);
+  return render_pixels({scene, *accel, o}, nullptr);
+}
+
+// What an accelerator must not change: RGB, alpha and depth (the counters it may).
+std::vector<float> image_channels(const Film& film) {
+  std::vector<float> v;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) v.insert(v.end(), film.pixel(x, y), film.pixel(x, y) + kCandidates);
+  return v;
+}
+
+// The number of non-finite values over every channel of the film.
+int non_finite_values(const Film& film) {
+  int n = 0;
+  for (float v : film.data()) n += !std::isfinite(v);
+  return n;
+}
+
+constexpr AccelKind kAccels[] = {AccelKind::brute, AccelKind::embree_box, AccelKind::embree_fatray,
+                                 AccelKind::automatic};
+
+TEST(RenderNumeric, CameraInsideAHugeSphereIsFiniteAndConeAgreesWithRay) {
+  // Issue 13: inside a sphere of radius 1e39..1e300, Z was inf everywhere or thousands of
+  // pixels were black with alpha 1, and ray mode saw only background. Up to the largest
+  // radius the loaders accept, every pixel sees the sphere's inside (or a small sphere).
+  for (double radius : {1e3, 1e9, kMaxCoordinate}) {
+    Scene s = twenty_spheres(12);
+    test::add_sphere(s, {0, 0, 0}, radius);
+    s.spheres.back().inside_visible = true;
+    s.finalize();
+    RenderOptions cone;
+    cone.width = cone.height = 12;
+    RenderOptions ray = cone;
+    ray.mode = RenderMode::ray;
+    ray.spp = 16;
+    const RenderResult ref_cone = render_with(s, AccelKind::brute, cone);
+    const RenderResult ref_ray = render_with(s, AccelKind::brute, ray);
+    EXPECT_EQ(ref_cone.counters.hitlist_overflows, 0u);
+    for (AccelKind kind : kAccels) {
+      for (const RenderOptions& o : {cone, ray}) {
+        const RenderResult r = render_with(s, kind, o);
+        SCOPED_TRACE(std::string(name_of(kind)) + (o.mode == RenderMode::ray ? " ray" : " cone") +
+                     " radius " + std::to_string(radius));
+        EXPECT_EQ(non_finite_values(r.film), 0);
+        const RenderResult& ref = o.mode == RenderMode::ray ? ref_ray : ref_cone;
+        EXPECT_EQ(image_channels(r.film), image_channels(ref.film)) << "differs from brute force";
+      }
+    }
+    // Mask compositing leaves up to 1/64 of a cone uncovered at the small spheres' edges
+    // (as in front of any background surface); scalar compositing sums exactly.
+    cone.composite = CompositeMethod::scalar;
+    const RenderResult scalar = render_with(s, AccelKind::brute, cone);
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 12; ++x) {
+        SCOPED_TRACE("pixel " + std::to_string(x) + "," + std::to_string(y) + " radius " + std::to_string(radius));
+        EXPECT_NEAR(scalar.film.pixel(x, y)[kA], 1.0, 1e-6);  // no background shows inside
+        EXPECT_NEAR(ref_ray.film.pixel(x, y)[kA], 1.0, 1e-6);
+      }
+  }
+}
+
+TEST(RenderNumeric, InsideAHugeSphereConeAndRayModeSeeTheSame) {
+  // The eye near the centre of the sphere, which fills every pixel: cone and ray mode
+  // must give the same colour and a finite depth of about the radius.
+  for (double radius : {1e3, 1e9, kMaxCoordinate}) {
+    Scene s = test::empty_scene(9, 10, 50);
+    test::add_sphere(s, {0, 0, 0}, radius);
+    s.spheres.back().inside_visible = true;
+    s.finalize();
+    RenderOptions cone;
+    cone.width = cone.height = 9;
+    RenderOptions ray = cone;
+    ray.mode = RenderMode::ray;
+    ray.spp = 16;
+    const RenderResult c = render_with(s, AccelKind::brute, cone);
+    const RenderResult r = render_with(s, AccelKind::brute, ray);
+    EXPECT_EQ(non_finite_values(c.film) + non_finite_values(r.film), 0);
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < 9; ++x) {
+        SCOPED_TRACE("pixel " + std::to_string(x) + "," + std::to_string(y) + " radius " + std::to_string(radius));
+        const float* cp = c.film.pixel(x, y);
+        const float* rp = r.film.pixel(x, y);
+        EXPECT_EQ(cp[kA], 1.0f);
+        EXPECT_EQ(rp[kA], 1.0f);
+        // The cone shades one point, the rays 16 over the pixel: the same surface, nearly
+        // the same light.
+        for (int ch : {kR, kG, kB}) EXPECT_NEAR(cp[ch], rp[ch], 0.02 * rp[ch] + 1e-3) << "channel " << ch;
+        EXPECT_GT(cp[kR], 0.01);  // lit, not black
+        // The eye is 10 from the centre; float keeps 6e-8 of the depth.
+        EXPECT_NEAR(cp[kDepth], radius, 11 + 1e-6 * radius);
+        EXPECT_NEAR(rp[kDepth], radius, 11 + 1e-6 * radius);
+      }
+  }
+}
+
+TEST(RenderNumeric, LargestColoursAndIntensitiesStayFinite) {
+  // Issue 13: a background, colour or intensity of 1e308 came out as inf in the EXR; the
+  // loaders now cap them at kMaxColorValue, where a pixel is still finite in float.
+  Scene s = twenty_spheres(8);
+  s.background = {kMaxColorValue, kMaxColorValue, kMaxColorValue};
+  s.materials[0].color = {kMaxColorValue, kMaxColorValue, kMaxColorValue};
+  s.materials[0].kd = kMaxColorValue;
+  s.materials[0].ks = kMaxColorValue;
+  for (int i = 0; i < 3; ++i) {
+    Light l;
+    l.position = {-3.0 + 3 * i, 4, 12};
+    l.color = {kMaxColorValue, kMaxColorValue, kMaxColorValue};
+    s.lights.push_back(l);
+  }
+  s.finalize();
+  for (RenderMode mode : {RenderMode::cone, RenderMode::ray}) {
+    RenderOptions o;
+    o.width = o.height = 8;
+    o.mode = mode;
+    o.spp = 4;
+    EXPECT_EQ(non_finite_values(render_with(s, AccelKind::brute, o).film), 0);
+  }
+}
+
+TEST(RenderNumeric, EmbreeAcceleratorsRefuseAScenePastFloatRangeInsteadOfAborting) {
+  // The loaders reject these scenes (scene_ranges); built in code, they reach the guard,
+  // which must throw: Embree itself aborts on them (a sphere of radius 1e39 among twenty
+  // ordinary ones failed an assertion in its BVH builder; 1e19 failed ray.valid()).
+  for (double radius : {1e19, 1e39, 1e300}) {
+    Scene s = twenty_spheres(8);
+    test::add_sphere(s, {0, 2 * radius, 0}, radius);
+    s.finalize();
+    for (AccelKind kind : {AccelKind::embree_box, AccelKind::embree_fatray})
+      EXPECT_THROW(make_accel(kind, s, CullingHints{s.camera.from, 0.01, false}), std::runtime_error)
+          << name_of(kind) << " radius " << radius;
+  }
+}
+
+TEST(RenderNumeric, FatRaysOfANearly180DegreeViewFallBackToTheConeBVH) {
+  // At the edge of the range, the primary cones of a 179.9-degree single-pixel view grow a
+  // primitive by thousands of times its distance: past Embree's float range. Fat rays then
+  // give way to the cone BVH, and the image is still brute force's.
+  Scene s = twenty_spheres(1);
+  s.camera.fov_deg = 179.9;
+  test::add_sphere(s, {kMaxCoordinate, 0, 0}, 1);
+  s.finalize();
+  RenderOptions o;
+  o.width = o.height = 1;
+  const RenderResult ref = render_with(s, AccelKind::brute, o);
+  const RenderResult fat = render_with(s, AccelKind::embree_fatray, o);
+  EXPECT_EQ(image_channels(fat.film), image_channels(ref.film));
+  EXPECT_EQ(non_finite_values(fat.film), 0);
+}
+
+}  // namespace
+}  // namespace ct

@@ -1,1 +1,0 @@
-ct_test(test_warnock test_warnock.cpp)
