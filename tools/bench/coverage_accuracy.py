@@ -2,7 +2,7 @@
 """Coverage accuracy: the largest |kernel - oracle| of the exact and approx kernels by
 spread band, over the 4000 seeded random configurations per shape of test_coverage's
 *MatchesOracleOverRandomConfigurations tests (built with -DCONETRACE_TESTS=ON). The oracle
-is an independent adaptive quadrature in long double (tests/unit/coverage_oracle.h). The
+is an independent adaptive quadrature in long double (tests/unit/core/coverage/coverage_oracle.h). The
 tests print their error tables (testcfg::ErrorTable::print); this reads those lines.
 
     python3 tools/bench/coverage_accuracy.py [--json FILE]

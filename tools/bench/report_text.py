@@ -178,7 +178,7 @@ distances 1e-4 to 1e7, grazing planes, apex inside spheres), the largest |kernel
 by spread `a`. The oracle is an independent adaptive quadrature in long double over the
 cone's disk of directions (its own error estimate ≤ 1e-13; itself checked against
 stratified Monte Carlo and, for spheres, a polar-angle integral:
-`tests/unit/test_coverage_oracle.cpp`). Seeded, so every run gives these figures.
+`tests/unit/core/coverage/test_coverage_oracle.cpp`). Seeded, so every run gives these figures.
 
 {tables_md(results, "coverage_accuracy", ["coverage_accuracy"])}{after}"""
 
@@ -258,7 +258,7 @@ def spd(results):
     havran_intro = {"havran": "The published invariant for primary rays (`test_spd_invariants` asserts it within "
                               "0.1%), from the ray-mode runs above. Rings and tree tessellate NFF cylinders and cones "
                               "into 16 facets whose mean silhouette width equals the true diameter (rho = r π / "
-                              "(N sin(π/N)), `core/tessellate.h`), so that counts of hitting rays are unbiased on "
+                              "(N sin(π/N)), `core/scene_io/tessellate.h`), so that counts of hitting rays are unbiased on "
                               "average; teapot's shortfall has no tessellation in it and is the same with "
                               "`--ray-precision float` and `exact`.\n"}
     return f"""## SPD scenes at 513x513: cones against rays, culling tightness (issue #3)
