@@ -64,16 +64,21 @@ double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s);
 // mask: D = (T p, 1) meets it iff D.c >= 0 and (D.c)^2 - |D|^2 L^2 >= 0, which expands to
 // u^2 + 2 z u + (R - rho)(R + rho) - (T L)^2 |p|^2 with u = T p.(x, y): every term is
 // accurate on the scale of the cone (z^2 - L^2 = R^2 - rho^2 exactly), no square root.
+// The sample tests (this, plane_contains_at, UpwardEdge) are written once over the number
+// type T: double for one sample, DoubleLanes<N> (coverage_mask_lanes.h) for N at a time.
 struct SphereSampleTest {
   double tx, ty, z, c, tl2;
   SphereSampleTest(const ConeFrame& cone, const SphereView& s)
       : tx(cone.tan_a * s.x), ty(cone.tan_a * s.y), z(s.z),
         c((s.radius - s.rho) * (s.radius + s.rho)),
         tl2(cone.tan_a * cone.tan_a * s.tangent * s.tangent) {}
-  bool operator()(TangentPoint p) const {
-    const double u = tx * p.x + ty * p.y;
-    return (u + z >= 0) & (u * (u + 2.0 * z) + c - tl2 * (p.x * p.x + p.y * p.y) >= 0);
+  // r2 = x^2 + y^2.
+  template <class T>
+  auto inside(T x, T y, T r2) const {
+    const T u = T(tx) * x + T(ty) * y;
+    return (u + T(z) >= T(0.0)) & (u * (u + T(2.0 * z)) + T(c) - T(tl2) * r2 >= T(0.0));
   }
+  bool operator()(TangentPoint p) const { return inside(p.x, p.y, p.x * p.x + p.y * p.y); }
 };
 
 // A shading point inside the covered part (planar lens model, clamped to the exact covered
@@ -98,8 +103,14 @@ enum class HorizonCut { none_seen, all_seen, partial };
 HorizonCut classify_plane(const ConeFrame& cone, const PlaneView& p);
 // Planar centroid of the covered segment (exact: the horizon projects to a straight line).
 TangentPoint plane_centroid(const ConeFrame& cone, const PlaneView& p);
+// Whether the direction through tangent point (x, y) reaches the plane (T as for
+// SphereSampleTest).
+template <class T>
+auto plane_contains_at(const PlaneView& p, double tan_a, T x, T y) {
+  return T(tan_a) * (x * T(p.mx) + y * T(p.my)) + T(p.mz) > T(0.0);
+}
 inline bool plane_contains(const ConeFrame& cone, const PlaneView& p, TangentPoint q) {
-  return cone.tan_a * (q.x * p.mx + q.y * p.my) + p.mz > 0;
+  return plane_contains_at(p, cone.tan_a, q.x, q.y);
 }
 
 // ---- The unit disk, planar (coverage_disk.cpp) -----------------------------------------
@@ -214,9 +225,19 @@ FanSum polygon_disk_fan(const ConeFrame& cone, const ProjectedPolygon& poly);
 
 // A projected polygon edge oriented upward for the even-odd crossing test (the point
 // test below and the coverage masks): lower endpoint, upper y, and hi - lo. False for a
-// horizontal edge, which never straddles a sample's y.
+// horizontal edge, which never straddles a sample's y. The ray from a sample towards +x
+// crosses the edge when the edge straddles the sample's y and the sample lies left of it
+// (T as for SphereSampleTest).
 struct UpwardEdge {
   double lo_x, lo_y, hi_y, dx, dy;
+  template <class T>
+  auto straddles(T y) const {
+    return (T(lo_y) <= y) & (T(hi_y) > y);
+  }
+  template <class T>
+  auto left_of(T x, T y) const {
+    return T(dx) * (y - T(lo_y)) - T(dy) * (x - T(lo_x)) > T(0.0);
+  }
 };
 inline bool upward_edge(const TangentPoint& a, const TangentPoint& b, UpwardEdge* e) {
   if (a.y == b.y) return false;
@@ -236,12 +257,7 @@ class PolygonSampleTest {
   PolygonSampleTest& operator=(const PolygonSampleTest&) = delete;
   bool operator()(TangentPoint p) const {
     bool inside = false;
-    for (int k = 0; k < n_; ++k) {
-      const Edge& e = edges_[k];
-      const bool straddles = (e.lo_y <= p.y) & (e.hi_y > p.y);
-      const bool left = e.dx * (p.y - e.lo_y) - e.dy * (p.x - e.lo_x) > 0;
-      inside ^= straddles & left;
-    }
+    for (int k = 0; k < n_; ++k) inside ^= edges_[k].straddles(p.y) & edges_[k].left_of(p.x, p.y);
     return inside;
   }
 
@@ -281,8 +297,8 @@ double approx_atan2(double y, double x);
 
 // ---- Masks (coverage_mask.cpp) ----------------------------------------------------------
 
-// The 64 sample positions of a cone, structure of arrays (the mask builders test two samples
-// per SSE2 instruction), with their bounding box.
+// The 64 sample positions of a cone, structure of arrays (the mask builders test two or four
+// samples per instruction), with their bounding box.
 struct MaskSampleSet {
   alignas(16) double x[kMaskSamples];
   alignas(16) double y[kMaskSamples];
@@ -305,20 +321,27 @@ void mask_sample_set_reference(const ConeFrame& cone, MaskSampleSet& out);
 void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]);
 
 // The masks of the three kernels, bit i set when sample i is inside, each equal bit for bit
-// to build_mask with the per-sample test named (tests/unit/core/coverage/test_coverage_mask.cpp checks it),
-// two samples per instruction:
+// to build_mask with the per-sample test named (tests/unit/core/coverage/test_coverage_mask.cpp
+// checks it), several samples per instruction (coverage_mask_kernels.h):
 //  - sphere_mask: SphereSampleTest;
-//  - plane_mask: plane_contains;
+//  - plane_mask: plane_contains_at;
 //  - polygon_mask: PolygonSampleTest (even-odd, edges in canonical order), edge by edge over
 //    all samples. Edges that provably cannot change a bit are skipped or reduced to their
 //    straddle test (see coverage_mask.cpp): the far edges of a polygon larger than the cone.
 CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& test);
 CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p);
 CoverageMask polygon_mask(const ConeFrame& cone, const ProjectedPolygon& poly);
+// One polygon edge as the mask builders test it: straddle_only when the edge lies right of
+// every sample it can straddle (see coverage_mask.cpp), so that its side test is known true.
+struct MaskEdge : UpwardEdge {
+  bool straddle_only;
+};
 // The builders test four samples per instruction (AVX2) where the CPU can, else two (SSE2),
-// else one; the bits are the same. This turns the four-lane path off or back on (for the
-// tests, which check every path) and returns whether it is now on.
-bool use_avx2_masks(bool enable);
+// else one; the bits are the same. For the tests, which check every path: the widest lane
+// count this build and CPU have (the default), and a switch to another (1, 2 or 4), which
+// returns false and changes nothing when that one is not available.
+int widest_mask_lanes();
+bool use_mask_lanes(int lanes);
 
 // Any per-sample test, one sample at a time (the reference for the builders above).
 template <class Inside>

@@ -8,21 +8,23 @@
 // a = 0.2 and directly above; no trigonometry (the azimuths are tabled). A per-thread cache of
 // the last few spreads makes that once per spread rather than once per mask.
 //
-// The mask builders test two samples per instruction (SSE2, part of every x86-64; other
-// targets take the scalar loop), or four where the CPU has AVX2 (coverage_mask_avx2.cpp),
-// with exactly the arithmetic of the per-sample tests in
-// coverage_detail.h, so the bits are the same either way. Intrinsics rather than loops left
-// to the vectorizer: GCC 12 at -O3 does not vectorize these loops for plain x86-64 (under
-// the default -ftrapping-math it will not if-convert the comparisons; with vector-extension
+// The mask builders (coverage_mask_kernels.h) test two samples per instruction (SSE2, part
+// of every x86-64; other targets one at a time), or four where the CPU has AVX2
+// (coverage_mask_avx2.cpp), with the per-sample tests of coverage_detail.h, so the bits are
+// the same on every path; this file picks the path. Lane types rather than loops left to the
+// vectorizer: GCC 12 at -O3 does not vectorize these loops for plain x86-64 (under the
+// default -ftrapping-math it will not if-convert the comparisons; with vector-extension
 // types it normalizes each comparison's lanes through integer registers).
 #include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "core/coverage/coverage_detail.h"
 #include "core/coverage/coverage_mask_avx2.h"
+#include "core/coverage/coverage_mask_kernels.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -262,96 +264,65 @@ void mask_samples(const ConeFrame& cone, TangentPoint out[kMaskSamples]) {
 
 namespace {
 
-std::atomic<bool>& avx2_switch() {
-  static std::atomic<bool> on{avx2_masks_available()};
-  return on;
-}
-
-bool avx2_on() { return avx2_switch().load(std::memory_order_relaxed); }
-
-}  // namespace
-
-bool use_avx2_masks(bool enable) {
-  avx2_switch().store(enable && avx2_masks_available());
-  return avx2_on();
-}
-
+// The widest lanes this build and this CPU have.
+int widest_lanes() {
+#if defined(CT_AVX2_MASKS)
+  __builtin_cpu_init();  // in case this runs before the runtime's own initialisation
+  if (__builtin_cpu_supports("avx2")) return 4;
+#endif
 #if defined(__SSE2__)
-
-namespace {
-
-using D2 = __m128d;  // samples 2k and 2k + 1
-constexpr int kPairs = kMaskSamples / 2;
-
-inline CoverageMask pair_bits(D2 lanes, int k) {
-  return CoverageMask(static_cast<unsigned>(_mm_movemask_pd(lanes))) << (2 * k);
+  return 2;
+#else
+  return 1;
+#endif
 }
 
-// The 64 lanes (each all ones or all zeros) to bits, 16 at a time: one 32-bit half of each
-// lane (shufps), then signed saturation to 16 and to 8 bits, then pmovmskb.
-inline CoverageMask pack_lanes(const D2 lanes[kPairs]) {
-  CoverageMask m = 0;
-  for (int g = 0; g < kPairs; g += 8) {
-    const D2* l = lanes + g;
-    auto halves = [](D2 a, D2 b) {
-      return _mm_castps_si128(_mm_shuffle_ps(_mm_castpd_ps(a), _mm_castpd_ps(b), _MM_SHUFFLE(2, 0, 2, 0)));
-    };
-    const __m128i w0 = _mm_packs_epi32(halves(l[0], l[1]), halves(l[2], l[3]));
-    const __m128i w1 = _mm_packs_epi32(halves(l[4], l[5]), halves(l[6], l[7]));
-    const unsigned bits = static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(w0, w1)));
-    m |= CoverageMask(bits) << (2 * g);
-  }
-  return m;
+std::atomic<int>& lanes_switch() {
+  static std::atomic<int> lanes{widest_mask_lanes()};
+  return lanes;
+}
+
+// Calls avx2() or lanes(std::integral_constant<int, N>) for the lane count in use.
+template <class Lanes, class Avx2>
+CoverageMask with_mask_lanes(const Lanes& lanes, const Avx2& avx2) {
+  const int n = lanes_switch().load(std::memory_order_relaxed);
+  if (n == 4) return avx2();
+#if defined(__SSE2__)
+  if (n == 2) return lanes(std::integral_constant<int, 2>{});
+#endif
+  return lanes(std::integral_constant<int, 1>{});
 }
 
 }  // namespace
+
+int widest_mask_lanes() {
+  static const int widest = widest_lanes();
+  return widest;
+}
+
+bool use_mask_lanes(int lanes) {
+  const bool available = (lanes == 1 || lanes == 2 || lanes == 4) && lanes <= widest_mask_lanes();
+  if (available) lanes_switch().store(lanes);
+  return available;
+}
 
 CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& t) {
   const MaskSampleSet& s = mask_sample_set(cone);
-  if (avx2_on()) return sphere_mask_avx2(s, t);
-  const D2 tx = _mm_set1_pd(t.tx), ty = _mm_set1_pd(t.ty), z = _mm_set1_pd(t.z), two_z = _mm_set1_pd(2.0 * t.z);
-  const D2 c = _mm_set1_pd(t.c), tl2 = _mm_set1_pd(t.tl2), zero = _mm_setzero_pd();
-  CoverageMask m = 0;
-  for (int k = 0; k < kPairs; ++k) {
-    const D2 x = _mm_load_pd(s.x + 2 * k), y = _mm_load_pd(s.y + 2 * k);
-    // u = tx x + ty y; (u + z >= 0) & (u (u + 2z) + c - tl2 (x^2 + y^2) >= 0)
-    const D2 u = _mm_add_pd(_mm_mul_pd(tx, x), _mm_mul_pd(ty, y));
-    const D2 q = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(u, _mm_add_pd(u, two_z)), c), _mm_mul_pd(tl2, _mm_load_pd(s.r2 + 2 * k)));
-    m |= pair_bits(_mm_and_pd(_mm_cmpge_pd(_mm_add_pd(u, z), zero), _mm_cmpge_pd(q, zero)), k);
-  }
-  return m;
+  return with_mask_lanes([&](auto n) { return sphere_mask_lanes<decltype(n)::value>(s, t); },
+                         [&] { return sphere_mask_avx2(s, t); });
 }
 
 CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p) {
   const MaskSampleSet& s = mask_sample_set(cone);
-  if (avx2_on()) return plane_mask_avx2(s, p, cone.tan_a);
-  const D2 mx = _mm_set1_pd(p.mx), my = _mm_set1_pd(p.my), mz = _mm_set1_pd(p.mz);
-  const D2 tan_a = _mm_set1_pd(cone.tan_a), zero = _mm_setzero_pd();
-  CoverageMask m = 0;
-  for (int k = 0; k < kPairs; ++k) {
-    const D2 x = _mm_load_pd(s.x + 2 * k), y = _mm_load_pd(s.y + 2 * k);
-    // tan_a (x mx + y my) + mz > 0
-    const D2 v = _mm_add_pd(_mm_mul_pd(tan_a, _mm_add_pd(_mm_mul_pd(x, mx), _mm_mul_pd(y, my))), mz);
-    m |= pair_bits(_mm_cmpgt_pd(v, zero), k);
-  }
-  return m;
+  return with_mask_lanes([&](auto n) { return plane_mask_lanes<decltype(n)::value>(s, p, cone.tan_a); },
+                         [&] { return plane_mask_avx2(s, p, cone.tan_a); });
 }
 
-#else  // scalar fallback: the per-sample tests themselves
-
-CoverageMask sphere_mask(const ConeFrame& cone, const SphereSampleTest& t) { return build_mask(cone, t); }
-
-CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p) {
-  return build_mask(cone, [&](TangentPoint q) { return plane_contains(cone, p, q); });
-}
-
-#endif
-
-// Even-odd over the edges of the projected polygon, edge by edge over all 64 samples (two
-// edges per pass: the parities are loaded and stored once per pair of edges), the parities
-// kept per sample. Each edge is the canonical one of PolygonSampleTest (lower y first) and
-// its straddle and side tests are evaluated exactly as there, so the bits are the same and
-// two polygons sharing an edge still classify every sample alike.
+// Even-odd over the edges of the projected polygon, edge by edge over all 64 samples (the
+// parities kept per sample; coverage_mask_kernels.h). Each edge is the canonical one of
+// PolygonSampleTest (lower y first) and its straddle and side tests are evaluated exactly as
+// there, so the bits are the same and two polygons sharing an edge still classify every
+// sample alike.
 //
 // Shortcuts, each exact: an edge whose y range misses the samples' never straddles one; an
 // edge lying wholly left of the samples (x_hi < x_min - margin) is never to their right; one
@@ -363,113 +334,39 @@ CoverageMask plane_mask(const ConeFrame& cone, const PlaneView& p) {
 // partly over the cone has one or two edges crossing the samples and the others beyond them.
 namespace {
 
-using EdgeTest = MaskEdge;
-
 // Classifies the polygon's edges; returns how many need testing (at most n, into `out`).
-int mask_edges(const MaskSampleSet& s, const ProjectedPolygon& poly, EdgeTest* out) {
+int mask_edges(const MaskSampleSet& s, const ProjectedPolygon& poly, MaskEdge* out) {
   const int n = poly.size();
   int m = 0;
   for (int i = 0, j = n - 1; i < n; j = i++) {
     UpwardEdge e;
     if (!upward_edge(poly[j], poly[i], &e)) continue;
-    const double lo_x = e.lo_x, lo_y = e.lo_y, hi_y = e.hi_y, dx = e.dx, dy = e.dy;
-    if (!(hi_y > s.y_min && lo_y <= s.y_max)) continue;
-    const double end_x = lo_x + dx;
-    const double x_lo = std::min(lo_x, end_x), x_hi = std::max(lo_x, end_x);
-    const double margin = 1e-12 * (1.0 + std::fabs(lo_x) + std::fabs(dx));
+    if (!(e.hi_y > s.y_min && e.lo_y <= s.y_max)) continue;
+    const double end_x = e.lo_x + e.dx;
+    const double x_lo = std::min(e.lo_x, end_x), x_hi = std::max(e.lo_x, end_x);
+    const double margin = 1e-12 * (1.0 + std::fabs(e.lo_x) + std::fabs(e.dx));
     if (x_hi < s.x_min - margin) continue;
-    out[m++] = {lo_x, lo_y, hi_y, dx, dy, x_lo > s.x_max + margin};
+    out[m++] = {e, x_lo > s.x_max + margin};
   }
   return m;
 }
-
-#if defined(__SSE2__)
-
-// One edge's crossings of the rays from two samples towards +x, as lanes.
-struct FullTest {
-  D2 lo_x, lo_y, hi_y, dx, dy;
-  explicit FullTest(const EdgeTest& e)
-      : lo_x(_mm_set1_pd(e.lo_x)), lo_y(_mm_set1_pd(e.lo_y)), hi_y(_mm_set1_pd(e.hi_y)), dx(_mm_set1_pd(e.dx)),
-        dy(_mm_set1_pd(e.dy)) {}
-  D2 operator()(D2 x, D2 y) const {
-    const D2 straddles = _mm_and_pd(_mm_cmple_pd(lo_y, y), _mm_cmpgt_pd(hi_y, y));
-    const D2 f = _mm_sub_pd(_mm_mul_pd(dx, _mm_sub_pd(y, lo_y)), _mm_mul_pd(dy, _mm_sub_pd(x, lo_x)));
-    return _mm_and_pd(straddles, _mm_cmpgt_pd(f, _mm_setzero_pd()));
-  }
-};
-struct StraddleTest {
-  D2 lo_y, hi_y;
-  explicit StraddleTest(const EdgeTest& e) : lo_y(_mm_set1_pd(e.lo_y)), hi_y(_mm_set1_pd(e.hi_y)) {}
-  D2 operator()(D2, D2 y) const { return _mm_and_pd(_mm_cmple_pd(lo_y, y), _mm_cmpgt_pd(hi_y, y)); }
-};
-struct NoTest {
-  D2 operator()(D2, D2) const { return _mm_setzero_pd(); }
-};
-
-// parity ^= a ^ b over the 32 pairs (parity = a ^ b when `first`).
-template <class A, class B>
-void apply_edges(const MaskSampleSet& s, D2* parity, bool first, const A& a, const B& b) {
-  if (first) {
-    for (int k = 0; k < kPairs; ++k) {
-      const D2 x = _mm_load_pd(s.x + 2 * k), y = _mm_load_pd(s.y + 2 * k);
-      parity[k] = _mm_xor_pd(a(x, y), b(x, y));
-    }
-  } else {
-    for (int k = 0; k < kPairs; ++k) {
-      const D2 x = _mm_load_pd(s.x + 2 * k), y = _mm_load_pd(s.y + 2 * k);
-      parity[k] = _mm_xor_pd(parity[k], _mm_xor_pd(a(x, y), b(x, y)));
-    }
-  }
-}
-
-template <class A>
-void apply_edge_pair(const MaskSampleSet& s, D2* parity, bool first, const A& a, const EdgeTest* b) {
-  if (b == nullptr) return apply_edges(s, parity, first, a, NoTest{});
-  if (b->straddle_only) return apply_edges(s, parity, first, a, StraddleTest(*b));
-  apply_edges(s, parity, first, a, FullTest(*b));
-}
-
-#endif
 
 }  // namespace
 
 CoverageMask polygon_mask(const ConeFrame& cone, const ProjectedPolygon& poly) {
   const MaskSampleSet& s = mask_sample_set(cone);
   constexpr int kInlineEdges = 24;
-  EdgeTest inline_edges[kInlineEdges];
-  std::vector<EdgeTest> heap_edges;
-  EdgeTest* edges = inline_edges;
+  MaskEdge inline_edges[kInlineEdges];
+  std::vector<MaskEdge> heap_edges;
+  MaskEdge* edges = inline_edges;
   if (poly.size() > kInlineEdges) {
     heap_edges.resize(poly.size());
     edges = heap_edges.data();
   }
   const int m = mask_edges(s, poly, edges);
   if (m == 0) return 0;
-  if (avx2_on()) return polygon_mask_avx2(s, edges, m);
-#if defined(__SSE2__)
-  D2 parity[kPairs];
-  for (int e = 0; e < m; e += 2) {
-    const EdgeTest* second = e + 1 < m ? &edges[e + 1] : nullptr;
-    if (edges[e].straddle_only) {
-      apply_edge_pair(s, parity, e == 0, StraddleTest(edges[e]), second);
-    } else {
-      apply_edge_pair(s, parity, e == 0, FullTest(edges[e]), second);
-    }
-  }
-  return pack_lanes(parity);
-#else
-  CoverageMask parity = 0;
-  for (int e = 0; e < m; ++e) {
-    const EdgeTest& t = edges[e];
-    for (int k = 0; k < kMaskSamples; ++k) {
-      const double x = s.x[k], y = s.y[k];
-      const bool straddles = (t.lo_y <= y) & (t.hi_y > y);
-      const bool left = t.straddle_only || t.dx * (y - t.lo_y) - t.dy * (x - t.lo_x) > 0;
-      parity ^= CoverageMask(straddles & left) << k;
-    }
-  }
-  return parity;
-#endif
+  return with_mask_lanes([&](auto n) { return polygon_mask_lanes<decltype(n)::value>(s, edges, m); },
+                         [&] { return polygon_mask_avx2(s, edges, m); });
 }
 
 }  // namespace coverage_detail

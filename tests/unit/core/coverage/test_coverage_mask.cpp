@@ -147,17 +147,16 @@ TEST(CoverageMask, AbuttingTrianglesHaveDisjointMasksCoveringTheirUnion) {
 
 // The mask builders (two samples per instruction, edge by edge for polygons, with exact
 // shortcuts) against the per-sample tests they replace, bit for bit.
-// Runs `body` once on each path of the mask builders this CPU has: two lanes (SSE2), and
+// Runs `body` once on each path of the mask builders this CPU has: one lane, two (SSE2), and
 // four (AVX2) where available; restores the default afterwards.
 template <class Body>
 void on_every_mask_path(Body&& body) {
-  const bool default_avx2 = coverage_detail::use_avx2_masks(true);
-  for (bool avx2 : {false, true}) {
-    if (coverage_detail::use_avx2_masks(avx2) != avx2) continue;  // no AVX2 here
-    SCOPED_TRACE(avx2 ? "AVX2" : "SSE2");
+  for (int lanes : {1, 2, 4}) {
+    if (!coverage_detail::use_mask_lanes(lanes)) continue;  // not on this CPU
+    SCOPED_TRACE(lanes == 4 ? "AVX2" : lanes == 2 ? "SSE2" : "one lane");
     body();
   }
-  coverage_detail::use_avx2_masks(default_avx2);
+  coverage_detail::use_mask_lanes(coverage_detail::widest_mask_lanes());
 }
 
 TEST(CoverageMask, BuildersEqualThePerSampleTests) {
