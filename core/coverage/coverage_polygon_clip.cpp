@@ -113,81 +113,91 @@ TangentPoint* ProjectedPolygon::resize(int n) {
   return pts_;
 }
 
-void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, ProjectedPolygon& out) {
-  out.resize(0);
-  if (n < 3 || !(cone.tan_a > 0)) return;
-  constexpr int kInline = 48;
-  VertexBuffer<kInline> buf_a, buf_b;
-  P3* cur = buf_a.reserve(n);
-  const double k = cone.tan_a * (1.0 + 1e-6), kd = k * 1.4142135623730951, kw = k * kWideRadii;
-  const double z_near = cone.z_near;
-  // Per plane, the largest value over the vertices (< 0: all outside): the pyramid's four,
-  // the diagonal four; and the largest excess over the wide pyramid (> 0: some outside).
+namespace {
+
+// The slopes of the planes through the apex: the circumscribed square pyramid's
+// (|x|, |y| <= k z), the four diagonal planes' (x +- y <= kd z) and the wide pyramid's (kw).
+struct PyramidSlopes {
+  double k, kd, kw;
+  explicit PyramidSlopes(double tan_a) : k(tan_a * (1.0 + 1e-6)), kd(k * 1.4142135623730951), kw(k * kWideRadii) {}
+};
+
+// Where a polygon's vertices lie: per plane of the octagon, the largest value over the
+// vertices, and the least of those (< 0: all outside one plane); their depths; the largest
+// excess over the wide pyramid (> 0: some vertex outside it).
+struct VertexExtent {
+  double f_min, z_min, z_max, wide;
+};
+
+// The vertices in the cone's frame, relative to the apex (into `out`), and their extent.
+VertexExtent to_frame(const ConeFrame& cone, const PyramidSlopes& sl, const Vec3* vertices, int n, P3* out) {
+  const double k = sl.k, kd = sl.kd, kw = sl.kw;
   auto max = [](double a, double b) { return a > b ? a : b; };
   auto min = [](double a, double b) { return a < b ? a : b; };
-  double f_min, z_min = INFINITY, z_max = -INFINITY, wide;
+  VertexExtent e{0, INFINITY, -INFINITY, 0};
 #if defined(__SSE2__)
   // Two lanes (x, y) throughout, with the scalar arithmetic's operations in its order.
-  {
-    const Frame& fr = cone.frame;
-    const __m128d ux = _mm_set_pd(fr.v.x, fr.u.x), uy = _mm_set_pd(fr.v.y, fr.u.y), uz = _mm_set_pd(fr.v.z, fr.u.z);
-    const __m128d apex = _mm_set_pd(cone.apex.y, cone.apex.x), sign = _mm_set_pd(-0.0, 0.0);
-    const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
-    __m128d fm = _mm_set1_pd(-INFINITY), fp = fm, gm = fm, gp = fm, wv = fm;
-    for (int i = 0; i < n; ++i) {
-      const __m128d pxy = _mm_sub_pd(_mm_set_pd(vertices[i].y, vertices[i].x), apex);
-      const double pz = vertices[i].z - cone.apex.z;
-      const __m128d px = _mm_unpacklo_pd(pxy, pxy), py = _mm_unpackhi_pd(pxy, pxy), pzz = _mm_set1_pd(pz);
-      // (dot(p, u), dot(p, v)) and dot(p, w), as Frame::to_local forms them.
-      const __m128d xy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(px, ux), _mm_mul_pd(py, uy)), _mm_mul_pd(pzz, uz));
-      const double z = pxy[0] * fr.w.x + pxy[1] * fr.w.y + pz * fr.w.z;
-      cur[i] = {xy[0], xy[1], z};
-      const __m128d kz = _mm_set1_pd(k * z), kdz = _mm_set1_pd(kd * z);
-      fm = _mm_max_pd(fm, _mm_sub_pd(kz, xy)), fp = _mm_max_pd(fp, _mm_add_pd(kz, xy));
-      // (x + y, x - y)
-      const __m128d x2 = _mm_unpacklo_pd(xy, xy), y2 = _mm_xor_pd(_mm_unpackhi_pd(xy, xy), sign);
-      const __m128d sd = _mm_add_pd(x2, y2);
-      gm = _mm_max_pd(gm, _mm_sub_pd(kdz, sd)), gp = _mm_max_pd(gp, _mm_add_pd(kdz, sd));
-      wv = _mm_max_pd(wv, _mm_sub_pd(_mm_and_pd(xy, abs_mask), _mm_set1_pd(kw * z)));
-      z_min = z < z_min ? z : z_min, z_max = max(z_max, z);
-    }
-    const __m128d lo = _mm_min_pd(_mm_min_pd(fm, fp), _mm_min_pd(gm, gp));
-    f_min = min(lo[0], lo[1]);
-    wide = max(wv[0], wv[1]);
+  const Frame& fr = cone.frame;
+  const __m128d ux = _mm_set_pd(fr.v.x, fr.u.x), uy = _mm_set_pd(fr.v.y, fr.u.y), uz = _mm_set_pd(fr.v.z, fr.u.z);
+  const __m128d apex = _mm_set_pd(cone.apex.y, cone.apex.x), sign = _mm_set_pd(-0.0, 0.0);
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  __m128d fm = _mm_set1_pd(-INFINITY), fp = fm, gm = fm, gp = fm, wv = fm;
+  for (int i = 0; i < n; ++i) {
+    const __m128d pxy = _mm_sub_pd(_mm_set_pd(vertices[i].y, vertices[i].x), apex);
+    const double pz = vertices[i].z - cone.apex.z;
+    const __m128d px = _mm_unpacklo_pd(pxy, pxy), py = _mm_unpackhi_pd(pxy, pxy), pzz = _mm_set1_pd(pz);
+    // (dot(p, u), dot(p, v)) and dot(p, w), as Frame::to_local forms them.
+    const __m128d xy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(px, ux), _mm_mul_pd(py, uy)), _mm_mul_pd(pzz, uz));
+    const double z = pxy[0] * fr.w.x + pxy[1] * fr.w.y + pz * fr.w.z;
+    out[i] = {xy[0], xy[1], z};
+    const __m128d kz = _mm_set1_pd(k * z), kdz = _mm_set1_pd(kd * z);
+    fm = _mm_max_pd(fm, _mm_sub_pd(kz, xy)), fp = _mm_max_pd(fp, _mm_add_pd(kz, xy));
+    // (x + y, x - y)
+    const __m128d x2 = _mm_unpacklo_pd(xy, xy), y2 = _mm_xor_pd(_mm_unpackhi_pd(xy, xy), sign);
+    const __m128d sd = _mm_add_pd(x2, y2);
+    gm = _mm_max_pd(gm, _mm_sub_pd(kdz, sd)), gp = _mm_max_pd(gp, _mm_add_pd(kdz, sd));
+    wv = _mm_max_pd(wv, _mm_sub_pd(_mm_and_pd(xy, abs_mask), _mm_set1_pd(kw * z)));
+    e.z_min = z < e.z_min ? z : e.z_min, e.z_max = max(e.z_max, z);
   }
+  const __m128d lo = _mm_min_pd(_mm_min_pd(fm, fp), _mm_min_pd(gm, gp));
+  e.f_min = min(lo[0], lo[1]);
+  e.wide = max(wv[0], wv[1]);
 #else
   double f0 = -INFINITY, f1 = -INFINITY, f2 = -INFINITY, f3 = -INFINITY;
   double g0 = -INFINITY, g1 = -INFINITY, g2 = -INFINITY, g3 = -INFINITY;
-  wide = -INFINITY;
+  e.wide = -INFINITY;
   for (int i = 0; i < n; ++i) {
     const Vec3 p = cone.frame.to_local(vertices[i] - cone.apex);
-    cur[i] = {p.x, p.y, p.z};
+    out[i] = {p.x, p.y, p.z};
     const double kz = k * p.z, kdz = kd * p.z, s = p.x + p.y, d = p.x - p.y;
     f0 = max(f0, kz - p.x), f1 = max(f1, kz + p.x), f2 = max(f2, kz - p.y), f3 = max(f3, kz + p.y);
     g0 = max(g0, kdz - s), g1 = max(g1, kdz + s), g2 = max(g2, kdz - d), g3 = max(g3, kdz + d);
-    z_min = p.z < z_min ? p.z : z_min, z_max = max(z_max, p.z);
-    wide = max(wide, max(std::fabs(p.x), std::fabs(p.y)) - kw * p.z);
+    e.z_min = p.z < e.z_min ? p.z : e.z_min, e.z_max = max(e.z_max, p.z);
+    e.wide = max(e.wide, max(std::fabs(p.x), std::fabs(p.y)) - kw * p.z);
   }
-  f_min = min(min(min(f0, f1), min(f2, f3)), min(min(g0, g1), min(g2, g3)));
+  e.f_min = min(min(min(f0, f1), min(f2, f3)), min(min(g0, g1), min(g2, g3)));
 #endif
-  const bool has_near = z_near > 0;
-  // Wholly outside a plane that contains the cone's part beyond z_near: nothing is seen (one
-  // branch, its outcome a coin toss for a mesh's candidates).
-  if (f_min < 0 || (has_near && z_max < z_near)) return;
-  int m = n;
-  if ((has_near && z_min < z_near) || wide > 0) {
-    bool in_a = true;
-    if (has_near) m = clip_step(cur, m, buf_a, buf_b, in_a, [z_near](const P3& p) { return p.z - z_near; });
-    if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [kw](const P3& p) { return kw * p.z - p.x; });
-    if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [kw](const P3& p) { return kw * p.z + p.x; });
-    if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [kw](const P3& p) { return kw * p.z - p.y; });
-    if (m > 0) m = clip_step(cur, m, buf_a, buf_b, in_a, [kw](const P3& p) { return kw * p.z + p.y; });
-    if (m < 3) return;
-  }
-  // Project. Inside the wide pyramid Z >= 0; Z = 0 only at the apex itself (an edge-on
-  // polygon).
+  return e;
+}
+
+// Clips the m vertices at `cur` to z >= z_near (when z_near > 0) and to the wide pyramid,
+// moving `cur` into a or b when a plane cuts; returns how many are left.
+template <int N>
+int clip_to_wide_pyramid(P3*& cur, int m, VertexBuffer<N>& a, VertexBuffer<N>& b, double z_near, double kw) {
+  bool in_a = true;
+  if (z_near > 0) m = clip_step(cur, m, a, b, in_a, [z_near](const P3& p) { return p.z - z_near; });
+  if (m > 0) m = clip_step(cur, m, a, b, in_a, [kw](const P3& p) { return kw * p.z - p.x; });
+  if (m > 0) m = clip_step(cur, m, a, b, in_a, [kw](const P3& p) { return kw * p.z + p.x; });
+  if (m > 0) m = clip_step(cur, m, a, b, in_a, [kw](const P3& p) { return kw * p.z - p.y; });
+  if (m > 0) m = clip_step(cur, m, a, b, in_a, [kw](const P3& p) { return kw * p.z + p.y; });
+  return m;
+}
+
+// Central projection to normalized tangent coordinates. Inside the wide pyramid Z >= 0; Z = 0
+// only at the apex itself (an edge-on polygon), a vertex left out.
+void project_vertices(const P3* cur, int m, double tan_a, ProjectedPolygon& out) {
   TangentPoint* pts = out.resize(m);
-  const double inv_t = 1.0 / cone.tan_a;
+  const double inv_t = 1.0 / tan_a;
   int count = 0;
   for (int i = 0; i < m; ++i) {
     if (!(cur[i].z > 0)) continue;
@@ -199,6 +209,29 @@ void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, Project
     pts[count++] = q;
   }
   out.truncate(count >= 3 ? count : 0);
+}
+
+}  // namespace
+
+void project_polygon(const ConeFrame& cone, const Vec3* vertices, int n, ProjectedPolygon& out) {
+  out.resize(0);
+  if (n < 3 || !(cone.tan_a > 0)) return;
+  constexpr int kInline = 48;
+  VertexBuffer<kInline> buf_a, buf_b;
+  P3* cur = buf_a.reserve(n);
+  const PyramidSlopes slopes(cone.tan_a);
+  const VertexExtent e = to_frame(cone, slopes, vertices, n, cur);
+  const double z_near = cone.z_near;
+  const bool has_near = z_near > 0;
+  // Wholly outside a plane that contains the cone's part beyond z_near: nothing is seen (one
+  // branch, its outcome a coin toss for a mesh's candidates).
+  if (e.f_min < 0 || (has_near && e.z_max < z_near)) return;
+  int m = n;
+  if ((has_near && e.z_min < z_near) || e.wide > 0) {
+    m = clip_to_wide_pyramid(cur, m, buf_a, buf_b, z_near, slopes.kw);
+    if (m < 3) return;
+  }
+  project_vertices(cur, m, cone.tan_a, out);
 }
 
 double projected_area2(const ProjectedPolygon& poly) {
