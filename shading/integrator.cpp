@@ -57,7 +57,7 @@ void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
   PixelResult px;
   renderer->render_run({y, x, x + 1}, scratch, counters, &px, &trace);
   out << std::setprecision(9);
-  out << "pixel " << x << "," << y << " (" << (o.mode == RenderMode::cone ? "cone" : "ray") << " mode)\n";
+  out << "pixel " << x << "," << y << " (" << name_of(o.mode) << " mode)\n";
   const Cone& c = trace.cone;
   out << "  cone: origin (" << c.origin.x << ", " << c.origin.y << ", " << c.origin.z << ") dir ("
       << c.dir.x << ", " << c.dir.y << ", " << c.dir.z << ") tan_spread " << c.tan_spread

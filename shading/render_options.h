@@ -7,11 +7,16 @@
 #include "accel/warnock.h"
 #include "core/camera.h"
 #include "core/coverage/coverage.h"
+#include "core/enum_names.h"
 #include "shading/composite.h"
 
 namespace ct {
 
 enum class RenderMode { cone, ray };
+inline constexpr EnumName<RenderMode> kRenderModeNames[] = {
+    {RenderMode::cone, "cone", "one cone per pixel"},
+    {RenderMode::ray, "ray", "--spp rays over each pixel's cone"}};
+constexpr std::span<const EnumName<RenderMode>> enum_names(RenderMode) { return kRenderModeNames; }
 
 struct RenderOptions {
   RenderMode mode = RenderMode::cone;

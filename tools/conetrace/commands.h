@@ -25,7 +25,7 @@ struct RenderArgs {
   std::string stats_path;
   std::string res;
   AccelKind accel = AccelKind::automatic;
-  std::string mode = "cone";
+  RenderMode mode = RenderMode::cone;
   CoverageMethod coverage = CoverageMethod::exact;
   CompositeMethod composite = CompositeMethod::mask;
   Footprint footprint = Footprint::paper;

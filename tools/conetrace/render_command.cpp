@@ -148,8 +148,7 @@ void add_scene_and_output_options(CLI::App* r, RenderArgs& a) {
 // What changes the image: each a trade of speed for accuracy, or the paper's choice.
 void add_quality_options(CLI::App* r, RenderArgs& a) {
   r->option_defaults()->group("Quality trades");
-  r->add_option("--mode", a.mode, "cone: one cone per pixel; ray: --spp rays over each pixel's cone")
-      ->check(CLI::IsMember({"cone", "ray"}));
+  add_choice(r, "--mode", a.mode, "Render mode");
   a.spp_option = r->add_option("--spp", a.spp, "Rays per pixel in ray mode (1: the centre ray)")
                      ->check(CLI::Range(1, kMaxSpp));
   add_choice(r, "--coverage", a.coverage, "Coverage kernels");
@@ -212,7 +211,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
 
 int run_render(const RenderArgs& a, const char* argv0) {
   RenderOptions o;
-  o.mode = a.mode == "ray" ? RenderMode::ray : RenderMode::cone;
+  o.mode = a.mode;
   o.coverage = a.coverage;
   o.composite = a.composite;
   o.footprint = a.footprint;

@@ -42,7 +42,7 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                 {"planes", scene.planes.size()},
                 {"lights", scene.lights.size()},
                 {"tessellated_cylinders", scene.tessellated_cylinders()}};
-  j["settings"] = {{"mode", o.mode == RenderMode::cone ? "cone" : "ray"},
+  j["settings"] = {{"mode", name_of(o.mode)},
                    {"coverage", name_of(o.coverage)},
                    {"composite", name_of(o.composite)},
                    {"footprint", name_of(o.footprint)},
