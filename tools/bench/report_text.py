@@ -1,7 +1,7 @@
 """The text of BENCHMARKS.md around the tables: what each section measures and why, the
 targets of issues 2 to 4 computed from the run's tables, and the figures measured once
 that the README and the code cite. report.py supplies the run's record and results."""
-from benchlib import machine_facts
+from benchlib import Table, machine_facts
 
 
 def fmt_load(load):
@@ -71,8 +71,39 @@ the figures came about is in git's history.
 
 def step_line(doc):
     s = doc["step"]
-    return (f"```sh\n{doc['command']}\n```\n\n({minutes(s['seconds'])} from {s['start'][11:16]} UTC, load average "
-            f"{fmt_load(s['load_start'])} before and {fmt_load(s['load_end'])} after.)\n")
+    return (f"```sh\n{doc['command']}\n# {minutes(s['seconds'])} from {s['start'][11:16]} UTC; load average "
+            f"{fmt_load(s['load_start'])} before, {fmt_load(s['load_end'])} after\n```\n")
+
+
+def pivot(t, row, across, values, row_name=None, short=None):
+    """t with one row per value of column `row` and, for each value of column `across`, a
+    column per name in `values` (the scripts' tables are long; the report lays them wide)."""
+    keys = list(dict.fromkeys(r[row] for r in rows(t)))
+    groups = list(dict.fromkeys(r[across] for r in rows(t)))
+    fmt = dict(zip(t.names, t.formats))
+    wide = Table(t.key, t.title, [(row_name or row, fmt[row])] +
+                 [(f"{g} {(short or {}).get(v, v)}", fmt[v]) for g in groups for v in values])
+    for k in keys:
+        by = {r[across]: r for r in rows(t) if r[row] == k}
+        wide.add(k, *[by[g][v] if g in by else None for g in groups for v in values])
+    return wide
+
+
+def split_kernel(t):
+    """The kernels table with its "shape, case" column split in two."""
+    out = Table(t.key, t.title, [("shape", ""), ("case", "")] + list(zip(t.names[1:], t.formats[1:])))
+    for r in t.rows:
+        shape, case = r[0].split(", ", 1)
+        out.add(shape, case, *r[1:])
+    return out
+
+
+LAYOUTS = {
+    "coverage_accuracy": lambda t: pivot(t, "spread a", "shape", ["exact", "approx (the paper's polynomials)"],
+                                         short={"approx (the paper's polynomials)": "approx"}),
+    "kernels": lambda t: pivot(split_kernel(t), "case", "shape", ["exact M/s", "approx M/s"]),
+    "scaling_culling": lambda t: pivot(t, "depth", "culling", ["ns/cone", "cand/cone", "ns/candidate"]),
+}
 
 
 def tables_md(results, step, keys, intros=None):
@@ -86,7 +117,7 @@ def tables_md(results, step, keys, intros=None):
             continue
         if intros and key in intros:
             parts.append(intros[key])
-        parts.append(f"{t.title}:\n\n{t.markdown()}\n")
+        parts.append(f"{t.title}:\n\n{LAYOUTS.get(key, lambda t: t)(t).markdown()}\n")
     return "\n".join(parts)
 
 
@@ -183,6 +214,17 @@ stratified Monte Carlo and, for spheres, a polar-angle integral:
 {tables_md(results, "coverage_accuracy", ["coverage_accuracy"])}{after}"""
 
 
+def kernel_ratios(results):
+    partial = [r for r in rows(table(results, "kernels", "kernels")) if r["kernel"].endswith(", partial")]
+    if not partial:
+        return ""
+    return ("\nApprox over exact on partial coverage: " +
+            ", ".join(f"{r['kernel'].split(',')[0]} {r['approx / exact']:.2f}" for r in partial) +
+            (" (below 1, approx is the slower: the exact polygon kernel needs only two `atan2` per fan triangle, "
+             "and the clipping to the cone that both share dominates)" if min(r["approx / exact"] for r in partial) < 1
+             else "") + ".\n")
+
+
 def kernels(results):
     return f"""## Coverage kernel throughput (issue #2)
 
@@ -195,7 +237,7 @@ In renders the exact/approx difference mostly vanishes (next section): most prim
 are wholly in or out, and the quick test decides those. Debian's libbenchmark warns
 "Library was built as DEBUG": that is the harness, not our Release code.
 
-{tables_md(results, "kernels", ["kernels", "inout"])}"""
+{tables_md(results, "kernels", ["kernels", "inout"])}{kernel_ratios(results)}"""
 
 
 def default_scene(results):
@@ -303,6 +345,15 @@ def scaling(results):
                          f"{dn['hits/cone']:.2f} hits per cone at depth {dn['depth']}, against {d1['cand/cone']:.2f} "
                          f"and {d1['hits/cone']:.2f} at depth 1)")
     summary = f"\nTime per cone with fat rays from depth 1 to the deepest flake: {'; '.join(after)}.\n" if after else ""
+    cull = rows(table(results, "scaling", "scaling_culling"))
+    if cull:
+        growth = []
+        for strategy in dict.fromkeys(r["culling"] for r in cull):
+            rs = [r for r in cull if r["culling"] == strategy]
+            d1, dn = rs[0], max(rs, key=lambda r: r["depth"])
+            growth.append(f"{strategy} {dn['ns/candidate vs depth 1']:.2f}x per candidate and "
+                          f"{dn['ns/cone vs depth 1']:.2f}x per cone")
+        summary += f"Culling alone, depth {dn['depth']} over depth 1: {'; '.join(growth)}.\n"
     return f"""## Scaling with primitive count: sphereflakes (issue #3)
 
 Sphereflakes of depth 1 to 6 (SPD's balls recursion, 10 to 597,871 spheres plus SPD's floor
