@@ -371,13 +371,15 @@ per-candidate cost.
 
 def accuracy(results):
     rs = rows(table(results, "accuracy", "accuracy"))
-    after = []
+    after = {8: [], 64: []}
     for scene in dict.fromkeys(r["scene"] for r in rs):
         by = {r["options"]: r["RGB mean abs err"] for r in rs if r["scene"] == scene}
-        if "(default)" in by and "--no-surface-merge" in by:
-            after.append(f"{scene} {by['(default)']:.4f} merged against {by['--no-surface-merge']:.4f} facet by facet")
-    summary = (f"\nMean RGB error at the default K = 8: {'; '.join(after)}. Where nothing overflows (K = 64), "
-               "merging trades the facets' flat-shaded colours for one shade per sheet per pixel.\n" if after else "")
+        for k, merged, facets in ((8, "(default)", "--no-surface-merge"),
+                                  (64, "--hitlist 64", "--no-surface-merge --hitlist 64")):
+            if merged in by and facets in by:
+                after[k].append(f"{scene} {by[merged]:.4f} merged against {by[facets]:.4f} facet by facet")
+    summary = "".join(f"\nMean RGB error at K = {k}: {'; '.join(v)}." for k, v in after.items() if v)
+    summary += "\n" if summary else ""
     return f"""## Image error against an area-sampled reference
 
 Cone mode against Embree ray mode at 256 rays per pixel spread over each pixel's cone
