@@ -62,8 +62,8 @@ time, since both sides meet the same machine, though not immune to it: a figure 
 target under load is worth a quiet rerun. An absolute time moves by ±15% from run to run
 here even when the machine is quiet (more below 0.1 s). Two threads over one is the exception:
 another process takes a core from a 2-thread run and not from a 1-thread one, so that
-ratio measures the code only while the load average (which counts the benchmark's own
-threads, about 1.5 on an idle machine) stays under about 2. Each section gives the load
+ratio measures the code only while the load average stays near what the benchmark's own
+threads make (under about 2). Each section gives the load
 around it. Each step's raw output is in `out/bench/` (not committed); how
 the figures came about is in git's history.
 """
