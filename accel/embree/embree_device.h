@@ -10,6 +10,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "core/vec3.h"
+
 namespace ct {
 
 class EmbreeDevice {
@@ -47,6 +49,15 @@ inline float round_up(double v) {
   float f = static_cast<float>(v);
   if (static_cast<double>(f) < v) f = std::nextafter(f, INFINITY);
   return f;
+}
+
+// The largest coordinate magnitude of a box's corners: what the float rounding of the box,
+// and of rays that start in it, is relative to.
+inline double max_abs(const Box3& b) {
+  const double x = std::fmax(std::fabs(b.lo.x), std::fabs(b.hi.x));
+  const double y = std::fmax(std::fabs(b.lo.y), std::fabs(b.hi.y));
+  const double z = std::fmax(std::fabs(b.lo.z), std::fabs(b.hi.z));
+  return std::fmax(std::fmax(x, y), z);
 }
 
 }  // namespace ct

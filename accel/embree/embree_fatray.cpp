@@ -66,11 +66,6 @@ void sort_unique(std::vector<uint32_t>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
-double max_abs(const Box3& b) {
-  return std::fmax(std::fmax(std::fmax(std::fabs(b.lo.x), std::fabs(b.hi.x)), std::fmax(std::fabs(b.lo.y), std::fabs(b.hi.y))),
-                   std::fmax(std::fabs(b.lo.z), std::fabs(b.hi.z)));
-}
-
 }  // namespace
 
 FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spread)
@@ -85,79 +80,81 @@ FatRayCuller::FatRayCuller(const Scene& scene, const Vec3& apex, double tan_spre
   // Robust traversal: Embree's box tests then never lose a box to float rounding.
   rtcSetSceneFlags(s, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(s, RTC_BUILD_QUALITY_HIGH);
-
-  if (!scene.spheres.empty()) {
-    sphere_boxes_.reserve(scene.spheres.size());
-    for (const Sphere& sp : scene.spheres) {
-      const double reach = sp.radius + sphere_rho(sp);
-      sphere_boxes_.push_back({sp.center - Vec3{reach, reach, reach}, sp.center + Vec3{reach, reach, reach}});
-    }
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(scene.spheres.size()));
-    rtcSetGeometryUserData(g, this);
-    rtcSetGeometryBoundsFunction(g, &sphere_bounds, this);
-    rtcSetGeometryOccludedFunction(g, &sphere_occluded);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(s, g);
-    rtcReleaseGeometry(g);
-  }
-
-  std::vector<float> verts;
-  std::vector<uint32_t> quads;
-  for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
-    const Polygon& poly = scene.polygons[i];
-    const uint32_t prim = scene.first_polygon() + i;
-    const Box3 box = scene.prim_bounds(prim);
-    // Farthest corner from the apex: the family's cone radius there bounds it over the
-    // polygon. The prism's corners are stored in float and Embree tests the ray against
-    // them in float: 1e-6 of the coordinates' magnitude covers both roundings.
-    const Vec3 far{std::fmax(std::fabs(box.lo.x - apex.x), std::fabs(box.hi.x - apex.x)),
-                   std::fmax(std::fabs(box.lo.y - apex.y), std::fabs(box.hi.y - apex.y)),
-                   std::fmax(std::fabs(box.lo.z - apex.z), std::fabs(box.hi.z - apex.z))};
-    const double vertex_slack = 1e-6 * max_abs(box);
-    const double rho = rho_at(length(far)) + vertex_slack;
-    FatPrism prism;
-    if (!make_fat_prism({scene.polygon_vertices(poly), poly.count}, poly.normal, rho, &prism)) {
-      prism = make_box_prism({box.lo - Vec3{rho, rho, rho}, box.hi + Vec3{rho, rho, rho}});
-      ++box_fallbacks_;
-    }
-    // An apex inside (or at rounding distance of) the prism may see no face before the
-    // far depth: such a polygon goes to every cone.
-    if (prism.contains(apex, 2 * (vertex_slack + origin_slack_))) always_.push_back(prim);
-    const uint32_t base = static_cast<uint32_t>(verts.size() / 3);
-    for (const Vec3& p : prism.points)
-      verts.insert(verts.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-    // Only the faces the apex sees: every axis ray enters the prism through one of them,
-    // and the others would only double Embree's filter calls (measured: the closed prism
-    // made mount and tetra 1.15x slower, these faces alone are as fast as grown boxes).
-    // A ray through an edge between two front faces must hit one of them: the faces share
-    // their float corners, and Embree's robust mode is meant for exactly that (rays through
-    // the shared edges of neighbours; the conservativeness test aims cones at polygon edges
-    // and vertices). A ray through an edge with a back face enters no deeper than that
-    // edge, so it cannot reach the polygon's rho-neighbourhood, vertex_slack inside every
-    // face.
-    for (uint32_t t : prism.quads_facing(apex, 2 * (vertex_slack + origin_slack_))) quads.push_back(base + t);
-    prism_prim_.resize(quads.size() / 4, prim);
-  }
-  if (!quads.empty()) {
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_QUAD);
-    const size_t nv = verts.size() / 3, nt = quads.size() / 4;
-    void* vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv);
-    void* ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(uint32_t), nt);
-    device.throw_on_error("allocating the fat-ray prisms");
-    std::memcpy(vb, verts.data(), verts.size() * sizeof(float));
-    std::memcpy(ib, quads.data(), quads.size() * sizeof(uint32_t));
-    rtcSetGeometryUserData(g, this);
-    rtcSetGeometryOccludedFilterFunction(g, &prism_filter);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(s, g);
-    rtcReleaseGeometry(g);
-  }
+  if (!scene.spheres.empty()) attach_spheres(s);
+  PrismQuads prisms;
+  for (uint32_t i = 0; i < scene.polygons.size(); ++i) add_prism(i, prisms);
+  if (!prisms.quads.empty()) attach_prisms(s, prisms);
   rtcCommitScene(s);
   device.throw_on_error("building the fat-ray scene");
   sphere_boxes_ = {};  // Embree keeps its own copy of the boxes
   rtc_scene_ = s;
   build_s_ = clock.seconds();
+}
+
+void FatRayCuller::attach_spheres(RTCSceneTy* s) {
+  sphere_boxes_.reserve(scene_.spheres.size());
+  for (const Sphere& sp : scene_.spheres) {
+    const double reach = sp.radius + sphere_rho(sp);
+    sphere_boxes_.push_back({sp.center - Vec3{reach, reach, reach}, sp.center + Vec3{reach, reach, reach}});
+  }
+  RTCGeometry g = rtcNewGeometry(EmbreeDevice::instance().get(), RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(scene_.spheres.size()));
+  rtcSetGeometryUserData(g, this);
+  rtcSetGeometryBoundsFunction(g, &sphere_bounds, this);
+  rtcSetGeometryOccludedFunction(g, &sphere_occluded);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(s, g);
+  rtcReleaseGeometry(g);
+}
+
+void FatRayCuller::add_prism(uint32_t polygon, PrismQuads& out) {
+  const Polygon& poly = scene_.polygons[polygon];
+  const uint32_t prim = scene_.first_polygon() + polygon;
+  const Box3 box = scene_.prim_bounds(prim);
+  // Farthest corner from the apex: the family's cone radius there bounds it over the
+  // polygon. The prism's corners are stored in float and Embree tests the ray against
+  // them in float: 1e-6 of the coordinates' magnitude covers both roundings.
+  const Vec3 far{std::fmax(std::fabs(box.lo.x - apex_.x), std::fabs(box.hi.x - apex_.x)),
+                 std::fmax(std::fabs(box.lo.y - apex_.y), std::fabs(box.hi.y - apex_.y)),
+                 std::fmax(std::fabs(box.lo.z - apex_.z), std::fabs(box.hi.z - apex_.z))};
+  const double vertex_slack = 1e-6 * max_abs(box);
+  const double rho = rho_at(length(far)) + vertex_slack;
+  FatPrism prism;  // a degenerate polygon's is its grown box
+  if (!make_fat_prism({scene_.polygon_vertices(poly), poly.count}, poly.normal, rho, &prism))
+    prism = make_box_prism({box.lo - Vec3{rho, rho, rho}, box.hi + Vec3{rho, rho, rho}});
+  // An apex inside (or at rounding distance of) the prism may see no face before the
+  // far depth: such a polygon goes to every cone.
+  if (prism.contains(apex_, 2 * (vertex_slack + origin_slack_))) always_.push_back(prim);
+  const uint32_t base = static_cast<uint32_t>(out.verts.size() / 3);
+  for (const Vec3& p : prism.points)
+    out.verts.insert(out.verts.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+  // Only the faces the apex sees: every axis ray enters the prism through one of them,
+  // and the others would only double Embree's filter calls (measured: the closed prism
+  // made mount and tetra 1.15x slower, these faces alone are as fast as grown boxes).
+  // A ray through an edge between two front faces must hit one of them: the faces share
+  // their float corners, and Embree's robust mode is meant for exactly that (rays through
+  // the shared edges of neighbours; the conservativeness test aims cones at polygon edges
+  // and vertices). A ray through an edge with a back face enters no deeper than that
+  // edge, so it cannot reach the polygon's rho-neighbourhood, vertex_slack inside every
+  // face.
+  for (uint32_t t : prism.quads_facing(apex_, 2 * (vertex_slack + origin_slack_))) out.quads.push_back(base + t);
+  prism_prim_.resize(out.quads.size() / 4, prim);
+}
+
+void FatRayCuller::attach_prisms(RTCSceneTy* s, const PrismQuads& prisms) {
+  EmbreeDevice& device = EmbreeDevice::instance();
+  RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_QUAD);
+  const size_t nv = prisms.verts.size() / 3, nt = prisms.quads.size() / 4;
+  void* vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv);
+  void* ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(uint32_t), nt);
+  device.throw_on_error("allocating the fat-ray prisms");
+  std::memcpy(vb, prisms.verts.data(), prisms.verts.size() * sizeof(float));
+  std::memcpy(ib, prisms.quads.data(), prisms.quads.size() * sizeof(uint32_t));
+  rtcSetGeometryUserData(g, this);
+  rtcSetGeometryOccludedFilterFunction(g, &prism_filter);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(s, g);
+  rtcReleaseGeometry(g);
 }
 
 FatRayCuller::~FatRayCuller() {

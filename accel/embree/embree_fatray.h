@@ -42,7 +42,6 @@ class FatRayCuller {
 
   double build_seconds() const { return build_s_; }
   size_t prism_quad_count() const { return prism_prim_.size(); }
-  size_t prism_fallback_count() const { return box_fallbacks_; }
 
   // Used by the Embree callbacks.
   const Scene& scene() const { return scene_; }
@@ -53,6 +52,16 @@ class FatRayCuller {
   uint32_t prim_of_prism_quad(uint32_t t) const { return prism_prim_[t]; }
 
  private:
+  // The prisms' float corners and the quads Embree holds (four corner indices each).
+  struct PrismQuads {
+    std::vector<float> verts;
+    std::vector<uint32_t> quads;
+  };
+  // The build's steps: spheres as user geometry over their grown boxes; each polygon's
+  // prism (its quads the apex sees, or the polygon in always_); the quads as one geometry.
+  void attach_spheres(RTCSceneTy* s);
+  void add_prism(uint32_t polygon, PrismQuads& out);
+  void attach_prisms(RTCSceneTy* s, const PrismQuads& prisms);
   double rho_at(double distance) const;
   static float axis_tfar(const ConeFrame& cone);  // the far depth, rounded up to float
 
@@ -63,7 +72,6 @@ class FatRayCuller {
   std::vector<Box3> sphere_boxes_;   // grown boxes, during the build only
   std::vector<uint32_t> prism_prim_;  // Embree quad -> primitive
   std::vector<uint32_t> always_;      // polygons whose prism holds the apex: every cone's
-  size_t box_fallbacks_ = 0;          // degenerate polygons fattened as boxes
   RTCSceneTy* rtc_scene_ = nullptr;
   double build_s_ = 0;
 };

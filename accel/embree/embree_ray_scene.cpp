@@ -119,24 +119,79 @@ RTCRay to_rtc(const Ray& r, bool float_triangles) {
 
 }  // namespace
 
+namespace {
+
+// How far Embree's boxes around user geometry grow: 1e-6 of the magnitude of where rays
+// start and what they pass (see UserPrimTable::slack).
+double user_box_slack(const Scene& scene) {
+  Box3 reach = scene.finite_bounds();
+  reach.extend(scene.camera.from);
+  for (const Light& l : scene.lights) reach.extend(l.position);
+  return reach.empty() ? 0 : 1e-6 * max_abs(reach);
+}
+
+// The float triangles of convex polygons, fanned from their first vertex.
+struct FloatTriangles {
+  std::vector<float> verts;
+  std::vector<uint32_t> indices;
+};
+
+void add_fan(const Scene& scene, const Polygon& p, FloatTriangles& out) {
+  const uint32_t base = static_cast<uint32_t>(out.verts.size() / 3);
+  for (uint32_t k = 0; k < p.count; ++k) {
+    const Vec3& v = scene.vertices[p.first + k];
+    out.verts.push_back(static_cast<float>(v.x));
+    out.verts.push_back(static_cast<float>(v.y));
+    out.verts.push_back(static_cast<float>(v.z));
+  }
+  for (uint32_t k = 1; k + 1 < p.count; ++k) out.indices.insert(out.indices.end(), {base, base + k, base + k + 1});
+}
+
+// Attaches the triangles to s; returns their geometry id.
+unsigned attach_triangles(RTCScene s, const FloatTriangles& tris) {
+  EmbreeDevice& device = EmbreeDevice::instance();
+  RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  float* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), tris.verts.size() / 3));
+  unsigned* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                3 * sizeof(unsigned), tris.indices.size() / 3));
+  if (!vb || !ib) device.throw_on_error("allocating triangle buffers");
+  std::copy(tris.verts.begin(), tris.verts.end(), vb);
+  std::copy(tris.indices.begin(), tris.indices.end(), ib);
+  rtcSetGeometryOccludedFilterFunction(g, &triangle_occlusion_filter);
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(s, g);
+  rtcReleaseGeometry(g);
+  return id;
+}
+
+// Attaches the user primitives to s, intersected by our kernels; returns their geometry id.
+unsigned attach_user_geometry(RTCScene s, UserPrimTable* user) {
+  RTCGeometry g = rtcNewGeometry(EmbreeDevice::instance().get(), RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(user->prims.size()));
+  rtcSetGeometryUserData(g, user);
+  rtcSetGeometryBoundsFunction(g, &user_bounds, user);
+  rtcSetGeometryIntersectFunction(g, &user_intersect);
+  rtcSetGeometryOccludedFunction(g, &user_occluded);
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(s, g);
+  rtcReleaseGeometry(g);
+  return id;
+}
+
+}  // namespace
+
 EmbreeRayScene::EmbreeRayScene(const Scene& scene, bool float_triangles) : scene_(scene) {
   const Stopwatch clock;
   EmbreeDevice& device = EmbreeDevice::instance();
   RTCScene s = rtcNewScene(device.get());
   rtcSetSceneBuildQuality(s, RTC_BUILD_QUALITY_HIGH);
 
-  std::vector<float> verts;
-  std::vector<uint32_t> indices;
   user_ = std::make_unique<UserPrimTable>();
   user_->scene = &scene;
-  Box3 reach = scene.finite_bounds();  // where rays start and what they pass
-  reach.extend(scene.camera.from);
-  for (const Light& l : scene.lights) reach.extend(l.position);
-  if (!reach.empty())
-    user_->slack = 1e-6 * std::fmax(std::fmax(std::fmax(std::fabs(reach.lo.x), std::fabs(reach.hi.x)),
-                                              std::fmax(std::fabs(reach.lo.y), std::fabs(reach.hi.y))),
-                                    std::fmax(std::fabs(reach.lo.z), std::fabs(reach.hi.z)));
+  user_->slack = user_box_slack(scene);
   for (uint32_t i = 0; i < scene.spheres.size(); ++i) user_->prims.push_back(i);
+  FloatTriangles tris;
   for (uint32_t i = 0; i < scene.polygons.size(); ++i) {
     const Polygon& p = scene.polygons[i];
     const uint32_t prim = scene.first_polygon() + i;
@@ -147,43 +202,11 @@ EmbreeRayScene::EmbreeRayScene(const Scene& scene, bool float_triangles) : scene
       user_->prims.push_back(prim);
       continue;
     }
-    const uint32_t base = static_cast<uint32_t>(verts.size() / 3);
-    for (uint32_t k = 0; k < p.count; ++k) {
-      const Vec3& v = scene.vertices[p.first + k];
-      verts.push_back(static_cast<float>(v.x));
-      verts.push_back(static_cast<float>(v.y));
-      verts.push_back(static_cast<float>(v.z));
-    }
-    for (uint32_t k = 1; k + 1 < p.count; ++k) {
-      indices.insert(indices.end(), {base, base + k, base + k + 1});
-      tri_prim_.push_back(prim);
-    }
+    add_fan(scene, p, tris);
+    tri_prim_.resize(tris.indices.size() / 3, prim);
   }
-  if (!tri_prim_.empty()) {
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    float* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                            3 * sizeof(float), verts.size() / 3));
-    unsigned* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                  3 * sizeof(unsigned), indices.size() / 3));
-    if (!vb || !ib) device.throw_on_error("allocating triangle buffers");
-    std::copy(verts.begin(), verts.end(), vb);
-    std::copy(indices.begin(), indices.end(), ib);
-    rtcSetGeometryOccludedFilterFunction(g, &triangle_occlusion_filter);
-    rtcCommitGeometry(g);
-    tri_geom_ = rtcAttachGeometry(s, g);
-    rtcReleaseGeometry(g);
-  }
-  if (!user_->prims.empty()) {
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(user_->prims.size()));
-    rtcSetGeometryUserData(g, user_.get());
-    rtcSetGeometryBoundsFunction(g, &user_bounds, user_.get());
-    rtcSetGeometryIntersectFunction(g, &user_intersect);
-    rtcSetGeometryOccludedFunction(g, &user_occluded);
-    rtcCommitGeometry(g);
-    user_geom_ = rtcAttachGeometry(s, g);
-    rtcReleaseGeometry(g);
-  }
+  if (!tri_prim_.empty()) tri_geom_ = attach_triangles(s, tris);
+  if (!user_->prims.empty()) user_geom_ = attach_user_geometry(s, user_.get());
   rtcCommitScene(s);
   device.throw_on_error("building the ray scene");
   rtc_scene_ = s;
