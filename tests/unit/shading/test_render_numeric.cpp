@@ -49,20 +49,35 @@ int non_finite_values(const Film& film) {
 constexpr AccelKind kAccels[] = {AccelKind::brute, AccelKind::embree_box, AccelKind::embree_fatray,
                                  AccelKind::automatic};
 
+// A sphere of the given radius around the origin, seen from inside (the camera is 10 from
+// its centre); finalizes the scene.
+void add_enclosing_sphere(Scene& s, double radius) {
+  test::add_sphere(s, {0, 0, 0}, radius);
+  s.spheres.back().inside_visible = true;
+  s.finalize();
+}
+
+// The same res x res image in cone mode and in ray mode (16 rays a pixel).
+struct ConeAndRay {
+  RenderOptions cone, ray;
+};
+ConeAndRay cone_and_ray_options(int res) {
+  ConeAndRay o;
+  o.cone.width = o.cone.height = res;
+  o.ray = o.cone;
+  o.ray.mode = RenderMode::ray;
+  o.ray.spp = 16;
+  return o;
+}
+
 TEST(RenderNumeric, CameraInsideAHugeSphereIsFiniteAndConeAgreesWithRay) {
-  // Issue 13: inside a sphere of radius 1e39..1e300, Z was inf everywhere or thousands of
-  // pixels were black with alpha 1, and ray mode saw only background. Up to the largest
-  // radius the loaders accept, every pixel sees the sphere's inside (or a small sphere).
+  // Up to the largest radius the loaders accept, every pixel sees the sphere's inside (or
+  // a small sphere), in cone and ray mode alike: Z finite, no pixel black with alpha 1, no
+  // ray that sees only background (beyond the range, all three happen).
   for (double radius : {1e3, 1e9, kMaxCoordinate}) {
     Scene s = twenty_spheres(12);
-    test::add_sphere(s, {0, 0, 0}, radius);
-    s.spheres.back().inside_visible = true;
-    s.finalize();
-    RenderOptions cone;
-    cone.width = cone.height = 12;
-    RenderOptions ray = cone;
-    ray.mode = RenderMode::ray;
-    ray.spp = 16;
+    add_enclosing_sphere(s, radius);
+    auto [cone, ray] = cone_and_ray_options(12);
     const RenderResult ref_cone = render_with(s, AccelKind::brute, cone);
     const RenderResult ref_ray = render_with(s, AccelKind::brute, ray);
     EXPECT_EQ(ref_cone.counters.hitlist_overflows, 0u);
@@ -94,14 +109,8 @@ TEST(RenderNumeric, InsideAHugeSphereConeAndRayModeSeeTheSame) {
   // must give the same colour and a finite depth of about the radius.
   for (double radius : {1e3, 1e9, kMaxCoordinate}) {
     Scene s = test::empty_scene(9, 10, 50);
-    test::add_sphere(s, {0, 0, 0}, radius);
-    s.spheres.back().inside_visible = true;
-    s.finalize();
-    RenderOptions cone;
-    cone.width = cone.height = 9;
-    RenderOptions ray = cone;
-    ray.mode = RenderMode::ray;
-    ray.spp = 16;
+    add_enclosing_sphere(s, radius);
+    const auto [cone, ray] = cone_and_ray_options(9);
     const RenderResult c = render_with(s, AccelKind::brute, cone);
     const RenderResult r = render_with(s, AccelKind::brute, ray);
     EXPECT_EQ(non_finite_values(c.film) + non_finite_values(r.film), 0);
@@ -124,8 +133,8 @@ TEST(RenderNumeric, InsideAHugeSphereConeAndRayModeSeeTheSame) {
 }
 
 TEST(RenderNumeric, LargestColoursAndIntensitiesStayFinite) {
-  // Issue 13: a background, colour or intensity of 1e308 came out as inf in the EXR; the
-  // loaders now cap them at kMaxColorValue, where a pixel is still finite in float.
+  // The loaders cap a background, colour or intensity at kMaxColorValue, where a pixel is
+  // still finite in float (at 1e308 the EXR would hold inf).
   Scene s = twenty_spheres(8);
   s.background = {kMaxColorValue, kMaxColorValue, kMaxColorValue};
   s.materials[0].color = {kMaxColorValue, kMaxColorValue, kMaxColorValue};

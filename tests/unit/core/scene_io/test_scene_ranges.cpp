@@ -23,7 +23,7 @@ std::string nff(const std::string& body, const std::string& up = "0 0 1", const 
 }
 
 TEST(SceneRanges, NffHugeSpheresAmongOrdinaryOnesAreErrorsAtTheirLine) {
-  // Issue 13: these aborted inside Embree (its BVH builder's assertion, or ray.valid()).
+  // Left to Embree, these abort inside it (its BVH builder's assertion, or ray.valid()).
   std::string ordinary;
   for (int i = 0; i < 20; ++i) ordinary += "s " + std::to_string(i % 5) + " 0 " + std::to_string(i / 5) + " 0.4\n";
   const std::string e = load_error(write_file("huge.nff", nff(ordinary + "s 0 5 0 1e39\ns 1e300 0 0 1\ns 0 0 0 1e19\n")));
@@ -40,8 +40,8 @@ TEST(SceneRanges, TheLargestValuesInsideTheRangeLoad) {
 }
 
 TEST(SceneRanges, OverflowingCoordinatesAreNotCalledParallelOrZeroArea) {
-  // Issue 13: an up of 1e308 was "parallel to the view direction", a polygon of 1e308 a
-  // dropped "zero area" polygon.
+  // An up of 1e308 is out of range, not "parallel to the view direction"; a polygon of
+  // 1e308 is not a dropped "zero area" polygon.
   const std::string up = load_error(write_file("up.nff", nff("s 0 0 0 1\n", "0 0 1e308")));
   EXPECT_EQ(up.find("parallel"), std::string::npos) << up;
   EXPECT_CONTAINS(up, "up.nff:1:1: error: the camera's up z = 1e+308 is out of range");
@@ -64,7 +64,7 @@ TEST(SceneRanges, OverflowingCoordinatesAreNotCalledParallelOrZeroArea) {
 }
 
 TEST(SceneRanges, ColoursAndIntensitiesBeyondFloatAreErrors) {
-  // Issue 13: these came out as inf in the EXR.
+  // In float, the EXR's type, these are inf.
   const std::string n = load_error(write_file("bg.nff", nff("f 1e308 1 1 1 0 1 0 1\ns 0 0 0 1\n", "0 0 1", "b 1e308 0 0\n")));
   EXPECT_CONTAINS(n, "bg.nff:9:1: error: the background (red) 1e+308 is out of range: the image is stored in float");
   EXPECT_CONTAINS(n, "bg.nff:10:1: error: material 'f at line 10': the colour (red) 1e+308 is out of range");
@@ -87,7 +87,8 @@ TEST(SceneRanges, MeshCoordinatesAreCheckedAtTheirFace) {
 }
 
 TEST(SceneRanges, ValuesFromDefinesSaySo) {
-  // Issue 13: a -D value that failed a check was reported at the scene's "$name" only.
+  // A -D value that fails a check is reported as the -D value, not as the scene's "$name"
+  // alone.
   const std::string text = R"({"conetrace_scene": 1, "params": {"r": 1, "c": [0, 0, 0]},
 "camera": {"from": [0, -5, 0], "at": [0, 0, 0]},
 "shapes": [{"type": "sphere", "center": "$c", "radius": "$r"}]})";
@@ -111,8 +112,8 @@ TEST(SceneRanges, ValuesFromDefinesSaySo) {
 namespace ct {
 namespace {
 
-// Issue 13: NFF accepted a non-planar polygon silently while JSON rejected the same one.
-// Every format now splits it into triangles, with a warning naming where (polygon_fate).
+// The same non-planar polygon in every format (NFF p and pp, JSON, OBJ) is split into
+// triangles, with a warning naming where (polygon_fate).
 TEST(PolygonRule, NonPlanarPolygonsAreSplitWithAWarningInEveryFormat) {
   const std::string quad = "0 0 0\n1 0 0\n1 1 0\n0 1 1\n";
   const Scene n = load_scene(test::write_file("np.nff", nff("p 4\n" + quad)));
