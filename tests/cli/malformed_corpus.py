@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The malformed corpus: bad inputs made from the tree's real scenes (issue 13, Tests).
+"""The malformed corpus: bad inputs made from the tree's real scenes.
 
 From scenes/*.json, a few of ../shared/spd/*.nff and the meshes of tests/data, it makes:
   truncated   the file cut at the end of every line, and in the middle of every line

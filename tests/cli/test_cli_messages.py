@@ -1,4 +1,4 @@
-"""CLI messages that used to mislead: --pixel with outputs, a misspelled command, the
+"""CLI messages that must not mislead: --pixel with outputs, a misspelled command, the
 resolution cap of a scene's own resolution."""
 from conftest import ROOT
 

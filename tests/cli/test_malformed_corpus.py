@@ -18,17 +18,6 @@ import malformed_corpus
 PER_CATEGORY = 8 if os.environ.get("CONETRACE_SANITIZED") else 24
 OUTPUT = "out.exr"
 
-# Cases that fail today for a cause another item of issue 13 owns: run, expected to fail.
-KNOWN = {}
-
-
-def known_cause(case):
-    for item, matches in KNOWN.items():
-        if matches(case):
-            return item
-    return None
-
-
 def sample(cases):
     setting = os.environ.get("CONETRACE_CORPUS", "")
     if setting == "all":
@@ -80,17 +69,9 @@ def run_cases(conetrace, tmp_path, cases):
 
 @pytest.mark.parametrize("category", CATEGORIES)
 def test_corpus(conetrace, tmp_path, category):
-    cases = sample([c for c in ALL if c.category == category and not known_cause(c)])
+    cases = sample([c for c in ALL if c.category == category])
     failures = run_cases(conetrace, tmp_path, cases)
     assert not failures, f"{len(failures)} of {len(cases)} cases failed:\n" + "\n".join(failures[:30])
-
-
-@pytest.mark.parametrize("item", sorted(KNOWN))
-def test_corpus_known_failures(conetrace, tmp_path, item):
-    cases = sample([c for c in ALL if known_cause(c) == item])
-    failures = run_cases(conetrace, tmp_path, cases)
-    if failures:
-        pytest.xfail(f"{item}: {len(failures)} of {len(cases)} cases fail, e.g. {failures[0]}")
 
 
 def test_corpus_is_large_and_varied():

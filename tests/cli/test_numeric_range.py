@@ -1,4 +1,4 @@
-"""Huge values (issue 13 items 2, 3, 9): beyond the documented range (scenes/FORMAT.md,
+"""Huge values: beyond the documented range (scenes/FORMAT.md,
 "Numeric ranges") a scene is an error at file:line with every --accel, never an abort inside
 Embree; at the edge of the range every --accel renders, and cone and ray mode agree."""
 import json
@@ -54,9 +54,9 @@ def alpha_rmse(run, tmp_path, a, b):
 
 @pytest.mark.parametrize("accel", ACCELS)
 def test_camera_inside_the_largest_sphere_renders_and_cone_agrees_with_ray(run, tmp_path, accel):
-    # Inside a sphere of radius 1e39..1e300 Z was inf everywhere, or thousands of pixels
-    # were black with alpha 1, and ray mode showed only background. At the edge of the
-    # accepted range every pixel sees the sphere (or a small one): alpha 1 in both modes.
+    # At the edge of the accepted range every pixel sees the sphere (or a small one): alpha
+    # 1 in both modes (beyond it, Z is inf, pixels are black with alpha 1 and ray mode sees
+    # only background).
     scene = tmp_path / "inside.nff"
     scene.write_text(inside_scene("1e15"))
     images = {}
