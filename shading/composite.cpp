@@ -54,23 +54,72 @@ void add_coverage(ConeHit& into, const ConeHit& piece) {
   into.mask |= piece.mask;
 }
 
-}  // namespace
+// A kept hit that pieces of its polygons' plane group may merge into.
+struct GroupHit {
+  uint32_t group;
+  size_t index;
+};
 
-void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, bool merge_surfaces,
-                    HitList* out, MergeCounts* merges) {
-  std::sort(all.begin(), all.end(), closer);
-  out->clear();
-  // Merge in depth order into the nearest kept hit of each surface. Only hits of polygons
-  // with a plane group or a surface can merge (no curved primitive, and most polygons have
-  // neither), so only the kept hits listed here are compared.
-  thread_local std::vector<std::pair<uint32_t, size_t>> grouped;  // (plane group, index) of kept hits
-  struct SurfaceHit {
-    uint32_t surface;
-    bool faces_apex;
-    size_t index;
-    double largest;  // coverage of the piece whose point the kept hit carries
-    Vec3 blended;    // the pieces' normals weighted by their coverage
-  };
+// A kept hit that pieces of its tessellated surface may merge into.
+struct SurfaceHit {
+  uint32_t surface;
+  bool faces_apex;
+  size_t index;
+  double largest;  // coverage of the piece whose point the kept hit carries
+  Vec3 blended;    // the pieces' normals weighted by their coverage
+};
+
+// Merges h into the kept hit of its plane group that is coplanar with it, of its material
+// and abutting it (the pieces' points, normals and depths averaged by coverage); false
+// when there is none.
+bool merge_coplanar(const Scene& scene, std::vector<ConeHit>& all, const std::vector<GroupHit>& grouped,
+                    uint32_t group, const ConeHit& h) {
+  for (const auto& [kept_group, j] : grouped) {
+    ConeHit& k = all[j];
+    if (kept_group != group || !coplanar_same_material(scene, k.prim, h.prim) || !abut(k, h)) continue;
+    const double w = k.coverage + h.coverage;
+    k.point = (k.point * k.coverage + h.point * h.coverage) / w;
+    k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
+    k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
+    k.footprint = std::max(k.footprint, h.footprint);
+    add_coverage(k, h);
+    return true;
+  }
+  return false;
+}
+
+// Merges h into the kept hit of its surface that faces the same way and abuts it; false
+// when there is none.
+bool merge_into_surface(std::vector<ConeHit>& all, std::vector<SurfaceHit>& sheets, uint32_t surface,
+                        const ConeHit& h) {
+  for (SurfaceHit& sh : sheets) {
+    ConeHit& k = all[sh.index];
+    if (sh.surface != surface || sh.faces_apex != h.faces_apex || !abut(k, h)) continue;
+    // The pieces' normals blended by coverage, as the facets' diffuse shading would
+    // blend (measured on rings against 256 rays per pixel: 0.011 mean error, against
+    // 0.015 with the largest piece's normal and 0.016 shading every facet, at K = 8).
+    sh.blended = sh.blended + h.normal * h.coverage;
+    if (h.coverage > sh.largest) {
+      sh.largest = h.coverage;
+      const double coverage = k.coverage;
+      const CoverageMask mask = k.mask;
+      k = h;  // point, depth, footprint and the primitive shadow rays skip
+      k.coverage = coverage;
+      k.mask = mask;
+    }
+    k.normal = normalize(sh.blended);
+    add_coverage(k, h);
+    return true;
+  }
+  return false;
+}
+
+// Merges the hits of `all` (in depth order) into the nearest kept hit of each surface and
+// keeps the rest in place; returns whether any merged. Only hits of polygons with a plane
+// group or a surface can merge (no curved primitive, and most polygons have neither), so
+// only the kept hits listed here are compared.
+bool merge_surface_pieces(const Scene& scene, std::vector<ConeHit>& all, bool merge_surfaces, MergeCounts* merges) {
+  thread_local std::vector<GroupHit> grouped;
   thread_local std::vector<SurfaceHit> sheets;
   grouped.clear();
   sheets.clear();
@@ -81,54 +130,32 @@ void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMeth
     const uint32_t group = plane_group_of(scene, h.prim);
     const uint32_t surface = merge_surfaces ? surface_of(scene, h.prim) : kNoSurface;
     bool merged = false;
-    if (group != kNoPlaneGroup) {
-      for (const auto& [kept_group, j] : grouped) {
-        ConeHit& k = all[j];
-        if (kept_group != group || !coplanar_same_material(scene, k.prim, h.prim) || !abut(k, h)) continue;
-        const double w = k.coverage + h.coverage;
-        k.point = (k.point * k.coverage + h.point * h.coverage) / w;
-        k.normal = normalize(k.normal * k.coverage + h.normal * h.coverage);
-        k.depth = (k.depth * k.coverage + h.depth * h.coverage) / w;
-        k.footprint = std::max(k.footprint, h.footprint);
-        add_coverage(k, h);
-        merged = true;
-        if (merges) ++merges->coplanar;
-        break;
-      }
-    }
-    if (!merged && surface != kNoSurface) {
-      for (SurfaceHit& sh : sheets) {
-        ConeHit& k = all[sh.index];
-        if (sh.surface != surface || sh.faces_apex != h.faces_apex || !abut(k, h)) continue;
-        // The pieces' normals blended by coverage, as the facets' diffuse shading would
-        // blend (measured on rings against 256 rays per pixel: 0.011 mean error, against
-        // 0.015 with the largest piece's normal and 0.016 shading every facet, at K = 8).
-        sh.blended = sh.blended + h.normal * h.coverage;
-        if (h.coverage > sh.largest) {
-          sh.largest = h.coverage;
-          const double coverage = k.coverage;
-          const CoverageMask mask = k.mask;
-          k = h;  // point, depth, footprint and the primitive shadow rays skip
-          k.coverage = coverage;
-          k.mask = mask;
-        }
-        k.normal = normalize(sh.blended);
-        add_coverage(k, h);
-        merged = true;
-        if (merges) ++merges->surface;
-        break;
-      }
+    if (group != kNoPlaneGroup && merge_coplanar(scene, all, grouped, group, h)) {
+      merged = true;
+      if (merges) ++merges->coplanar;
+    } else if (surface != kNoSurface && merge_into_surface(all, sheets, surface, h)) {
+      merged = true;
+      if (merges) ++merges->surface;
     }
     any_merge |= merged;
     if (!merged) {
-      if (group != kNoPlaneGroup) grouped.emplace_back(group, kept);
+      if (group != kNoPlaneGroup) grouped.push_back({group, kept});
       if (surface != kNoSurface) sheets.push_back({surface, h.faces_apex, kept, h.coverage, h.normal * h.coverage});
       all[kept++] = h;
     }
   }
   all.resize(kept);
+  return any_merge;
+}
+
+}  // namespace
+
+void build_hit_list(const Scene& scene, std::vector<ConeHit>& all, CompositeMethod method, bool merge_surfaces,
+                    HitList* out, MergeCounts* merges) {
+  std::sort(all.begin(), all.end(), closer);
+  out->clear();
   // A merged hit's depth moves within its surface: restore the order before truncating.
-  if (any_merge) std::sort(all.begin(), all.end(), closer);
+  if (merge_surface_pieces(scene, all, merge_surfaces, merges)) std::sort(all.begin(), all.end(), closer);
   all.resize(hidden_after(scene, all, method));
   out->assign_sorted(all.data(), std::min<size_t>(all.size(), out->capacity()));
 }
