@@ -1,11 +1,23 @@
 #include "core/film.h"
 
+#include "core/cone_counters.h"
+
 namespace ct {
 
+static_assert(kBaseChannels - kCandidates == kConeWorkCounters.size(), "one count AOV per cone work counter");
+
+namespace {
+
+std::vector<std::string> base_channel_names() {
+  std::vector<std::string> names = {"R", "G", "B", "A", "Z"};
+  for (const Counter<ConeCounters>& c : kConeWorkCounters) names.push_back(std::string("count.") + c.name);
+  return names;
+}
+
+}  // namespace
+
 Film::Film(int width, int height)
-    : width_(width), height_(height),
-      names_{"R", "G", "B", "A", "Z", "count.candidates", "count.inout_tests",
-             "count.coverage_evals", "count.hits"},
+    : width_(width), height_(height), names_(base_channel_names()),
       data_(static_cast<size_t>(width) * height * names_.size(), 0.0f) {}
 
 int Film::add_channel(const std::string& name) {

@@ -23,10 +23,8 @@ void store_pixel(Film& film, int x, int y, const PixelResult& px) {
   f[kB] = static_cast<float>(px.rgb.z);
   f[kA] = static_cast<float>(px.alpha);
   f[kDepth] = static_cast<float>(px.depth);
-  f[kCandidates] = static_cast<float>(px.primary.candidates);
-  f[kInoutTests] = static_cast<float>(px.primary.inout_tests);
-  f[kCoverageEvals] = static_cast<float>(px.primary.coverage_evals);
-  f[kHits] = static_cast<float>(px.primary.hits);
+  for (size_t i = 0; i < kConeWorkCounters.size(); ++i)
+    f[kCandidates + i] = static_cast<float>(px.primary.*kConeWorkCounters[i].member);
 }
 
 RenderResult render_pixels(const RenderSetup& setup, Progress* progress) {
@@ -63,9 +61,10 @@ void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
       << c.dir.x << ", " << c.dir.y << ", " << c.dir.z << ") tan_spread " << c.tan_spread
       << " virtual_offset " << c.virtual_offset << " t_min " << c.t_min << "\n";
   const ConeCounters& pc = counters.of(ConeKind::primary);
-  out << "  candidates " << pc.candidates << ", in/out tests " << pc.inout_tests << ", coverage evals "
-      << pc.coverage_evals << ", hits " << pc.hits << " (kept " << trace.hits.size() << " of K="
-      << o.hitlist << ")\n";
+  out << "  ";
+  for (size_t i = 0; i < kConeWorkCounters.size(); ++i)
+    out << (i ? ", " : "") << kConeWorkCounters[i].label << " " << pc.*kConeWorkCounters[i].member;
+  out << " (kept " << trace.hits.size() << " of K=" << o.hitlist << ")\n";
   for (size_t i = 0; i < trace.hits.size(); ++i) {
     const ConeHit& h = trace.hits[i];
     const char* kind = scene.kind(h.prim) == PrimKind::sphere ? "sphere"

@@ -11,16 +11,33 @@ namespace ct {
 struct RenderCounters {
   ConeCounters cones[static_cast<int>(ConeKind::count)];
   uint64_t primary_rays = 0, shadow_rays = 0, ray_tests = 0, ray_hits = 0;
-  uint64_t hitlist_overflows = 0;  // cones with more hits than K, or candidates behind_list_end
-  uint64_t behind_list_end = 0;    // candidates skipped behind K nearer standalone hits
-  uint64_t merged_hits = 0;        // coplanar abutting hits merged into one
-  uint64_t surface_merged_hits = 0;  // facets merged into another of their cylinder's hit
-  uint64_t hidden_back_facets = 0;   // candidates skipped as back facets their own cylinder hides
-  uint64_t depth_first_repeats = 0;  // cones whose depth-first culling had to run again
+  uint64_t hitlist_overflows = 0, behind_list_end = 0, merged_hits = 0, surface_merged_hits = 0;
+  uint64_t hidden_back_facets = 0, depth_first_repeats = 0;
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;
   ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
   const ConeCounters& of(ConeKind k) const { return cones[static_cast<int>(k)]; }
 };
+
+// The stats JSON's counters.rays.
+inline constexpr Counter<RenderCounters> kRayCounters[] = {
+    {"primary", "primary rays", &RenderCounters::primary_rays, "primary rays traced (ray mode)"},
+    {"shadow", "shadow rays", &RenderCounters::shadow_rays, "shadow rays traced"},
+    {"tests", "ray tests", &RenderCounters::ray_tests, "ray-primitive intersection tests, primary and shadow"},
+    {"hits", "hit", &RenderCounters::ray_hits, "primary rays that hit a primitive"}};
+
+// What the hit lists merged and skipped (the stats JSON's counters, beside the cones').
+inline constexpr Counter<RenderCounters> kHitListCounters[] = {
+    {"hitlist_overflows", "hit-list overflows", &RenderCounters::hitlist_overflows,
+     "cones with more hits than K, or with candidates skipped behind_list_end"},
+    {"behind_list_end", "candidates behind a full list", &RenderCounters::behind_list_end,
+     "candidates skipped behind K nearer standalone hits"},
+    {"merged_hits", "merged hits", &RenderCounters::merged_hits, "coplanar abutting hits merged into one"},
+    {"surface_merged_hits", "surface-merged hits", &RenderCounters::surface_merged_hits,
+     "facets merged into another hit of their cylinder"},
+    {"hidden_back_facets", "hidden back facets", &RenderCounters::hidden_back_facets,
+     "candidates skipped as back facets their own cylinder hides"},
+    {"depth_first_repeats", "depth-first repeats", &RenderCounters::depth_first_repeats,
+     "cones whose depth-first culling had to run again over the whole depth"}};
 
 }  // namespace ct

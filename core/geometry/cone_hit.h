@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "core/cone_counters.h"
 #include "core/coverage/coverage.h"
 #include "core/scene.h"
 
@@ -29,17 +30,6 @@ struct ConeHit {
 
 enum class ConeKind : uint8_t { primary, shadow, reflection, refraction, block, count };
 const char* cone_kind_name(ConeKind k);
-
-// Counts one cone kind's work, as defined in DESIGN.md: candidates are handed to the
-// in/out test; coverage_evals are exact coverage computations; hits have coverage > 0.
-struct ConeCounters {
-  uint64_t cones = 0, candidates = 0, inout_tests = 0, coverage_evals = 0, hits = 0;
-  ConeCounters& operator+=(const ConeCounters& o) {
-    cones += o.cones; candidates += o.candidates; inout_tests += o.inout_tests;
-    coverage_evals += o.coverage_evals; hits += o.hits;
-    return *this;
-  }
-};
 
 // Depth bounds of a primitive seen from `apex`: a lower bound of the distance to any of
 // its points, and an upper bound of the distance to any point of it visible from outside.

@@ -14,12 +14,12 @@ namespace ct::cli {
 
 namespace {
 
-nlohmann::json counters_json(const ConeCounters& c) {
-  return {{"cones", c.cones},
-          {"candidates", c.candidates},
-          {"inout_tests", c.inout_tests},
-          {"coverage_evals", c.coverage_evals},
-          {"hits", c.hits}};
+// Each counter of `table` in `c`, by name.
+template <class Counters, class Table>
+nlohmann::json counters_json(const Counters& c, const Table& table) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Counter<Counters>& f : table) j[f.name] = c.*f.member;
+  return j;
 }
 
 double per(uint64_t a, uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
@@ -65,23 +65,17 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                                         {"opaque_cover", o.warnock_options.opaque_cover}};
   j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
   if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
-  nlohmann::json c = counters_json(total);
+  nlohmann::json c = counters_json(total, kConeCounters);
   nlohmann::json by_kind = nlohmann::json::object();
   for (int k = 0; k < static_cast<int>(ConeKind::count); ++k)
-    if (rc.cones[k].cones > 0) by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k]);
+    if (rc.cones[k].cones > 0) by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k], kConeCounters);
   c["by_kind"] = by_kind;
-  c["rays"] = {{"primary", rc.primary_rays}, {"shadow", rc.shadow_rays}, {"tests", rc.ray_tests}, {"hits", rc.ray_hits}};
-  c["hitlist_overflows"] = rc.hitlist_overflows;
-  c["behind_list_end"] = rc.behind_list_end;
-  c["merged_hits"] = rc.merged_hits;
-  c["surface_merged_hits"] = rc.surface_merged_hits;
-  c["hidden_back_facets"] = rc.hidden_back_facets;
-  c["depth_first_repeats"] = rc.depth_first_repeats;
+  c["rays"] = counters_json(rc, kRayCounters);
+  c.update(counters_json(rc, kHitListCounters));
   const ConeCounters& p = rc.of(ConeKind::primary);
-  c["per_primary_cone"] = {{"candidates", per(p.candidates, p.cones)},
-                           {"inout_tests", per(p.inout_tests, p.cones)},
-                           {"coverage_evals", per(p.coverage_evals, p.cones)},
-                           {"hits", per(p.hits, p.cones)}};
+  nlohmann::json per_cone = nlohmann::json::object();
+  for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);
+  c["per_primary_cone"] = per_cone;
   j["counters"] = c;
   if (o.warnock) {
     const WarnockCounters& w = result.warnock;
@@ -141,9 +135,10 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
   if (o.mode == RenderMode::cone) {
     out << std::setprecision(2);
     out << "cones    " << p.cones << " primary (" << (r.render_s > 0 ? p.cones / r.render_s / 1e6 : 0)
-        << " M/s); per cone: " << per(p.candidates, p.cones) << " candidates, " << per(p.inout_tests, p.cones)
-        << " in/out tests, " << per(p.coverage_evals, p.cones) << " coverage evals, " << per(p.hits, p.cones)
-        << " hits\n";
+        << " M/s); per cone: ";
+    for (size_t i = 0; i < kConeWorkCounters.size(); ++i)
+      out << (i ? ", " : "") << per(p.*kConeWorkCounters[i].member, p.cones) << " " << kConeWorkCounters[i].label;
+    out << "\n";
     if (o.warnock) {
       const WarnockCounters& w = result.warnock;
       const double pixels = double(result.film.width()) * result.film.height();
