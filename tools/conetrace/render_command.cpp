@@ -199,17 +199,8 @@ void add_diagnostic_options(CLI::App* r, RenderArgs& a) {
   r->add_option("--pixel", a.pixel, "Render only pixel X,Y and print how it was computed");
 }
 
-}  // namespace
-
-void add_render_command(CLI::App& app, RenderArgs& a) {
-  CLI::App* r = app.add_subcommand("render", "Render a scene (.json, .nff, .obj, .ply, .off)");
-  add_scene_and_output_options(r, a);
-  add_quality_options(r, a);
-  add_acceleration_options(r, a);
-  add_diagnostic_options(r, a);
-}
-
-int run_render(const RenderArgs& a, const char* argv0) {
+// The options the render runs with, from the command line's.
+RenderOptions render_options(const RenderArgs& a) {
   RenderOptions o;
   o.mode = a.mode;
   o.coverage = a.coverage;
@@ -228,13 +219,19 @@ int run_render(const RenderArgs& a, const char* argv0) {
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;
   o.warnock_options.opaque_cover = !a.no_warnock_opaque;
-  if (a.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
-  if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
-  const uint64_t max_memory = max_memory_bytes(a.max_memory);
-  if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
-    throw UsageError("--spp applies to --mode ray only");
+  return o;
+}
 
-  std::vector<std::string> outputs = a.outputs;
+// What the run writes: the images (-o, or SCENE_STEM.exr), the finished tiles on a signal,
+// and every path it may write, --stats included.
+struct OutputPlan {
+  std::vector<std::string> images;
+  std::vector<std::string> partials;
+  std::vector<NamedPath> paths;
+};
+
+// Output paths are checked before any work: a typo must not cost a long render.
+OutputPlan plan_outputs(const RenderArgs& a) {
   const bool pixel_mode = !a.pixel.empty();
   // --pixel prints a trace and renders no image: a silent exit 0 without the files asked
   // for would read as success.
@@ -242,20 +239,23 @@ int run_render(const RenderArgs& a, const char* argv0) {
     throw UsageError(std::string("--pixel prints how one pixel was computed and writes no file: drop ") +
                      (a.outputs.empty() ? "--stats" : a.stats_path.empty() ? "-o" : "-o and --stats") +
                      ", or drop --pixel to render the image");
-  if (outputs.empty() && !pixel_mode) outputs.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
-  // Output paths are checked before any work: a typo must not cost a long render.
-  std::vector<NamedPath> output_paths;
-  for (const std::string& out : outputs) {
+  OutputPlan plan;
+  plan.images = a.outputs;
+  if (plan.images.empty() && !pixel_mode) plan.images.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
+  for (const std::string& out : plan.images) {
     const std::string ext = lower_extension(out);
     if (ext != ".exr" && ext != ".png") throw UsageError("-o " + out + ": the output must end in .exr or .png");
-    output_paths.push_back({"-o", out});
+    plan.paths.push_back({"-o", out});
   }
-  if (!a.stats_path.empty()) output_paths.push_back({"--stats", a.stats_path});
-  const std::vector<std::string> partials = a.no_partial ? std::vector<std::string>{} : partial_paths_for(outputs);
-  for (const std::string& p : partials) output_paths.push_back({"the partial output", p});
-  for (const NamedPath& out : output_paths) check_output_path(out);
-  check_no_aliases({{"the scene", a.scene}}, output_paths);
+  if (!a.stats_path.empty()) plan.paths.push_back({"--stats", a.stats_path});
+  if (!a.no_partial) plan.partials = partial_paths_for(plan.images);
+  for (const std::string& p : plan.partials) plan.paths.push_back({"the partial output", p});
+  for (const NamedPath& out : plan.paths) check_output_path(out);
+  check_no_aliases({{"the scene", a.scene}}, plan.paths);
+  return plan;
+}
 
+SceneLoadOptions load_options(const RenderArgs& a, uint64_t max_memory) {
   SceneLoadOptions lo;
   lo.cylinder_segments = a.cylinder_segments;
   lo.max_memory = max_memory;
@@ -264,25 +264,28 @@ int run_render(const RenderArgs& a, const char* argv0) {
     if (eq == std::string::npos || eq == 0) throw UsageError("-D " + d + ": expected name=value");
     lo.defines[d.substr(0, eq)] = d.substr(eq + 1);
   }
+  return lo;
+}
 
-  RunReport report;
-  report.scene_path = a.scene;
-  report.options = o;
-  report.accel_requested = a.accel;
-  report.ray_precision = a.ray_precision;
-  const bool verbose = !a.quiet;
-
+// Loads the scene, checks the meshes it names against the outputs (known only now: still
+// before the expensive part) and prints its warnings.
+Scene load_checked_scene(const std::string& path, const SceneLoadOptions& lo, const OutputPlan& plan,
+                         RunReport& report) {
   Stopwatch load_clock;
-  const Scene scene = load_scene(a.scene, lo);
+  Scene scene = load_scene(path, lo);
   report.load_s = load_clock.seconds();
-  // The meshes a scene names are known only now: still before the expensive part.
-  std::vector<NamedPath> inputs = {{"the scene", a.scene}};
+  std::vector<NamedPath> inputs = {{"the scene", path}};
   for (const std::string& mesh : scene.mesh_files) inputs.push_back({"the scene's mesh", mesh});
-  if (inputs.size() > 1) check_no_aliases(inputs, output_paths);
+  if (inputs.size() > 1) check_no_aliases(inputs, plan.paths);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "conetrace: warning: %s\n", w.c_str());
-  const Camera camera = make_camera(scene, o);
+  return scene;
+}
+
+// The camera, refused when the scene's own resolution is too large (--res is checked when
+// parsed).
+Camera checked_camera(const Scene& scene, const RenderOptions& o) {
+  Camera camera = make_camera(scene, o);
   if (static_cast<long long>(camera.width()) * camera.height() > kMaxImagePixels) {
-    // --res is checked when parsed: this is the scene's own resolution.
     const std::string message = "the scene's resolution " + std::to_string(camera.width()) + "x" +
                                 std::to_string(camera.height()) + " exceeds " + std::to_string(kMaxImagePixels) +
                                 " pixels (" + std::to_string(kMaxSquareImageSide) + "x" +
@@ -290,67 +293,110 @@ int run_render(const RenderArgs& a, const char* argv0) {
     if (scene.camera.resolution_loc.file) throw SceneError({{scene.camera.resolution_loc, message, {}}});
     throw UsageError(message);
   }
+  return camera;
+}
 
-  if (o.mode == RenderMode::ray) {
-    const double rays = static_cast<double>(camera.width()) * camera.height() * o.spp;
-    if (rays > static_cast<double>(a.max_rays))
-      throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +
-                       std::to_string(camera.height()) + " asks for " + std::to_string(static_cast<long long>(rays)) +
-                       " primary rays, over the limit of " + std::to_string(a.max_rays) + " (--max-rays raises it)");
-  }
-  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == RayPrecision::float_triangles};
-  {
-    const AccelKind kind = a.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : a.accel;
-    bool png = false;
-    for (const std::string& out : outputs) png = png || lower_extension(out) == ".png";
-    check_render_memory(scene, kind, camera, !pixel_mode, a.warnock, png, max_memory);
-  }
+void check_ray_budget(const RenderOptions& o, const Camera& camera, long long max_rays) {
+  if (o.mode != RenderMode::ray) return;
+  const double rays = static_cast<double>(camera.width()) * camera.height() * o.spp;
+  if (rays > static_cast<double>(max_rays))
+    throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +
+                     std::to_string(camera.height()) + " asks for " + std::to_string(static_cast<long long>(rays)) +
+                     " primary rays, over the limit of " + std::to_string(max_rays) + " (--max-rays raises it)");
+}
 
-  Stopwatch build_clock;
-  const std::unique_ptr<Accel> accel = make_accel(a.accel, scene, hints);
-  report.build_s = build_clock.seconds();
-  report.accel = accel.get();
+bool any_png(const std::vector<std::string>& images) {
+  for (const std::string& out : images)
+    if (lower_extension(out) == ".png") return true;
+  return false;
+}
 
-  if (pixel_mode) {
-    int x, y;
-    parse_pixel(a.pixel, &x, &y);
-    if (x < 0 || y < 0 || x >= camera.width() || y >= camera.height())
-      throw UsageError("--pixel " + a.pixel + " lies outside the " + std::to_string(camera.width()) + "x" +
-                       std::to_string(camera.height()) + " image");
-    trace_pixel(RenderSetup(scene, *accel, camera, o), x, y, std::cout);
-    return 0;
-  }
+// --pixel: how one pixel was computed, on stdout.
+int print_pixel_trace(const std::string& pixel, const RenderSetup& setup) {
+  int x, y;
+  parse_pixel(pixel, &x, &y);
+  if (x < 0 || y < 0 || x >= setup.camera.width() || y >= setup.camera.height())
+    throw UsageError("--pixel " + pixel + " lies outside the " + std::to_string(setup.camera.width()) + "x" +
+                     std::to_string(setup.camera.height()) + " image");
+  trace_pixel(setup, x, y, std::cout);
+  return 0;
+}
 
-  // A broken colour config must fail now, not after the render.
-  std::unique_ptr<DisplayEncoder> display;
-  for (const std::string& out : outputs)
-    if (lower_extension(out) == ".png" && !display) display = std::make_unique<DisplayEncoder>(shipped_ocio_config(argv0));
-
-  Progress progress("render", static_cast<uint64_t>(camera.width()) * camera.height(),
+// Renders with a progress bar (on a terminal, unless quiet); a signal stops the render.
+RenderResult render_cancellable(const RenderSetup& setup, bool verbose) {
+  Progress progress("render", static_cast<uint64_t>(setup.camera.width()) * setup.camera.height(),
                     verbose && Progress::stderr_is_terminal());
-  o.cancel = render_cancel_flag();
-  const RenderSetup setup(scene, *accel, camera, o);
   begin_cancellable_render();
-  RenderResult result = o.warnock ? render_warnock(setup, &progress) : render_pixels(setup, &progress);
+  RenderResult result = setup.options.warnock ? render_warnock(setup, &progress) : render_pixels(setup, &progress);
   end_cancellable_render();
   progress.finish();
-  if (const int sig = interrupting_signal()) return finish_interrupted(sig, partials, result);
-  report.render_s = result.render_s;
+  return result;
+}
 
+void write_images(const std::vector<std::string>& images, const Film& film, const DisplayEncoder* display,
+                  RunReport& report) {
   Stopwatch write_clock;
-  for (const std::string& out : outputs) {
+  for (const std::string& out : images) {
     if (lower_extension(out) == ".exr") {
-      write_exr(out, result.film);
+      write_exr(out, film);
     } else {
-      write_png_rgb8(out, result.film.width(), result.film.height(), display->encode(result.film));
+      write_png_rgb8(out, film.width(), film.height(), display->encode(film));
       report.ocio = display->description();
     }
     report.outputs.push_back(out);
   }
   report.write_s = write_clock.seconds();
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, RenderArgs& a) {
+  CLI::App* r = app.add_subcommand("render", "Render a scene (.json, .nff, .obj, .ply, .off)");
+  add_scene_and_output_options(r, a);
+  add_quality_options(r, a);
+  add_acceleration_options(r, a);
+  add_diagnostic_options(r, a);
+}
+
+int run_render(const RenderArgs& a, const char* argv0) {
+  RenderOptions o = render_options(a);
+  if (a.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
+  if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
+  const uint64_t max_memory = max_memory_bytes(a.max_memory);
+  if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
+    throw UsageError("--spp applies to --mode ray only");
+  const OutputPlan plan = plan_outputs(a);
+  const SceneLoadOptions lo = load_options(a, max_memory);
+
+  RunReport report;
+  report.scene_path = a.scene;
+  report.options = o;
+  report.accel_requested = a.accel;
+  report.ray_precision = a.ray_precision;
+  const Scene scene = load_checked_scene(a.scene, lo, plan, report);
+  const Camera camera = checked_camera(scene, o);
+  check_ray_budget(o, camera, a.max_rays);
+  CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == RayPrecision::float_triangles};
+  const AccelKind kind = a.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : a.accel;
+  check_render_memory(scene, kind, camera, a.pixel.empty(), a.warnock, any_png(plan.images), max_memory);
+
+  Stopwatch build_clock;
+  const std::unique_ptr<Accel> accel = make_accel(a.accel, scene, hints);
+  report.build_s = build_clock.seconds();
+  report.accel = accel.get();
+  if (!a.pixel.empty()) return print_pixel_trace(a.pixel, RenderSetup(scene, *accel, camera, o));
+
+  // A broken colour config must fail now, not after the render.
+  std::unique_ptr<DisplayEncoder> display;
+  if (any_png(plan.images)) display = std::make_unique<DisplayEncoder>(shipped_ocio_config(argv0));
+  o.cancel = render_cancel_flag();
+  const RenderResult result = render_cancellable(RenderSetup(scene, *accel, camera, o), !a.quiet);
+  if (const int sig = interrupting_signal()) return finish_interrupted(sig, plan.partials, result);
+  report.render_s = result.render_s;
+  write_images(plan.images, result.film, display.get(), report);
   report.peak_rss_mib = peak_rss_mib();
   if (!a.stats_path.empty()) write_stats_json(a.stats_path, report, scene, result);
-  if (verbose) print_summary(std::cout, report, scene, result);
+  if (!a.quiet) print_summary(std::cout, report, scene, result);
   return 0;
 }
 

@@ -28,44 +28,45 @@ int threads_used(const RenderOptions& o) {
   return o.threads > 0 ? o.threads : tbb::info::default_concurrency();
 }
 
-}  // namespace
+nlohmann::json scene_json(const std::string& path, const Scene& scene) {
+  return {{"path", path},
+          {"spheres", scene.spheres.size()},
+          {"polygons", scene.polygons.size()},
+          {"planes", scene.planes.size()},
+          {"lights", scene.lights.size()},
+          {"tessellated_cylinders", scene.tessellated_cylinders()}};
+}
 
-void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
+nlohmann::json settings_json(const RunReport& r) {
   const RenderOptions& o = r.options;
-  const RenderCounters& rc = result.counters;
-  const ConeCounters total = rc.total();
-  nlohmann::json j;
-  j["conetrace_version"] = CONETRACE_VERSION;
-  j["scene"] = {{"path", r.scene_path},
-                {"spheres", scene.spheres.size()},
-                {"polygons", scene.polygons.size()},
-                {"planes", scene.planes.size()},
-                {"lights", scene.lights.size()},
-                {"tessellated_cylinders", scene.tessellated_cylinders()}};
-  j["settings"] = {{"mode", name_of(o.mode)},
-                   {"coverage", name_of(o.coverage)},
-                   {"composite", name_of(o.composite)},
-                   {"footprint", name_of(o.footprint)},
-                   {"hitlist", o.hitlist},
-                   {"spp", o.spp},
-                   {"threads", threads_used(o)},
-                   {"accel", r.accel ? name_of(r.accel->kind()) : "?"},
-                   {"accel_requested", name_of(r.accel_requested)},
-                   {"shadows", o.shadows},
-                   {"phong_clamp", o.phong_clamp},
-                   {"occlusion_cull", o.occlusion_cull},
-                   {"depth_first", o.depth_first},
-                   {"surface_merge", o.surface_merge},
-                   {"packets", o.packets},
-                   {"ray_precision", name_of(r.ray_precision)},
-                   {"warnock", o.warnock}};
+  nlohmann::json j = {{"mode", name_of(o.mode)},
+                      {"coverage", name_of(o.coverage)},
+                      {"composite", name_of(o.composite)},
+                      {"footprint", name_of(o.footprint)},
+                      {"hitlist", o.hitlist},
+                      {"spp", o.spp},
+                      {"threads", threads_used(o)},
+                      {"accel", r.accel ? name_of(r.accel->kind()) : "?"},
+                      {"accel_requested", name_of(r.accel_requested)},
+                      {"shadows", o.shadows},
+                      {"phong_clamp", o.phong_clamp},
+                      {"occlusion_cull", o.occlusion_cull},
+                      {"depth_first", o.depth_first},
+                      {"surface_merge", o.surface_merge},
+                      {"packets", o.packets},
+                      {"ray_precision", name_of(r.ray_precision)},
+                      {"warnock", o.warnock}};
   if (o.warnock)
-    j["settings"]["warnock_options"] = {{"min_block", o.warnock_options.min_block},
-                                        {"stop_unchanged", o.warnock_options.stop_unchanged},
-                                        {"opaque_cover", o.warnock_options.opaque_cover}};
-  j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
-  if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
-  nlohmann::json c = counters_json(total, kConeCounters);
+    j["warnock_options"] = {{"min_block", o.warnock_options.min_block},
+                            {"stop_unchanged", o.warnock_options.stop_unchanged},
+                            {"opaque_cover", o.warnock_options.opaque_cover}};
+  return j;
+}
+
+// Every cone kind's counters summed, then by kind (the kinds traced), the rays', the hit
+// lists' and the primary cones' work per cone.
+nlohmann::json all_counters_json(const RenderCounters& rc) {
+  nlohmann::json c = counters_json(rc.total(), kConeCounters);
   nlohmann::json by_kind = nlohmann::json::object();
   for (int k = 0; k < static_cast<int>(ConeKind::count); ++k)
     if (rc.cones[k].cones > 0) by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k], kConeCounters);
@@ -76,30 +77,47 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   nlohmann::json per_cone = nlohmann::json::object();
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);
   c["per_primary_cone"] = per_cone;
-  j["counters"] = c;
-  if (o.warnock) {
-    const WarnockCounters& w = result.warnock;
-    const uint64_t pixels = static_cast<uint64_t>(result.film.width()) * result.film.height();
-    const uint64_t pixel_tests = p.inout_tests + p.coverage_evals;
-    const uint64_t block_tests = w.block_inout_tests + w.block_coverage_evals;
-    // Brute force per pixel runs one in/out test per primitive per pixel, whatever else.
-    const uint64_t brute_inout = pixels * scene.prim_count();
-    j["warnock"] = {{"blocks", w.blocks},
-                    {"leaf_blocks", w.leaf_blocks},
-                    {"background_blocks", w.background_blocks},
-                    {"background_pixels", w.background_pixels},
-                    {"opaque_blocks", w.opaque_blocks},
-                    {"root_candidates", w.root_candidates},
-                    {"block_inout_tests", w.block_inout_tests},
-                    {"block_coverage_evals", w.block_coverage_evals},
-                    {"pixel_inout_tests", p.inout_tests},
-                    {"pixel_coverage_evals", p.coverage_evals},
-                    {"tests_total", block_tests + pixel_tests},
-                    {"tests_per_pixel", per(block_tests + pixel_tests, pixels)},
-                    {"brute_force_inout_tests", brute_inout},
-                    {"inout_tests_removed_vs_brute_force",
-                     brute_inout ? 1.0 - double(w.block_inout_tests + p.inout_tests) / double(brute_inout) : 0.0}};
-  }
+  return c;
+}
+
+// The block level's work beside the pixel level's, and what it saved against brute force.
+nlohmann::json warnock_json(const Scene& scene, const RenderResult& result) {
+  const WarnockCounters& w = result.warnock;
+  const ConeCounters& p = result.counters.of(ConeKind::primary);
+  const uint64_t pixels = static_cast<uint64_t>(result.film.width()) * result.film.height();
+  const uint64_t pixel_tests = p.inout_tests + p.coverage_evals;
+  const uint64_t block_tests = w.block_inout_tests + w.block_coverage_evals;
+  // Brute force per pixel runs one in/out test per primitive per pixel, whatever else.
+  const uint64_t brute_inout = pixels * scene.prim_count();
+  return {{"blocks", w.blocks},
+          {"leaf_blocks", w.leaf_blocks},
+          {"background_blocks", w.background_blocks},
+          {"background_pixels", w.background_pixels},
+          {"opaque_blocks", w.opaque_blocks},
+          {"root_candidates", w.root_candidates},
+          {"block_inout_tests", w.block_inout_tests},
+          {"block_coverage_evals", w.block_coverage_evals},
+          {"pixel_inout_tests", p.inout_tests},
+          {"pixel_coverage_evals", p.coverage_evals},
+          {"tests_total", block_tests + pixel_tests},
+          {"tests_per_pixel", per(block_tests + pixel_tests, pixels)},
+          {"brute_force_inout_tests", brute_inout},
+          {"inout_tests_removed_vs_brute_force",
+           brute_inout ? 1.0 - double(w.block_inout_tests + p.inout_tests) / double(brute_inout) : 0.0}};
+}
+
+}  // namespace
+
+void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
+  const RenderCounters& rc = result.counters;
+  nlohmann::json j;
+  j["conetrace_version"] = CONETRACE_VERSION;
+  j["scene"] = scene_json(r.scene_path, scene);
+  j["settings"] = settings_json(r);
+  j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
+  if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
+  j["counters"] = all_counters_json(rc);
+  if (r.options.warnock) j["warnock"] = warnock_json(scene, result);
   j["time"] = {{"load_s", r.load_s},
                {"build_s", r.build_s},
                {"render_s", r.render_s},
@@ -111,11 +129,10 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                   {"build_s", b.build_s}, {"memory_bytes", b.memory_bytes}};
   }
   j["memory"] = {{"peak_rss_mib", r.peak_rss_mib}};
-  const double cones = static_cast<double>(total.cones);
+  const double cones = static_cast<double>(rc.total().cones);
   j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
                      {"rays_per_s", r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays) / r.render_s : 0.0}};
-  const std::string text = j.dump(2) + "\n";
-  write_file_atomically(path, text);
+  write_file_atomically(path, j.dump(2) + "\n");
 }
 
 void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result) {
