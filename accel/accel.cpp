@@ -11,7 +11,8 @@ double median_polygon_fattening(const Scene& scene, const CullingHints& hints) {
   std::vector<double> f;
   f.reserve(scene.polygons.size());
   for (const Polygon& p : scene.polygons)
-    if (p.bound_radius > 0) f.push_back(hints.primary_tan_spread * length(p.bound_center - hints.eye) / p.bound_radius);
+    if (p.bound_radius > 0)
+      f.push_back(hints.primary_tan_spread * length(p.bound_center - hints.eye) / p.bound_radius);
   if (f.empty()) return 0;
   std::nth_element(f.begin(), f.begin() + f.size() / 2, f.end());
   return f[f.size() / 2];
@@ -39,7 +40,8 @@ AccelChoice choose_accel(const Scene& scene, const CullingHints& hints) {
     return {AccelKind::embree_box, why};
   }
   if (mostly_polygons) std::snprintf(why, sizeof why, "median polygon fattening %.2f <= %.1f", f, kBoxAboveFattening);
-  else std::snprintf(why, sizeof why, "mostly spheres and planes");
+  else
+    std::snprintf(why, sizeof why, "mostly spheres and planes");
   return {AccelKind::embree_fatray, why};
 }
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/cone.h"
-#include "core/geometry/cone_hit.h"
 #include "core/enum_names.h"
+#include "core/geometry/cone_hit.h"
 #include "core/geometry/ray_intersect.h"
 #include "core/scene.h"
 
@@ -21,7 +21,8 @@ enum class AccelKind { brute, embree_box, embree_fatray, automatic };
 inline constexpr EnumName<AccelKind> kAccelNames[] = {
     {AccelKind::brute, "brute", "every cone tests every primitive"},
     {AccelKind::embree_box, "embree-box", "a BVH of boxes, each tested against the cone"},
-    {AccelKind::embree_fatray, "embree-fatray", "each cone's axis through Embree against primitives fattened by its radius"},
+    {AccelKind::embree_fatray, "embree-fatray",
+     "each cone's axis through Embree against primitives fattened by its radius"},
     {AccelKind::automatic, "auto", "one of them, chosen by the scene and the resolution"}};
 constexpr std::span<const EnumName<AccelKind>> enum_names(AccelKind) { return kAccelNames; }
 
@@ -29,8 +30,7 @@ constexpr std::span<const EnumName<AccelKind>> enum_names(AccelKind) { return kA
 class CandidateSink {
  public:
   template <class F>
-    requires(!std::is_same_v<std::remove_cv_t<F>, CandidateSink>)
-  explicit CandidateSink(F& f)
+  requires(!std::is_same_v<std::remove_cv_t<F>, CandidateSink>) explicit CandidateSink(F& f)
       : ctx_(&f), fn_([](void* c, uint32_t prim) { (*static_cast<F*>(c))(prim); }) {}
   void operator()(uint32_t prim) const { fn_(ctx_, prim); }
 

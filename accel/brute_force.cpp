@@ -16,8 +16,7 @@ class BruteForce final : public Accel {
   }
   AccelKind kind() const override { return AccelKind::brute; }
 
-  void cone_candidates(const ConeFrame&, ConeKind, const CandidateSink& sink,
-                       ConeCounters& counters) const override {
+  void cone_candidates(const ConeFrame&, ConeKind, const CandidateSink& sink, ConeCounters& counters) const override {
     const uint32_t n = scene_.prim_count();
     counters.candidates += n;
     for (uint32_t p = 0; p < n; ++p) sink(p);

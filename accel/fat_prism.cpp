@@ -15,7 +15,8 @@ double cross2(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y
 // Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped.
 std::vector<P2> convex_hull(std::vector<P2> p) {
   std::sort(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }), p.end());
+  p.erase(std::unique(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }),
+          p.end());
   if (p.size() < 3) return p;
   std::vector<P2> h(2 * p.size());
   size_t k = 0;

@@ -101,7 +101,8 @@ void WarnockDriver::process(int x0, int y0, int x1, int y1, int depth, std::span
   };
   std::vector<Child> children;
   for (int j = 0; j < (split_y ? 2 : 1); ++j)
-    for (int i = 0; i < (split_x ? 2 : 1); ++i) children.push_back({xs[i], ys[j], split_x ? xs[i + 1] : x1, split_y ? ys[j + 1] : y1});
+    for (int i = 0; i < (split_x ? 2 : 1); ++i)
+      children.push_back({xs[i], ys[j], split_x ? xs[i + 1] : x1, split_y ? ys[j + 1] : y1});
   if (pixels > static_cast<uint64_t>(o_.parallel_area)) {
     tbb::task_group group;
     std::vector<WarnockCounters> child_counters(children.size());

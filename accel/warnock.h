@@ -29,12 +29,12 @@ struct WarnockOptions {
 };
 
 struct WarnockCounters {
-  uint64_t blocks = 0;             // block cones traced
-  uint64_t block_inout_tests = 0;  // in/out tests against block cones (the root list included)
+  uint64_t blocks = 0;                // block cones traced
+  uint64_t block_inout_tests = 0;     // in/out tests against block cones (the root list included)
   uint64_t block_coverage_evals = 0;  // opaque-cover checks
   uint64_t background_blocks = 0, background_pixels = 0;
   uint64_t opaque_blocks = 0;
-  uint64_t leaf_blocks = 0;        // blocks whose pixels were traced
+  uint64_t leaf_blocks = 0;  // blocks whose pixels were traced
   uint64_t root_candidates = 0;
   WarnockCounters& operator+=(const WarnockCounters& o);
 };
@@ -70,6 +70,5 @@ class WarnockDriver {
   const Camera& camera_;
   WarnockOptions o_;
 };
-
 
 }  // namespace ct

@@ -13,7 +13,8 @@ namespace ct {
 enum class Footprint { paper, equal_area, half_pixel };
 inline constexpr EnumName<Footprint> kFootprintNames[] = {{Footprint::paper, "paper", "one pixel width"},
                                                           {Footprint::equal_area, "equal-area", "the pixel's area"},
-                                                          {Footprint::half_pixel, "half-pixel", "the inscribed disk"}};
+                                                          {Footprint::half_pixel, "half-pixel",
+                                                           "the inscribed disk"}};
 constexpr std::span<const EnumName<Footprint>> enum_names(Footprint) { return kFootprintNames; }
 
 double footprint_radius_in_pixels(Footprint f);

@@ -36,11 +36,11 @@ struct Cone {
 // measured along the axis from the apex.
 struct ConeFrame {
   Vec3 apex;
-  Frame frame;          // frame.w is the axis
-  double half_angle;    // a, in [0, pi/2)
+  Frame frame;        // frame.w is the axis
+  double half_angle;  // a, in [0, pi/2)
   double tan_a, sin_a, cos_a, inv_cos_a;
-  double versin_a;      // 1 - cos a, as 2 sin^2(a/2): exact for tiny a
-  double cap_area;      // solid angle of the cone, 2 pi (1 - cos a)
+  double versin_a;  // 1 - cos a, as 2 sin^2(a/2): exact for tiny a
+  double cap_area;  // solid angle of the cone, 2 pi (1 - cos a)
   double z_near, z_far;
 
   static ConeFrame from(const Cone& c) {

@@ -85,21 +85,22 @@ void Scene::finalize() {
 }
 
 Box3 Scene::prim_bounds(uint32_t prim) const {
-  return visit(prim, Overloaded{
-      [](const Sphere& s) {
-        // Both corners extended: an inside-visible sphere (NFF) has a negative radius.
-        const Vec3 r{s.radius, s.radius, s.radius};
-        Box3 b;
-        b.extend(s.center - r);
-        b.extend(s.center + r);
-        return b;
-      },
-      [&](const Polygon& p) {
-        Box3 b;
-        for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
-        return b;
-      },
-      [](const Plane&) { return Box3{{-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}}; }});
+  return visit(prim, Overloaded{[](const Sphere& s) {
+    // Both corners extended: an inside-visible sphere (NFF) has a negative radius.
+    const Vec3 r{s.radius, s.radius, s.radius};
+    Box3 b;
+    b.extend(s.center - r);
+    b.extend(s.center + r);
+    return b;
+                                },
+                                [&](const Polygon& p) {
+    Box3 b;
+    for (uint32_t i = 0; i < p.count; ++i) b.extend(vertices[p.first + i]);
+    return b;
+  },
+               [](const Plane&) {
+    return Box3{{-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}};
+  }});
 }
 
 Box3 Scene::finite_bounds() const {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/util/resource_limits.h"
 #include "core/source_loc.h"
+#include "core/util/resource_limits.h"
 #include "core/vec3.h"
 
 namespace ct {
@@ -74,20 +74,20 @@ struct Polygon {
   Vec3 normal;                      // unit geometric normal (Newell), set by finalize()
   Vec3 bound_center;                // bounding sphere, set by finalize()
   double bound_radius = 0;
-  bool convex = false;              // set by finalize(); enables the edge-plane in/out test and
-                                    // makes the polygon float triangles in the Embree ray scene
+  bool convex = false;                   // set by finalize(); enables the edge-plane in/out test and
+                                         // makes the polygon float triangles in the Embree ray scene
   uint32_t plane_group = kNoPlaneGroup;  // set by finalize(): see core/plane_groups.h
-  uint32_t surface = kNoSurface;  // the tessellated cylinder or cone this is a facet of
+  uint32_t surface = kNoSurface;         // the tessellated cylinder or cone this is a facet of
 };
 
 // One tessellated cylinder or cone: the object its facets belong to (Scene::surfaces).
 // Open at both ends, as in NFF; the ends are disks of the facets' circumradius.
 struct TessellatedSurface {
-  Vec3 base, top;                // centres of its two ends
-  Vec3 axis;                     // unit, from base to top
+  Vec3 base, top;                    // centres of its two ends
+  Vec3 axis;                         // unit, from base to top
   double base_rho = 0, top_rho = 0;  // circumradius of the facets' ring there (0: a point)
-  bool outward = true;           // facets face outward (NFF's negative radii: inward)
-  Vec3 bound_center;             // bounding sphere of all its facets, set by finalize()
+  bool outward = true;               // facets face outward (NFF's negative radii: inward)
+  Vec3 bound_center;                 // bounding sphere of all its facets, set by finalize()
   double bound_radius = 0;
 };
 
@@ -123,14 +123,12 @@ struct Scene {
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
   std::vector<TessellatedSurface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
-  std::vector<std::string> warnings;  // printed by the CLI after loading
-  std::vector<std::string> mesh_files;  // every mesh file read (the CLI's outputs must not overwrite one)
+  std::vector<std::string> warnings;         // printed by the CLI after loading
+  std::vector<std::string> mesh_files;       // every mesh file read (the CLI's outputs must not overwrite one)
 
   // Cylinders and cones (NFF "c", JSON) turned into polygons: one TessellatedSurface each.
   int tessellated_cylinders() const { return static_cast<int>(surfaces.size()); }
-  uint32_t prim_count() const {
-    return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size());
-  }
+  uint32_t prim_count() const { return static_cast<uint32_t>(spheres.size() + polygons.size() + planes.size()); }
   // Where each family starts in the id space; the planes come last, so [0, first_plane())
   // holds every finite primitive.
   uint32_t first_polygon() const { return static_cast<uint32_t>(spheres.size()); }
@@ -178,8 +176,8 @@ struct Scene {
 };
 
 struct SceneLoadOptions {
-  int cylinder_segments = 16;  // facets around an NFF cylinder or cone
-  std::map<std::string, std::string> defines;  // -D key=value
+  int cylinder_segments = 16;                    // facets around an NFF cylinder or cone
+  std::map<std::string, std::string> defines;    // -D key=value
   uint64_t max_memory = default_memory_limit();  // --max-memory: files and scene arrays
 };
 

@@ -19,12 +19,12 @@ std::string format_diagnostic(const Diagnostic& d) {
   const long caret = d.loc.col > 0 ? static_cast<long>(d.loc.col) - line.first_col : -1;
   const bool caret_inside = caret >= 0 && caret <= static_cast<long>(line.text.size());
   size_t from = 0;
-  if (caret_inside && static_cast<size_t>(caret) + 1 > kShown - 10)
-    from = static_cast<size_t>(caret) - kBeforeCaret;
+  if (caret_inside && static_cast<size_t>(caret) + 1 > kShown - 10) from = static_cast<size_t>(caret) - kBeforeCaret;
   std::string text = line.text.substr(from, kShown);
   for (char& c : text)
     if (static_cast<unsigned char>(c) < 32 && c != '\t') c = '?';
-    else if (static_cast<unsigned char>(c) >= 127) c = '?';
+    else if (static_cast<unsigned char>(c) >= 127)
+      c = '?';
   const std::string head = from > 0 || line.first_col > 1 ? "..." : "";
   const bool cut_tail = from + kShown < line.text.size() || line.continues;
   s += "\n    " + head + text + (cut_tail ? "..." : "");
@@ -46,8 +46,7 @@ static std::string join(const std::vector<Diagnostic>& diags) {
   return s;
 }
 
-SceneError::SceneError(std::vector<Diagnostic> diags)
-    : std::runtime_error(join(diags)), diags_(std::move(diags)) {}
+SceneError::SceneError(std::vector<Diagnostic> diags) : std::runtime_error(join(diags)), diags_(std::move(diags)) {}
 
 void DiagnosticSink::error(const SourceLoc& loc, std::string message, SourceLine source_line) {
   diags_.push_back({loc, std::move(message), std::move(source_line)});

@@ -14,9 +14,24 @@ struct Vec3 {
 
   constexpr double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
   constexpr Vec3 operator-() const { return {-x, -y, -z}; }
-  constexpr Vec3& operator+=(const Vec3& b) { x += b.x; y += b.y; z += b.z; return *this; }
-  constexpr Vec3& operator-=(const Vec3& b) { x -= b.x; y -= b.y; z -= b.z; return *this; }
-  constexpr Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
+  constexpr Vec3& operator+=(const Vec3& b) {
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
+  constexpr Vec3& operator-=(const Vec3& b) {
+    x -= b.x;
+    y -= b.y;
+    z -= b.z;
+    return *this;
+  }
+  constexpr Vec3& operator*=(double s) {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
 };
 
 constexpr Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
@@ -42,9 +57,7 @@ inline Vec3 vmax(const Vec3& a, const Vec3& b) {
 }
 // n or -n, whichever faces the origin of a ray along dir.
 constexpr Vec3 facing(const Vec3& n, const Vec3& dir) { return dot(n, dir) > 0 ? -n : n; }
-inline bool is_finite(const Vec3& a) {
-  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
-}
+inline bool is_finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 
 // Orthonormal basis (u, v, w) with w given (unit). Duff et al. 2017, "Building an
 // orthonormal basis, revisited": branch-free and stable for every w.
@@ -54,8 +67,7 @@ struct Frame {
     const double sign = std::copysign(1.0, w.z);
     const double a = -1.0 / (sign + w.z);
     const double b = w.x * w.y * a;
-    return {Vec3{1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x},
-            Vec3{b, sign + w.y * w.y * a, -w.y}, w};
+    return {Vec3{1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x}, Vec3{b, sign + w.y * w.y * a, -w.y}, w};
   }
   Vec3 to_local(const Vec3& p) const { return {dot(p, u), dot(p, v), dot(p, w)}; }
   Vec3 to_world(const Vec3& p) const { return u * p.x + v * p.y + w * p.z; }
@@ -64,8 +76,14 @@ struct Frame {
 struct Box3 {
   Vec3 lo{INFINITY, INFINITY, INFINITY};
   Vec3 hi{-INFINITY, -INFINITY, -INFINITY};
-  void extend(const Vec3& p) { lo = vmin(lo, p); hi = vmax(hi, p); }
-  void extend(const Box3& b) { lo = vmin(lo, b.lo); hi = vmax(hi, b.hi); }
+  void extend(const Vec3& p) {
+    lo = vmin(lo, p);
+    hi = vmax(hi, p);
+  }
+  void extend(const Box3& b) {
+    lo = vmin(lo, b.lo);
+    hi = vmax(hi, b.hi);
+  }
   bool empty() const { return lo.x > hi.x; }
   Vec3 center() const { return (lo + hi) * 0.5; }
   Vec3 extent() const { return hi - lo; }

@@ -11,8 +11,8 @@
 #include <array>
 #include <vector>
 
-#include "core/geometry/cone_hit.h"
 #include "core/enum_names.h"
+#include "core/geometry/cone_hit.h"
 #include "core/limits.h"
 #include "core/plane_groups.h"
 #include "core/scene.h"
@@ -20,9 +20,9 @@
 namespace ct {
 
 enum class CompositeMethod { mask, scalar };
-inline constexpr EnumName<CompositeMethod> kCompositeNames[] = {
-    {CompositeMethod::mask, "mask", "per-hit coverage masks, no cracks"},
-    {CompositeMethod::scalar, "scalar", "the paper's"}};
+inline constexpr EnumName<CompositeMethod> kCompositeNames[] = {{CompositeMethod::mask, "mask",
+                                                                 "per-hit coverage masks, no cracks"},
+                                                                {CompositeMethod::scalar, "scalar", "the paper's"}};
 constexpr std::span<const EnumName<CompositeMethod>> enum_names(CompositeMethod) { return kCompositeNames; }
 
 class HitList {

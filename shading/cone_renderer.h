@@ -25,8 +25,8 @@ class ConeRenderer final : public PixelRenderer {
   // One pixel's primary cone through every stage. render_cone and composite are inlined
   // into render_run, as ConeTracer's stages are into trace (cone_tracer.h says why).
   [[gnu::always_inline]] PixelResult render_cone(int x, const Cone& cone, const ConeFrame& frame,
-                                                 const CandidateSource& source, double first_depth,
-                                                 RenderScratch& s, RenderCounters& counters, PixelTrace* trace) const;
+                                                 const CandidateSource& source, double first_depth, RenderScratch& s,
+                                                 RenderCounters& counters, PixelTrace* trace) const;
   // Where the first culling pass of the run's pixel x stops: its left neighbour's settled
   // depth, grown by a margin; INFINITY when there is none.
   double depth_from_left(const PixelRun& run, int x, const RenderScratch& s) const;

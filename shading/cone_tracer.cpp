@@ -10,9 +10,8 @@ void Cutoff::add_opaque(const ConeHit& h) {
   union_ |= h.mask;
   const OpaqueHit entry{h.depth, h.prim, h.mask, h.coverage >= kFullCoverage && h.mask == kFullMask};
   opaque_.insert(std::upper_bound(opaque_.begin(), opaque_.end(), entry,
-                                  [](const OpaqueHit& a, const OpaqueHit& b) {
-                                    return depth_order(a.depth, a.prim, b.depth, b.prim);
-                                  }),
+                                  [](const OpaqueHit& a,
+                                     const OpaqueHit& b) { return depth_order(a.depth, a.prim, b.depth, b.prim); }),
                  entry);
   // Only a hit that completes the masks' union (or covers the cone, scalar) can end the
   // list, and a hit behind the cutoff leaves it where it is.
@@ -157,8 +156,8 @@ void ConeTracer::build_list(ConeScratch& s, RenderCounters& counters) const {
   if (s.all.size() > static_cast<size_t>(s.hits.capacity()) || s.behind_list > 0) ++counters.hitlist_overflows;
 }
 
-TracedCone ConeTracer::trace(const ConeFrame& frame, ConeKind kind, const CandidateSource& source,
-                             double first_depth, ConeScratch& s, RenderCounters& counters) const {
+TracedCone ConeTracer::trace(const ConeFrame& frame, ConeKind kind, const CandidateSource& source, double first_depth,
+                             ConeScratch& s, RenderCounters& counters) const {
   ConeCounters cc;
   cc.cones = 1;
   s.all.clear();

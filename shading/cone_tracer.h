@@ -62,15 +62,15 @@ class Cutoff {
 // (the tile loop owns one per worker, so the vectors keep their capacity). A cone traced
 // while another's list is still in use (a secondary cone shading a hit) needs its own.
 struct ConeScratch {
-  std::vector<uint32_t> arrived;  // the candidates of the current pass
-  std::vector<uint32_t> seen;     // those of the first pass, sorted (depth first's second pass)
+  std::vector<uint32_t> arrived;                    // the candidates of the current pass
+  std::vector<uint32_t> seen;                       // those of the first pass, sorted (depth first's second pass)
   std::vector<std::pair<double, uint32_t>> sorted;  // survivors by nearer depth bound
-  std::vector<ConeHit> all;       // every hit so far
-  ListEnd list_end;               // what lies behind the list's K-th entry (shading/list_end.h)
-  MergeIndex merges;              // what the hits so far may merge with
+  std::vector<ConeHit> all;                         // every hit so far
+  ListEnd list_end;                                 // what lies behind the list's K-th entry (shading/list_end.h)
+  MergeIndex merges;                                // what the hits so far may merge with
   Cutoff cutoff;
-  uint64_t behind_list = 0;       // candidates list_end skipped
-  HitList hits{kMaxHitList};      // the outcome
+  uint64_t behind_list = 0;   // candidates list_end skipped
+  HitList hits{kMaxHitList};  // the outcome
 };
 
 // Where a cone's candidates come from.
@@ -85,9 +85,9 @@ struct CandidateSource {
 
 // The outcome beside the scratch's hit list.
 struct TracedCone {
-  ConeCounters work;   // also added to the render's counters
-  double settled;      // where culling could have stopped (settled_depth); infinite if nowhere
-  uint64_t hits_found; // hits before the list kept K
+  ConeCounters work;    // also added to the render's counters
+  double settled;       // where culling could have stopped (settled_depth); infinite if nowhere
+  uint64_t hits_found;  // hits before the list kept K
 };
 
 class ConeTracer {

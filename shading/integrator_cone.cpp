@@ -15,8 +15,7 @@ constexpr double kDepthFirstMargin = 1.1;
 
 ConeRenderer::ConeRenderer(const RenderSetup& setup)
     : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
-      tracer_(setup.scene, setup.accel, setup.options),
-      packets_(o_.packets && accel_.batches_primary_cones()),
+      tracer_(setup.scene, setup.accel, setup.options), packets_(o_.packets && accel_.batches_primary_cones()),
       depth_first_(o_.depth_first && o_.occlusion_cull) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of

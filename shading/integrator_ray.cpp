@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "shading/pixel_renderer.h"
 #include "shading/phong.h"
+#include "shading/pixel_renderer.h"
 #include "shading/shadow_rays.h"
 
 namespace ct {
@@ -56,7 +56,8 @@ class RayRenderer final : public PixelRenderer {
         const double phi = rot + k * golden;
         dir = normalize(frame.frame.to_world({sin_t * std::cos(phi), sin_t * std::sin(phi), 1.0 - vers}));
       }
-      Ray ray{cone.origin, dir, cone.t_min * dot(cone.dir, camera_.forward()) / dot(dir, camera_.forward()), INFINITY};
+      Ray ray{cone.origin, dir, cone.t_min * dot(cone.dir, camera_.forward()) / dot(dir, camera_.forward()),
+              INFINITY};
       RayHit hit;
       ++counters.primary_rays;
       if (!accel_.ray_closest(ray, &hit, &counters.ray_tests)) continue;

@@ -11,8 +11,8 @@ double clamp_phong_exponent(double shine, double normal_spread) {
   return std::clamp(limit, 1.0, shine);
 }
 
-Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal,
-                 const Vec3& view, double shine, const LightVisibility& vis) {
+Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal, const Vec3& view,
+                 double shine, const LightVisibility& vis) {
   Vec3 c;
   for (const Light& light : scene.lights) {
     const Vec3 to_light = light.position - point;

@@ -16,8 +16,8 @@ class LightVisibility {
 
 // `view` is the unit direction from the point toward the viewer; `normal` faces it.
 // `shine` is the (possibly clamped) Phong exponent.
-Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal,
-                 const Vec3& view, double shine, const LightVisibility& vis);
+Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal, const Vec3& view,
+                 double shine, const LightVisibility& vis);
 
 // The paper's representative-point rule for highlights: when the normal varies by
 // `normal_spread` radians across the cone's footprint, a lobe narrower than the spread

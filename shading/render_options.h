@@ -14,8 +14,7 @@ namespace ct {
 
 enum class RenderMode { cone, ray };
 inline constexpr EnumName<RenderMode> kRenderModeNames[] = {
-    {RenderMode::cone, "cone", "one cone per pixel"},
-    {RenderMode::ray, "ray", "--spp rays over each pixel's cone"}};
+    {RenderMode::cone, "cone", "one cone per pixel"}, {RenderMode::ray, "ray", "--spp rays over each pixel's cone"}};
 constexpr std::span<const EnumName<RenderMode>> enum_names(RenderMode) { return kRenderModeNames; }
 
 struct RenderOptions {
@@ -23,12 +22,12 @@ struct RenderOptions {
   CoverageMethod coverage = CoverageMethod::exact;
   CompositeMethod composite = CompositeMethod::mask;
   Footprint footprint = Footprint::paper;
-  int hitlist = 8;         // K closest hits kept per cone
-  int spp = 1;             // rays per pixel in ray mode (1: the centre ray)
-  int threads = 0;         // 0: every core
-  int width = 0;           // 0: the scene's resolution
+  int hitlist = 8;  // K closest hits kept per cone
+  int spp = 1;      // rays per pixel in ray mode (1: the centre ray)
+  int threads = 0;  // 0: every core
+  int width = 0;    // 0: the scene's resolution
   int height = 0;
-  bool phong_clamp = true; // clamp highlights by the normal spread inside the footprint
+  bool phong_clamp = true;     // clamp highlights by the normal spread inside the footprint
   bool occlusion_cull = true;  // skip candidates hidden behind the hits found so far (exact)
   bool depth_first = true;     // cull up to the previous cone's settled depth first (exact)
   bool packets = true;         // neighbouring pixels' fat rays as one packet (same image)
@@ -37,7 +36,7 @@ struct RenderOptions {
   // one hit, and back facets that only its own front could show are skipped.
   bool surface_merge = true;
   int tile_size = 16;
-  bool warnock = false;    // cone mode through the Warnock driver (the caller picks render_warnock)
+  bool warnock = false;  // cone mode through the Warnock driver (the caller picks render_warnock)
   WarnockOptions warnock_options;
   // Set (by the CLI's signal handler) to stop: tiles not yet started are skipped, so the
   // film holds the finished ones (RenderResult::pixels_done). Null: never stops.

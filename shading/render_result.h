@@ -7,8 +7,8 @@
 
 #include "accel/warnock.h"
 #include "core/cone.h"
-#include "core/geometry/cone_hit.h"
 #include "core/film.h"
+#include "core/geometry/cone_hit.h"
 #include "shading/render_counters.h"
 
 namespace ct {
@@ -31,10 +31,10 @@ struct PixelResult {
 
 struct PixelTrace {
   Cone cone;
-  std::vector<ConeHit> hits;     // the hit list, front to back
-  std::vector<double> weights;   // visible weight of each
-  std::vector<Vec3> colors;      // shaded colour of each
-  uint64_t hits_total = 0;       // hits before truncation to K
+  std::vector<ConeHit> hits;    // the hit list, front to back
+  std::vector<double> weights;  // visible weight of each
+  std::vector<Vec3> colors;     // shaded colour of each
+  uint64_t hits_total = 0;      // hits before truncation to K
 };
 
 // Writes one pixel's result (colour, alpha, depth, count AOVs) into the film.

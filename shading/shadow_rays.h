@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "accel/accel.h"
-#include "shading/render_counters.h"
 #include "shading/phong.h"
+#include "shading/render_counters.h"
 
 namespace ct {
 

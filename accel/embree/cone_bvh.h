@@ -74,7 +74,8 @@ void ConeBVH::traverse(const ConeFrame& cone, F&& visit) const {
       const Vec3 lo{n.lo[0][i], n.lo[1][i], n.lo[2][i]}, hi{n.hi[0][i], n.hi[1][i], n.hi[2][i]};
       if (!cone_may_touch_box(cone, lo, hi)) continue;
       if (c < 0) visit_leaf(~c);
-      else stack[top++] = c;
+      else
+        stack[top++] = c;
     }
   }
 }

@@ -69,13 +69,14 @@ class EmbreeAccel final : public Accel {
     build_.memory_bytes = static_cast<uint64_t>(std::max<int64_t>(embree_bytes, 0)) + box_->memory_bytes();
     build_.description = std::string(name_of(kind_)) + why + " (Embree " + device.version() + "): cone BVH " +
                          std::to_string(box_->node_count()) + " nodes" +
-                         (fat_ ? ", fat rays over " + std::to_string(fat_->prism_quad_count()) + " prism quads" : "") + ", ray scene " + std::to_string(rays_->triangle_count()) +
-                         " float triangles + " + std::to_string(rays_->user_count()) + " exact primitives";
+                         (fat_ ? ", fat rays over " + std::to_string(fat_->prism_quad_count()) + " prism quads"
+                               : "") +
+                         ", ray scene " + std::to_string(rays_->triangle_count()) + " float triangles + " +
+                         std::to_string(rays_->user_count()) + " exact primitives";
     first_plane_ = scene.first_plane();
   }
 
   AccelKind kind() const override { return kind_; }
-
 
   void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                        ConeCounters& counters) const override {

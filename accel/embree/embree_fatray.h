@@ -69,7 +69,7 @@ class FatRayCuller {
   Vec3 apex_;
   double tan_spread_;
   double origin_slack_;
-  std::vector<Box3> sphere_boxes_;   // grown boxes, during the build only
+  std::vector<Box3> sphere_boxes_;    // grown boxes, during the build only
   std::vector<uint32_t> prism_prim_;  // Embree quad -> primitive
   std::vector<uint32_t> always_;      // polygons whose prism holds the apex: every cone's
   RTCSceneTy* rtc_scene_ = nullptr;

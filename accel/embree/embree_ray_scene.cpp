@@ -257,7 +257,8 @@ bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
     }
   }
   // Infinite planes are outside the BVH.
-  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p) any |= intersect_primitive(scene_, p, ray, hit);
+  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p)
+    any |= intersect_primitive(scene_, p, ray, hit);
   return any;
 }
 

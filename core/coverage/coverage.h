@@ -57,18 +57,18 @@ bool inout_sphere(const ConeFrame& cone, const Vec3& center, double radius);
 // Plane through `point` with unit `normal` (two-sided).
 bool inout_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal);
 // Polygon given by its bounding sphere and plane (two-sided).
-bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound_radius,
-                   const Vec3& plane_point, const Vec3& plane_normal);
+bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound_radius, const Vec3& plane_point,
+                   const Vec3& plane_normal);
 
 // Sphere seen from the apex; the apex inside the sphere gives fraction 1.
-Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius,
-                         CoverageMethod method, bool want_mask = false);
+Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius, CoverageMethod method,
+                         bool want_mask = false);
 // Infinite plane (two-sided): the directions from the apex that reach it.
-Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal,
-                        CoverageMethod method, bool want_mask = false);
+Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal, CoverageMethod method,
+                        bool want_mask = false);
 // Planar simple polygon (convex or not, either winding, two-sided), n >= 3 vertices.
 // Parts behind the apex or nearer than cone.z_near are clipped away.
-Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
-                          CoverageMethod method, bool want_mask = false);
+Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n, CoverageMethod method,
+                          bool want_mask = false);
 
 }  // namespace ct

@@ -52,8 +52,8 @@ double approx_halfplane_fraction(double u) {
 }
 
 double approx_lens_fraction(double dist, double r2, double gap) {
-  if (gap >= 1.0) return 0.0;           // disjoint
-  if (gap <= -1.0) return 1.0;          // unit disk inside the other
+  if (gap >= 1.0) return 0.0;            // disjoint
+  if (gap <= -1.0) return 1.0;           // unit disk inside the other
   if (dist + r2 <= 1.0) return r2 * r2;  // the other inside the unit disk
   // Radical line at x_r from the unit disk's centre: (dist^2 + 1 - r2^2) / (2 dist) with
   // dist^2 - r2^2 = gap (dist + r2), exact when r2 >> 1.
@@ -138,7 +138,7 @@ Coverage halfplane_approx(double x, double xt, double ex, double ey) {
 }
 
 // atan(t) = t P(t^2) on [0, 1], P(1) = pi/4 (minimax, max error 1.9e-6).
-constexpr double kAtanCoef[6] = {0.9999800182686132,  -0.3326474662021339,  0.19358035091228415,
+constexpr double kAtanCoef[6] = {0.9999800182686132,   -0.3326474662021339,  0.19358035091228415,
                                  -0.11635513065928052, 0.052442209316406946, -0.011601818238441641};
 
 inline double atan2_poly(double y, double x) {

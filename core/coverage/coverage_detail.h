@@ -69,8 +69,7 @@ double sphere_fraction_exact(const ConeFrame& cone, const SphereView& s);
 struct SphereSampleTest {
   double tx, ty, z, c, tl2;
   SphereSampleTest(const ConeFrame& cone, const SphereView& s)
-      : tx(cone.tan_a * s.x), ty(cone.tan_a * s.y), z(s.z),
-        c((s.radius - s.rho) * (s.radius + s.rho)),
+      : tx(cone.tan_a * s.x), ty(cone.tan_a * s.y), z(s.z), c((s.radius - s.rho) * (s.radius + s.rho)),
         tl2(cone.tan_a * cone.tan_a * s.tangent * s.tangent) {}
   // r2 = x^2 + y^2.
   template <class T>
@@ -88,9 +87,9 @@ TangentPoint sphere_centroid(const ConeFrame& cone, const SphereView& s);
 // ---- The plane as seen from the apex (coverage_plane.cpp) -------------------------------
 
 struct PlaneView {
-  bool on_plane = false;     // apex exactly on the plane: nothing is seen
+  bool on_plane = false;          // apex exactly on the plane: nothing is seen
   double mx = 0, my = 0, mz = 0;  // unit normal pointing from the apex to the plane, frame coords
-  double mxy = 0;            // sqrt(mx^2 + my^2)
+  double mxy = 0;                 // sqrt(mx^2 + my^2)
   // Sine and cosine of h, the signed angle from the horizon (boundary great circle) to the
   // axis (> 0: the axis reaches the plane): m.w and |m - (m.w) w| over |m|.
   double sin_h = 0, cos_h = 1;

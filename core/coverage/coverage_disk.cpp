@@ -49,12 +49,12 @@ double unit_disk_lens_centroid(double lo, double hi) {
   }
   const double r2 = 0.5 * (hi - lo), c2 = 0.5 * (hi + lo);
   if (c2 < 0) return -unit_disk_lens_centroid(-hi, -lo);  // below, the other disk is on +e
-  if (lo >= -1.0 && hi <= 1.0) return c2;  // the second disk lies inside the unit disk
-  if (lo <= -1.0 && hi >= 1.0) return 0.0;  // the unit disk lies inside the second disk
+  if (lo >= -1.0 && hi <= 1.0) return c2;                 // the second disk lies inside the unit disk
+  if (lo <= -1.0 && hi >= 1.0) return 0.0;                // the unit disk lies inside the second disk
   // Radical line x_r = (c2^2 + 1 - r2^2) / (2 c2), with c2^2 - r2^2 = lo hi: no cancellation
   // when r2 is much larger than 1.
   const double x_r = (lo * hi + 1.0) / (2.0 * c2);
-  const DiskSegment s1 = unit_disk_segment(x_r);           // unit disk beyond the chord
+  const DiskSegment s1 = unit_disk_segment(x_r);              // unit disk beyond the chord
   const DiskSegment s2 = unit_disk_segment((c2 - x_r) / r2);  // second disk, mirrored
   const double a2 = r2 * r2 * s2.area;
   const double m2 = c2 * a2 - r2 * r2 * r2 * s2.moment;

@@ -98,7 +98,9 @@ template <int kDegree>
 void moderate_radii(const SampleTable& t, double scale, double versin_a, MaskSampleSet& out) {
   const __m128d v = _mm_set1_pd(versin_a), sc = _mm_set1_pd(scale), one = _mm_set1_pd(1.0);
   auto c = [](double k) { return _mm_set1_pd(k); };
-  store_samples(t, [&](int i) {
+  store_samples(
+      t,
+      [&](int i) {
     const __m128d x = _mm_mul_pd(_mm_load_pd(t.u + i), v);
     __m128d g;
     if constexpr (kDegree == 2) {
@@ -111,15 +113,20 @@ void moderate_radii(const SampleTable& t, double scale, double versin_a, MaskSam
     }
     g = _mm_add_pd(one, _mm_mul_pd(x, g));
     return _mm_mul_pd(_mm_mul_pd(sc, _mm_load_pd(t.r_thin + i)), g);
-  }, out);
+      },
+      out);
 }
 
 void wide_radii(const SampleTable& t, double versin_a, double inv_tan_a, MaskSampleSet& out) {
-  const __m128d v = _mm_set1_pd(versin_a), it = _mm_set1_pd(inv_tan_a), one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
-  store_samples(t, [&](int i) {
+  const __m128d v = _mm_set1_pd(versin_a), it = _mm_set1_pd(inv_tan_a), one = _mm_set1_pd(1.0),
+                two = _mm_set1_pd(2.0);
+  store_samples(
+      t,
+      [&](int i) {
     const __m128d vs = _mm_mul_pd(_mm_load_pd(t.u + i), v);
     return _mm_mul_pd(_mm_div_pd(_mm_sqrt_pd(_mm_mul_pd(vs, _mm_sub_pd(two, vs))), _mm_sub_pd(one, vs)), it);
-  }, out);
+      },
+      out);
 }
 
 #endif
@@ -192,7 +199,8 @@ struct ThinSet {
   MaskSampleSet set;
   ThinSet() {
     const SampleTable& t = sample_table();
-    for (int i = 0; i < kMaskSamples; ++i) set.x[i] = t.r_thin[i] * t.cos_phi[i], set.y[i] = t.r_thin[i] * t.sin_phi[i];
+    for (int i = 0; i < kMaskSamples; ++i)
+      set.x[i] = t.r_thin[i] * t.cos_phi[i], set.y[i] = t.r_thin[i] * t.sin_phi[i];
     set_bounds(set);
   }
 };

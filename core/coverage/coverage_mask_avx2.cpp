@@ -11,7 +11,9 @@ namespace ct::coverage_detail {
 
 #if defined(CT_AVX2_MASKS)
 
-CoverageMask sphere_mask_avx2(const MaskSampleSet& s, const SphereSampleTest& t) { return sphere_mask_lanes<4>(s, t); }
+CoverageMask sphere_mask_avx2(const MaskSampleSet& s, const SphereSampleTest& t) {
+  return sphere_mask_lanes<4>(s, t);
+}
 
 CoverageMask plane_mask_avx2(const MaskSampleSet& s, const PlaneView& p, double tan_a) {
   return plane_mask_lanes<4>(s, p, tan_a);

@@ -34,8 +34,8 @@ PlaneView view_plane(const ConeFrame& cone, const Vec3& point, const Vec3& norma
 
 HorizonCut classify_plane(const ConeFrame& cone, const PlaneView& v) {
   const double p = cone.sin_a * v.cos_h, q = cone.cos_a * v.sin_h;  // sin(a +- h) = p +- q
-  if (q - p >= 0) return HorizonCut::all_seen;   // h >= a
-  if (q + p <= 0) return HorizonCut::none_seen;  // h <= -a
+  if (q - p >= 0) return HorizonCut::all_seen;                      // h >= a
+  if (q + p <= 0) return HorizonCut::none_seen;                     // h <= -a
   return HorizonCut::partial;
 }
 
@@ -81,8 +81,8 @@ bool inout_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal) {
   return mw > -(cone.sin_a * (1.0 + 1e-9) + 1e-15);
 }
 
-Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal,
-                        CoverageMethod method, bool want_mask) {
+Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& normal, CoverageMethod method,
+                        bool want_mask) {
   const PlaneView v = view_plane(cone, point, normal);
   Coverage out;
   if (v.on_plane) return out;
@@ -100,8 +100,7 @@ Coverage coverage_plane(const ConeFrame& cone, const Vec3& point, const Vec3& no
       out.cx = c.x, out.cy = c.y;
     }
   }
-  if (want_mask)
-    out.mask = mask_by_fraction(out.fraction, [&] { return plane_mask(cone, v); });
+  if (want_mask) out.mask = mask_by_fraction(out.fraction, [&] { return plane_mask(cone, v); });
   return out;
 }
 

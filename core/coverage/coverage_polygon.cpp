@@ -136,8 +136,8 @@ bool polygon_hits_axis(const ConeFrame& cone, const Vec3* vertices, int n) {
 
 }  // namespace coverage_detail
 
-bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound_radius,
-                   const Vec3& plane_point, const Vec3& plane_normal) {
+bool inout_polygon(const ConeFrame& cone, const Vec3& bound_center, double bound_radius, const Vec3& plane_point,
+                   const Vec3& plane_normal) {
   if (!inout_sphere(cone, bound_center, bound_radius)) return false;
   // Entirely nearer than z_near: clipped away by the kernel.
   if (cone.z_near > 0) {
@@ -196,7 +196,7 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   const Vec3 c = cone.apex + cone.frame.w * t_c;
   // Crossing count in the plane's projection that drops the normal's largest axis.
   const int drop = std::fabs(normal.x) > std::fabs(normal.y) ? (std::fabs(normal.x) > std::fabs(normal.z) ? 0 : 2)
-                                                              : (std::fabs(normal.y) > std::fabs(normal.z) ? 1 : 2);
+                                                             : (std::fabs(normal.y) > std::fabs(normal.z) ? 1 : 2);
   const int ax = drop == 0 ? 1 : 0, ay = drop == 2 ? 1 : 2;
   bool inside = false;
   for (int i = 0, j = n - 1; i < n; j = i++) {
@@ -246,8 +246,7 @@ bool worth_testing_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
 
 }  // namespace
 
-Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
-                          CoverageMethod method, bool want_mask) {
+Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n, CoverageMethod method, bool want_mask) {
   Coverage out;
   if (n < 3) return out;
   if (!(cone.tan_a > 0)) {
@@ -279,8 +278,7 @@ Coverage coverage_polygon(const ConeFrame& cone, const Vec3* vertices, int n,
     out.fraction = std::min(1.0, std::fabs(fan.solid) / kTwoPi);
     if (out.fraction < 1 && fan.area != 0) out.cx = fan.mx / fan.area, out.cy = fan.my / fan.area;
   }
-  if (want_mask)
-    out.mask = mask_by_fraction(out.fraction, [&] { return polygon_mask(cone, poly); });
+  if (want_mask) out.mask = mask_by_fraction(out.fraction, [&] { return polygon_mask(cone, poly); });
   return out;
 }
 

@@ -129,8 +129,8 @@ bool inout_sphere(const ConeFrame& cone, const Vec3& center, double radius) {
   return !(t < -radius * (1.0 + 1e-12));
 }
 
-Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius,
-                         CoverageMethod method, bool want_mask) {
+Coverage coverage_sphere(const ConeFrame& cone, const Vec3& center, double radius, CoverageMethod method,
+                         bool want_mask) {
   const SphereView s = view_sphere(cone, center, radius);
   Coverage out;
   if (s.apex_inside) {

@@ -53,37 +53,36 @@ bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Poly
 }  // namespace
 
 bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) { return inout_sphere(cone, s.center, s.radius); },
-      [&](const Polygon& p) {
-        return inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal) &&
-               !(p.convex && outside_an_edge_plane(scene, cone, p));
-      },
-      [&](const Plane& p) { return inout_plane(cone, p.point, p.normal); }});
+  return scene.visit(prim, Overloaded{[&](const Sphere& s) { return inout_sphere(cone, s.center, s.radius); },
+                                      [&](const Polygon& p) {
+    return inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal) &&
+           !(p.convex && outside_an_edge_plane(scene, cone, p));
+                                      },
+                                      [&](const Plane& p) { return inout_plane(cone, p.point, p.normal); }});
 }
 
 double near_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) { return std::max(0.0, length(s.center - apex) - s.radius); },
-      [&](const Polygon& p) {
-        // The larger of two lower bounds: the bounding sphere's, and the distance to the
-        // polygon's plane (tight for big walls and floors).
-        const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
-        return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
-      },
-      [&](const Plane& p) { return std::fabs(dot(p.normal, apex - p.point)); }});
+  return scene.visit(prim,
+                     Overloaded{[&](const Sphere& s) { return std::max(0.0, length(s.center - apex) - s.radius); },
+                                [&](const Polygon& p) {
+    // The larger of two lower bounds: the bounding sphere's, and the distance to the
+    // polygon's plane (tight for big walls and floors).
+    const double plane = std::fabs(dot(p.normal, apex - scene.vertices[p.first]));
+    return std::max({0.0, length(p.bound_center - apex) - p.bound_radius, plane});
+                                },
+                                [&](const Plane& p) { return std::fabs(dot(p.normal, apex - p.point)); }});
 }
 
 double far_visible_depth(const Scene& scene, uint32_t prim, const Vec3& apex) {
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) {
-        const double d = length(s.center - apex);
-        // Seen from outside, the visible cap ends at the silhouette, sqrt(d^2 - R^2) away.
-        if (s.inside_visible || d <= s.radius) return d + s.radius;
-        return std::sqrt((d - s.radius) * (d + s.radius));
-      },
-      [&](const Polygon& p) { return length(p.bound_center - apex) + p.bound_radius; },
-      [](const Plane&) { return static_cast<double>(INFINITY); }});
+  return scene.visit(prim,
+                     Overloaded{[&](const Sphere& s) {
+    const double d = length(s.center - apex);
+    // Seen from outside, the visible cap ends at the silhouette, sqrt(d^2 - R^2) away.
+    if (s.inside_visible || d <= s.radius) return d + s.radius;
+    return std::sqrt((d - s.radius) * (d + s.radius));
+                                },
+                                [&](const Polygon& p) { return length(p.bound_center - apex) + p.bound_radius; },
+                                [](const Plane&) { return static_cast<double>(INFINITY); }});
 }
 
 namespace {
@@ -114,51 +113,49 @@ bool point_on_plane(const ConeFrame& cone, const Vec3& dir, const Vec3& n, const
 // point-in-polygon test whose answer changes nothing here. The centroid ray may miss a
 // non-convex polygon itself but still meets its plane, which is where the covered part
 // lies.
-bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t prim,
-                          const Vec3& dir, ConeHit* hit) {
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) {
-        Ray ray{cone.apex, dir, 0.0, INFINITY};
-        RayHit rh;
-        if (intersect_primitive(scene, prim, ray, &rh)) {
-          hit->point = rh.point;
-          hit->normal = rh.normal;
-          hit->depth = rh.t;
-          return true;
-        }
-        const Vec3 oc = s.center - cone.apex;
-        const double t = std::max(dot(oc, dir), 0.0);
-        const Vec3 off = cone.apex + dir * t - s.center;
-        const double len = length(off);
-        const Vec3 n = len > 0 ? off / len : -dir;
-        hit->point = s.center + n * s.radius;
-        hit->normal = facing(n, dir);
-        hit->depth = length(hit->point - cone.apex);
-        return true;
-      },
-      [&](const Polygon& p) {
-        if (!point_on_plane(cone, dir, p.normal, scene.vertices[p.first], hit)) return false;
-        hit->normal = facing(polygon_shading_normal(scene, p, hit->point), dir);
-        return true;
-      },
-      [&](const Plane& p) {
-        if (!point_on_plane(cone, dir, p.normal, p.point, hit)) return false;
-        hit->normal = facing(p.normal, dir);
-        return true;
-      }});
+bool representative_point(const Scene& scene, const ConeFrame& cone, uint32_t prim, const Vec3& dir, ConeHit* hit) {
+  return scene.visit(prim, Overloaded{[&](const Sphere& s) {
+    Ray ray{cone.apex, dir, 0.0, INFINITY};
+    RayHit rh;
+    if (intersect_primitive(scene, prim, ray, &rh)) {
+      hit->point = rh.point;
+      hit->normal = rh.normal;
+      hit->depth = rh.t;
+      return true;
+    }
+    const Vec3 oc = s.center - cone.apex;
+    const double t = std::max(dot(oc, dir), 0.0);
+    const Vec3 off = cone.apex + dir * t - s.center;
+    const double len = length(off);
+    const Vec3 n = len > 0 ? off / len : -dir;
+    hit->point = s.center + n * s.radius;
+    hit->normal = facing(n, dir);
+    hit->depth = length(hit->point - cone.apex);
+    return true;
+                                      },
+                                      [&](const Polygon& p) {
+    if (!point_on_plane(cone, dir, p.normal, scene.vertices[p.first], hit)) return false;
+    hit->normal = facing(polygon_shading_normal(scene, p, hit->point), dir);
+    return true;
+  },
+                     [&](const Plane& p) {
+    if (!point_on_plane(cone, dir, p.normal, p.point, hit)) return false;
+    hit->normal = facing(p.normal, dir);
+    return true;
+  }});
 }
 
 }  // namespace
 
-bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim,
-                   CoverageMethod method, ConeHit* hit, ConeCounters& counters) {
+bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim, CoverageMethod method, ConeHit* hit,
+                   ConeCounters& counters) {
   ++counters.coverage_evals;
-  const Coverage c = scene.visit(prim, Overloaded{
-      [&](const Sphere& s) { return coverage_sphere(cone, s.center, s.radius, method, true); },
-      [&](const Polygon& p) {
-        return coverage_polygon(cone, scene.polygon_vertices(p), static_cast<int>(p.count), method, true);
-      },
-      [&](const Plane& p) { return coverage_plane(cone, p.point, p.normal, method, true); }});
+  const Coverage c = scene.visit(
+      prim, Overloaded{[&](const Sphere& s) { return coverage_sphere(cone, s.center, s.radius, method, true); },
+                       [&](const Polygon& p) {
+    return coverage_polygon(cone, scene.polygon_vertices(p), static_cast<int>(p.count), method, true);
+                       },
+                       [&](const Plane& p) { return coverage_plane(cone, p.point, p.normal, method, true); }});
   // Below 1e-12 of the cone a "hit" is rounding noise of the kernels (a polygon edge-on
   // outside the cone sums its sectors to ~1e-17, not to 0) and invisible in a float image.
   if (!(c.fraction > kMinHitCoverage)) return false;

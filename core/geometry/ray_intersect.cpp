@@ -97,8 +97,10 @@ bool sphere_t(const Sphere& s, const Ray& ray, double* t) {
   double t0, t1;
   if (!sphere_roots(s.center, s.radius, ray, &t0, &t1)) return false;
   if (!s.inside_visible && t0 > ray.t_min && t0 < ray.t_max) *t = t0;
-  else if (t1 > ray.t_min && t1 < ray.t_max) *t = t1;
-  else return false;
+  else if (t1 > ray.t_min && t1 < ray.t_max)
+    *t = t1;
+  else
+    return false;
   return true;
 }
 
@@ -155,25 +157,24 @@ bool intersect_primitive(const Scene& scene, uint32_t prim, const Ray& ray, RayH
     hit->point = ray.origin + ray.dir * t;
     return true;
   };
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) {
-        double t;
-        if (!sphere_t(s, ray, &t) || !closer(t)) return false;
-        hit->normal = facing(normalize(hit->point - s.center), ray.dir);
-        return true;
-      },
-      [&](const Polygon& p) {
-        double t;
-        if (!polygon_t(scene, p, ray, &t) || !closer(t)) return false;
-        hit->normal = facing(polygon_shading_normal(scene, p, hit->point), ray.dir);
-        return true;
-      },
-      [&](const Plane& pl) {
-        double t;
-        if (!plane_t(pl.normal, pl.point, ray, &t) || !closer(t)) return false;
-        hit->normal = facing(pl.normal, ray.dir);
-        return true;
-      }});
+  return scene.visit(prim, Overloaded{[&](const Sphere& s) {
+    double t;
+    if (!sphere_t(s, ray, &t) || !closer(t)) return false;
+    hit->normal = facing(normalize(hit->point - s.center), ray.dir);
+    return true;
+                                      },
+                                      [&](const Polygon& p) {
+    double t;
+    if (!polygon_t(scene, p, ray, &t) || !closer(t)) return false;
+    hit->normal = facing(polygon_shading_normal(scene, p, hit->point), ray.dir);
+    return true;
+  },
+                     [&](const Plane& pl) {
+    double t;
+    if (!plane_t(pl.normal, pl.point, ray, &t) || !closer(t)) return false;
+    hit->normal = facing(pl.normal, ray.dir);
+    return true;
+  }});
 }
 
 bool starts_in_plane_of(const Scene& scene, uint32_t prim, const Vec3& p) {
@@ -185,16 +186,19 @@ bool starts_in_plane_of(const Scene& scene, uint32_t prim, const Vec3& p) {
 bool occludes(const Scene& scene, uint32_t prim, const Ray& ray, uint32_t self) {
   // Any hit in range, without the shading data intersect_primitive builds.
   double t;
-  return scene.visit(prim, Overloaded{
-      [&](const Sphere& s) {
-        if (prim != self) return sphere_t(s, ray, &t);
-        // Leaving a sphere's surface: blocked by it only when heading into its interior,
-        // and then up to the far side, which lies at t = -2 dot(o - c, d).
-        const double far_t = -2.0 * dot(ray.origin - s.center, ray.dir);
-        return far_t > 1e-9 * s.radius && far_t < ray.t_max;
-      },
-      [&](const Polygon& p) { return prim != self && !in_plane(scene, p, ray.origin) && polygon_t(scene, p, ray, &t); },
-      [&](const Plane& pl) { return prim != self && !in_plane(pl, ray.origin) && plane_t(pl.normal, pl.point, ray, &t); }});
+  return scene.visit(prim, Overloaded{[&](const Sphere& s) {
+    if (prim != self) return sphere_t(s, ray, &t);
+    // Leaving a sphere's surface: blocked by it only when heading into its interior,
+    // and then up to the far side, which lies at t = -2 dot(o - c, d).
+    const double far_t = -2.0 * dot(ray.origin - s.center, ray.dir);
+    return far_t > 1e-9 * s.radius && far_t < ray.t_max;
+                                      },
+                                      [&](const Polygon& p) {
+    return prim != self && !in_plane(scene, p, ray.origin) && polygon_t(scene, p, ray, &t);
+  },
+                     [&](const Plane& pl) {
+    return prim != self && !in_plane(pl, ray.origin) && plane_t(pl.normal, pl.point, ray, &t);
+  }});
 }
 
 }  // namespace ct

@@ -31,7 +31,8 @@ bool hidden_by_own_front(const Scene& scene, const ConeFrame& cone, uint32_t pri
   // Facing away from the apex by more than rounding (edge-on facets are evaluated).
   if (!(dot(p.normal, cone.apex - scene.vertices[p.first]) < -1e-9 * scale)) return false;
   if (!s.outward || !scene.materials[p.material].opaque()) return false;
-  return !may_look_in(cone, s.base, s.base_rho, -s.axis, scale) && !may_look_in(cone, s.top, s.top_rho, s.axis, scale);
+  return !may_look_in(cone, s.base, s.base_rho, -s.axis, scale) &&
+         !may_look_in(cone, s.top, s.top_rho, s.axis, scale);
 }
 
 }  // namespace ct

@@ -14,10 +14,10 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include "core/util/atomic_file.h"
 #include "core/image_io/image_io.h"
-#include "core/util/resource_limits.h"
 #include "core/source_loc.h"
+#include "core/util/atomic_file.h"
+#include "core/util/resource_limits.h"
 
 namespace ct {
 
@@ -90,7 +90,9 @@ ImageData read_image(const std::string& path, uint64_t max_bytes) {
     bad_image(path, "the image file is " + format_bytes(static_cast<uint64_t>(st.st_size)) + ", " +
                         "over the memory limit of " + format_bytes(max_bytes) + " (--max-memory raises it)");
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) bad_image(path, "not an image conetrace can read (EXR, PNG...), or its header is cut short: " + one_line(OIIO::geterror()));
+  if (!in)
+    bad_image(path, "not an image conetrace can read (EXR, PNG...), or its header is cut short: " +
+                        one_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   // A corrupt header can claim any size: check it before allocating by it.
   const uint64_t values = static_cast<uint64_t>(std::max(spec.width, 0)) *

@@ -45,9 +45,7 @@ class Tokenizer {
   std::string_view data() const { return data_; }
 
  private:
-  static bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
-  }
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
   bool scan(Token& t) {
     const size_t n = data_.size();

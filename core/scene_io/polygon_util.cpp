@@ -63,9 +63,7 @@ namespace {
 struct P2 {
   double x, y;
 };
-double cross2(const P2& o, const P2& a, const P2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
+double cross2(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 bool inside_triangle(const P2& p, const P2& a, const P2& b, const P2& c) {
   return cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0;
 }

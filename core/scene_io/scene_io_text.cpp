@@ -39,8 +39,9 @@ static void drop_utf8_bom(TextFile& f) {
   if (d.substr(0, 3) == "\xEF\xBB\xBF") {
     f.data.erase(0, 3);
   } else if (d.substr(0, 2) == "\xFF\xFE" || d.substr(0, 2) == "\xFE\xFF") {
-    fail({f.path, 1, 1}, "the file starts with a UTF-16 byte-order mark: scene and mesh files "
-                         "are read as UTF-8 (or ASCII); save it as UTF-8");
+    fail({f.path, 1, 1},
+         "the file starts with a UTF-16 byte-order mark: scene and mesh files "
+         "are read as UTF-8 (or ASCII); save it as UTF-8");
   }
 }
 
@@ -64,8 +65,7 @@ TextFile read_text_file(const std::string& path, uint64_t max_bytes) {
   // /dev/zero, /dev/urandom or a pipe never end, or end when they like: only regular files.
   if (!S_ISREG(st.st_mode)) {
     ::close(fd);
-    fail(where, std::string("cannot read the file: it is ") + file_kind(st.st_mode) +
-                    ", not a regular file");
+    fail(where, std::string("cannot read the file: it is ") + file_kind(st.st_mode) + ", not a regular file");
   }
   if (static_cast<uint64_t>(st.st_size) > max_bytes) {
     ::close(fd);

@@ -56,10 +56,11 @@ void check_scene_memory(const Scene& scene, uint64_t more_bytes, uint64_t limit,
   // Twice what the arrays hold: room for their next growth, as a vector doubles.
   const uint64_t needed = 2 * scene.memory_bytes() + more_bytes;
   if (needed <= limit) return;
-  io::fail(loc, "the scene " + over_memory_limit(needed, "its " + std::to_string(scene.spheres.size()) +
-                                                            " spheres and " + std::to_string(scene.polygons.size()) +
-                                                            " polygons so far and the file",
-                                                 limit));
+  io::fail(loc, "the scene " +
+                    over_memory_limit(needed,
+                                      "its " + std::to_string(scene.spheres.size()) + " spheres and " +
+                                          std::to_string(scene.polygons.size()) + " polygons so far and the file",
+                                      limit));
 }
 
 // Looks at the bounding box from the direction (1, -2, 1) (right, front and above in a

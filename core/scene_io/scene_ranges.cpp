@@ -46,7 +46,8 @@ class RangeChecker {
       }
   }
   void coefficient(const SourceLoc& loc, const std::string& what, double x) {
-    if (!(x >= 0 && x <= kMaxColorValue)) report(loc, what + " " + number_text(x) + " is out of range: " + kColorRangeReason);
+    if (!(x >= 0 && x <= kMaxColorValue))
+      report(loc, what + " " + number_text(x) + " is out of range: " + kColorRangeReason);
   }
   void throw_if_any() const { sink_.throw_if_any(); }
 
@@ -82,7 +83,8 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
         if (surfaces_reported.insert(p.surface).second)
           check.coordinate(loc, "a facet of the cylinder or cone has a vertex whose", v[k]);
       } else {
-        check.coordinate(loc, "the polygon's vertex " + std::to_string(k + 1) + " of " + std::to_string(p.count) + ":",
+        check.coordinate(loc,
+                         "the polygon's vertex " + std::to_string(k + 1) + " of " + std::to_string(p.count) + ":",
                          v[k]);
       }
       break;

@@ -9,8 +9,7 @@
 namespace ct {
 
 std::string cone_problem(const ConeSpec& c) {
-  if (!is_finite(c.base) || !is_finite(c.apex) || !std::isfinite(c.base_radius) ||
-      !std::isfinite(c.apex_radius))
+  if (!is_finite(c.base) || !is_finite(c.apex) || !std::isfinite(c.base_radius) || !std::isfinite(c.apex_radius))
     return "the cone has a non-finite coordinate or radius";
   if (!within_coordinate_range(c.base) || !within_coordinate_range(c.apex) ||
       !within_coordinate_range(c.base_radius) || !within_coordinate_range(c.apex_radius))
@@ -32,8 +31,7 @@ double facet_radius(double r, int segments) {
   return r * std::numbers::pi / (n * std::sin(std::numbers::pi / n));
 }
 
-void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint32_t material,
-                             const SourceLoc& loc) {
+void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint32_t material, const SourceLoc& loc) {
   const bool inside = c.base_radius < 0 || c.apex_radius < 0;
   const Vec3 axis = c.apex - c.base;
   const Frame frame = Frame::from_w(normalize(axis));

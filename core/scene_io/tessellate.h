@@ -34,7 +34,7 @@ double facet_radius(double r, int segments);
 // the scene's polygons, each with `loc`, and one TessellatedSurface to scene.surfaces.
 // Faces point outward (counterclockwise seen from outside) unless the radii are negative,
 // then inward. Requires cone_problem(cone) == "" and segments >= 3.
-void append_tessellated_cone(Scene& scene, const ConeSpec& cone, int segments,
-                             uint32_t material, const SourceLoc& loc);
+void append_tessellated_cone(Scene& scene, const ConeSpec& cone, int segments, uint32_t material,
+                             const SourceLoc& loc);
 
 }  // namespace ct

@@ -72,7 +72,9 @@ void check(const ct::Coverage& c, bool raw, const char* kernel) {
 }
 
 void check_inout(bool inside, const ct::Coverage& c, bool raw, const char* kernel) {
-  if (!raw && !inside) CT_FUZZ_CHECK(c.fraction == 0, std::string(kernel) + ": in/out test missed coverage " + std::to_string(c.fraction));
+  if (!raw && !inside)
+    CT_FUZZ_CHECK(c.fraction == 0,
+                  std::string(kernel) + ": in/out test missed coverage " + std::to_string(c.fraction));
 }
 
 }  // namespace

@@ -20,13 +20,13 @@
 namespace ct::fuzz {
 
 // Aborts with a message: an assert that NDEBUG cannot remove.
-#define CT_FUZZ_CHECK(cond, what)                                                   \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "fuzz check failed at %s:%d: %s (%s)\n", __FILE__, __LINE__, \
-                   #cond, std::string(what).c_str());                               \
-      std::abort();                                                                 \
-    }                                                                               \
+#define CT_FUZZ_CHECK(cond, what) \
+  do { \
+    if (!(cond)) { \
+      std::fprintf(stderr, "fuzz check failed at %s:%d: %s (%s)\n", __FILE__, __LINE__, #cond, \
+                   std::string(what).c_str()); \
+      std::abort(); \
+    } \
   } while (0)
 
 // The input as a file named input.EXT in a directory of this process's own (removed at

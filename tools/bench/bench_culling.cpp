@@ -56,7 +56,8 @@ Setup& setup(const std::string& name) {
     s->scene = load_scene(file != scene_files().end() ? file->second : (spd_dir() / (name + ".nff")).string());
     s->camera = std::make_unique<Camera>(s->scene.camera, kRes, kRes, Footprint::paper);
     const CullingHints hints{s->camera->eye(), s->camera->tan_spread()};
-    for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) s->accels[k] = make_accel(k, s->scene, hints);
+    for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray})
+      s->accels[k] = make_accel(k, s->scene, hints);
   }
   return *s;
 }
@@ -101,8 +102,8 @@ void cull_packets(benchmark::State& state, const std::string& name) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(cones));
   state.counters["cand/cone"] = static_cast<double>(handed) / static_cast<double>(cones);
-  state.counters["ns/cone"] = benchmark::Counter(static_cast<double>(cones), benchmark::Counter::kIsRate |
-                                                                               benchmark::Counter::kInvert);
+  state.counters["ns/cone"] = benchmark::Counter(static_cast<double>(cones),
+                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace
@@ -122,12 +123,13 @@ int main(int argc, char** argv) {
   if (names.empty()) names = {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"};
   for (const std::string& name : names) {
     for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray})
-      benchmark::RegisterBenchmark((std::string(name) + "/" + name_of(k)).c_str(),
-                                   [name, k](benchmark::State& st) { cull(st, name, k); })
-          ->Iterations(kRes * kRes);
+      benchmark::RegisterBenchmark((std::string(name) + "/" + name_of(k)).c_str(), [name, k](benchmark::State& st) {
+        cull(st, name, k);
+      })->Iterations(kRes * kRes);
     benchmark::RegisterBenchmark((std::string(name) + "/embree-fatray-packets").c_str(),
-                                 [name](benchmark::State& st) { cull_packets(st, name); })
-        ->Iterations(kRes * ((kRes + Accel::kConeBatch - 1) / Accel::kConeBatch));
+                                 [name](benchmark::State& st) {
+      cull_packets(st, name);
+    })->Iterations(kRes * ((kRes + Accel::kConeBatch - 1) / Accel::kConeBatch));
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

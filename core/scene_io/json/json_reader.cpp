@@ -7,8 +7,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/util/resource_limits.h"
 #include "core/scene_io/scene_io_text.h"
+#include "core/util/resource_limits.h"
 
 namespace ct::json {
 
@@ -51,8 +51,7 @@ class Parser {
                               : "the file has only whitespace: expected a JSON value");
     Value v = value(0);
     skip_ws();
-    if (pos_ < text_.size())
-      fail_here("unexpected " + describe_here() + " after the end of the JSON value");
+    if (pos_ < text_.size()) fail_here("unexpected " + describe_here() + " after the end of the JSON value");
     return v;
   }
 
@@ -68,8 +67,8 @@ class Parser {
     if (pos_ >= text_.size()) return "end of file";
     size_t end = pos_;
     while (end < text_.size() && end - pos_ < 40 &&
-           (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_' ||
-            text_[end] == '.' || text_[end] == '+' || text_[end] == '-'))
+           (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_' || text_[end] == '.' ||
+            text_[end] == '+' || text_[end] == '-'))
       ++end;
     if (end == pos_) end = pos_ + 1;
     return io::quote(text_.substr(pos_, end - pos_));
@@ -93,8 +92,8 @@ class Parser {
     if (pos_ >= text_.size()) fail_here("unexpected end of file: expected a value");
     if (++values_ > max_values_)
       fail_here("the JSON document's values would take more than the " + format_bytes(max_values_ * kBytesPerValue) +
-                " of the memory limit left after the file (" + std::to_string(values_) +
-                " values so far, about " + std::to_string(kBytesPerValue) + " bytes each; --max-memory raises it)");
+                " of the memory limit left after the file (" + std::to_string(values_) + " values so far, about " +
+                std::to_string(kBytesPerValue) + " bytes each; --max-memory raises it)");
     Value v;
     v.loc = here();
     const char c = text_[pos_];
@@ -122,8 +121,7 @@ class Parser {
         fail_here("got " + what + ": NaN and infinity are not JSON numbers");
       if (c == '\'') fail_here("got a single quote: JSON strings use double quotes");
       if (c == '/') fail_here("got '/': JSON has no comments");
-      fail_here("expected a value (object, array, string, number, true, false or null), got " +
-                what);
+      fail_here("expected a value (object, array, string, number, true, false or null), got " + what);
     }
     return v;
   }
@@ -137,8 +135,7 @@ class Parser {
   }
 
   void check_depth(int depth) const {
-    if (depth > kMaxJsonNesting)
-      fail_here("nesting deeper than " + std::to_string(kMaxJsonNesting) + " levels");
+    if (depth > kMaxJsonNesting) fail_here("nesting deeper than " + std::to_string(kMaxJsonNesting) + " levels");
   }
 
   void object(Value& v, int depth) {
@@ -153,11 +150,9 @@ class Parser {
     for (;;) {
       skip_ws();
       if (pos_ >= text_.size())
-        fail_here("the file ends inside the object started at " + pos_str(v.loc) +
-                  ": expected a key");
+        fail_here("the file ends inside the object started at " + pos_str(v.loc) + ": expected a key");
       if (text_[pos_] != '"') {
-        if (text_[pos_] == '}' && !v.members.empty())
-          fail_here("trailing comma before '}': JSON does not allow one");
+        if (text_[pos_] == '}' && !v.members.empty()) fail_here("trailing comma before '}': JSON does not allow one");
         fail_here("expected a key in double quotes, got " + describe_here());
       }
       Member m;
@@ -180,10 +175,8 @@ class Parser {
         break;
       }
       if (pos_ >= text_.size())
-        fail_here("the file ends inside the object started at " + pos_str(v.loc) +
-                  ": expected ',' or '}'");
-      fail_here("expected ',' or '}' after the value of '" + v.members.back().key + "', got " +
-                describe_here());
+        fail_here("the file ends inside the object started at " + pos_str(v.loc) + ": expected ',' or '}'");
+      fail_here("expected ',' or '}' after the value of '" + v.members.back().key + "', got " + describe_here());
     }
     check_duplicates(v);
   }
@@ -191,8 +184,7 @@ class Parser {
   void check_duplicates(const Value& v) const {
     const auto& ms = v.members;
     auto report = [&](const Member& first, const Member& again) {
-      io::fail(again.key_loc, "duplicate key '" + again.key + "' (first at " +
-                                    pos_str(first.key_loc) + ")",
+      io::fail(again.key_loc, "duplicate key '" + again.key + "' (first at " + pos_str(first.key_loc) + ")",
                io::line_number_text(text_, again.key_loc.line, again.key_loc.col));
     };
     if (ms.size() <= 16) {
@@ -204,15 +196,12 @@ class Parser {
     // Many keys: sort indices instead of the quadratic scan (hostile input).
     std::vector<size_t> idx(ms.size());
     for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    std::stable_sort(idx.begin(), idx.end(),
-                     [&](size_t a, size_t b) { return ms[a].key < ms[b].key; });
+    std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return ms[a].key < ms[b].key; });
     for (size_t i = 1; i < idx.size(); ++i)
       if (ms[idx[i]].key == ms[idx[i - 1]].key) report(ms[idx[i - 1]], ms[idx[i]]);
   }
 
-  static std::string pos_str(const SourceLoc& l) {
-    return std::to_string(l.line) + ":" + std::to_string(l.col);
-  }
+  static std::string pos_str(const SourceLoc& l) { return std::to_string(l.line) + ":" + std::to_string(l.col); }
 
   void array(Value& v, int depth) {
     check_depth(depth);
@@ -225,11 +214,9 @@ class Parser {
     }
     for (;;) {
       skip_ws();
-      if (pos_ < text_.size() && text_[pos_] == ']')
-        fail_here("trailing comma before ']': JSON does not allow one");
+      if (pos_ < text_.size() && text_[pos_] == ']') fail_here("trailing comma before ']': JSON does not allow one");
       if (pos_ >= text_.size())
-        fail_here("the file ends inside the array started at " + pos_str(v.loc) +
-                  ": expected a value");
+        fail_here("the file ends inside the array started at " + pos_str(v.loc) + ": expected a value");
       v.items.push_back(value(depth));
       skip_ws();
       if (pos_ < text_.size() && text_[pos_] == ',') {
@@ -241,10 +228,8 @@ class Parser {
         return;
       }
       if (pos_ >= text_.size())
-        fail_here("the file ends inside the array started at " + pos_str(v.loc) +
-                  ": expected ',' or ']'");
-      fail_here("expected ',' or ']' in the array started at " + pos_str(v.loc) + ", got " +
-                describe_here());
+        fail_here("the file ends inside the array started at " + pos_str(v.loc) + ": expected ',' or ']'");
+      fail_here("expected ',' or ']' in the array started at " + pos_str(v.loc) + ", got " + describe_here());
     }
   }
 
@@ -254,11 +239,10 @@ class Parser {
     auto digit = [&] { return pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9'; };
     auto bad = [&](const char* why) {
       size_t end = pos_;
-      while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) ||
-                                    text_[end] == '.' || text_[end] == '-' || text_[end] == '+'))
+      while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '.' ||
+                                    text_[end] == '-' || text_[end] == '+'))
         ++end;
-      fail_at(loc, start, "malformed number " + io::quote(text_.substr(start, end - start)) +
-                              ": " + why);
+      fail_at(loc, start, "malformed number " + io::quote(text_.substr(start, end - start)) + ": " + why);
     };
     if (text_[pos_] == '-') ++pos_;
     if (!digit()) bad("expected a digit");
@@ -279,8 +263,7 @@ class Parser {
       if (!digit()) bad("expected a digit in the exponent");
       while (digit()) ++pos_;
     }
-    if (pos_ < text_.size() && (std::isalpha(static_cast<unsigned char>(text_[pos_])) ||
-                                text_[pos_] == '.'))
+    if (pos_ < text_.size() && (std::isalpha(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.'))
       bad("unexpected character after the number");
     const std::string_view token = text_.substr(start, pos_ - start);
     double d = 0;
@@ -298,9 +281,12 @@ class Parser {
       const char c = text_[pos_];
       v <<= 4;
       if (c >= '0' && c <= '9') v |= static_cast<unsigned>(c - '0');
-      else if (c >= 'a' && c <= 'f') v |= static_cast<unsigned>(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F') v |= static_cast<unsigned>(c - 'A' + 10);
-      else fail_here("expected 4 hex digits after \\u, got " + describe_here());
+      else if (c >= 'a' && c <= 'f')
+        v |= static_cast<unsigned>(c - 'a' + 10);
+      else if (c >= 'A' && c <= 'F')
+        v |= static_cast<unsigned>(c - 'A' + 10);
+      else
+        fail_here("expected 4 hex digits after \\u, got " + describe_here());
       ++pos_;
     }
     return v;
@@ -353,8 +339,7 @@ class Parser {
     ++pos_;  // opening quote
     std::string s;
     for (;;) {
-      if (pos_ >= text_.size())
-        fail_at(start_loc, start, "the file ends inside the string started here");
+      if (pos_ >= text_.size()) fail_at(start_loc, start, "the file ends inside the string started here");
       const unsigned char c = static_cast<unsigned char>(text_[pos_]);
       if (c == '"') {
         ++pos_;
@@ -384,8 +369,7 @@ class Parser {
                 fail_here("a high surrogate \\u escape must be followed by a low one");
               pos_ += 2;
               const unsigned lo = hex4();
-              if (lo < 0xDC00 || lo > 0xDFFF)
-                fail_here("a high surrogate \\u escape must be followed by a low one");
+              if (lo < 0xDC00 || lo > 0xDFFF) fail_here("a high surrogate \\u escape must be followed by a low one");
               cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
             }
             append_utf8(s, cp);
@@ -443,7 +427,8 @@ static void write_text(const Value& v, std::string& out, size_t max_chars) {
       for (char c : v.string) {
         if (c == '"' || c == '\\') out += '\\';
         if (static_cast<unsigned char>(c) < 0x20) out += '?';
-        else out += c;
+        else
+          out += c;
       }
       out += '"';
       break;

@@ -24,10 +24,10 @@ struct Member;
 
 struct Value {
   Kind kind = Kind::null;
-  SourceLoc loc;        // where the value starts
+  SourceLoc loc;  // where the value starts
   bool boolean = false;
   double number = 0;
-  std::string string;   // decoded (escapes resolved)
+  std::string string;           // decoded (escapes resolved)
   std::vector<Value> items;     // arrays
   std::vector<Member> members;  // objects, in file order
 
@@ -47,8 +47,7 @@ struct Member {
 // (file:line:col, the line's text) at the first syntax error, or where the values made so
 // far would take more than `max_bytes` (a value takes ~150 bytes: "0," can cost 75 times
 // its text).
-Value parse(std::string_view text, std::shared_ptr<const std::string> file,
-            uint64_t max_bytes = UINT64_MAX);
+Value parse(std::string_view text, std::shared_ptr<const std::string> file, uint64_t max_bytes = UINT64_MAX);
 
 // Compact JSON text of a value, cut at about `max_chars` (for messages such as
 // "-D r=2 overrides r = 1").

@@ -24,9 +24,7 @@ bool is_identifier(const std::string& s) {
   return true;
 }
 
-bool is_param_reference(const std::string& s) {
-  return s.size() >= 2 && s[0] == '$' && is_identifier(s.substr(1));
-}
+bool is_param_reference(const std::string& s) { return s.size() >= 2 && s[0] == '$' && is_identifier(s.substr(1)); }
 
 // "a string 'abc'", "an array", ... for "expected X, got Y".
 static std::string describe(const Value& v) {
@@ -35,8 +33,7 @@ static std::string describe(const Value& v) {
   return json::kind_name(v.kind);
 }
 
-Reader::Reader(const io::TextFile& file, const SceneLoadOptions& options)
-    : file_(file), options_(options) {}
+Reader::Reader(const io::TextFile& file, const SceneLoadOptions& options) : file_(file), options_(options) {}
 
 void Reader::fail(const SourceLoc& loc, std::string message) const {
   const bool ours = loc.file == file_.path;
@@ -56,12 +53,9 @@ std::string Reader::define_prefix(const Value& v) const {
   return prefix;
 }
 
-void Reader::fail_value(const Value& v, std::string message) const {
-  fail(v.loc, define_prefix(v) + message);
-}
+void Reader::fail_value(const Value& v, std::string message) const { fail(v.loc, define_prefix(v) + message); }
 
-void Reader::check_keys(const Value& obj, const std::vector<std::string>& valid,
-                        const std::string& what) {
+void Reader::check_keys(const Value& obj, const std::vector<std::string>& valid, const std::string& what) {
   for (const json::Member& m : obj.members) {
     bool known = false;
     for (const std::string& k : valid) known = known || k == m.key;
@@ -125,9 +119,7 @@ Vec3 Reader::vec3(const Value& v, const std::string& what) {
   const Value& a = *r.value;
   if (!a.is(Kind::array) || a.items.size() != 3)
     fail(v.loc, "expected an array of 3 numbers for the " + what + ", got " +
-                    (a.is(Kind::array) ? "an array of " + std::to_string(a.items.size())
-                                       : describe(a)) +
-                    r.via);
+                    (a.is(Kind::array) ? "an array of " + std::to_string(a.items.size()) : describe(a)) + r.via);
   double xyz[3];
   for (size_t i = 0; i < 3; ++i) {
     const Value& e = a.items[i];
@@ -137,16 +129,14 @@ Vec3 Reader::vec3(const Value& v, const std::string& what) {
   return {xyz[0], xyz[1], xyz[2]};
 }
 
-Vec3 Reader::vec3_key(const Value& obj, const char* key, const std::string& what,
-                      std::optional<Vec3> fallback) {
+Vec3 Reader::vec3_key(const Value& obj, const char* key, const std::string& what, std::optional<Vec3> fallback) {
   const Value* found = obj.find(key);
   if (!found && fallback) return *fallback;
   const Value* v = found ? found : &require_key(obj, key, what);
   return vec3(*v, what + " " + key);
 }
 
-Vec3 Reader::point_key(const Value& obj, const char* key, const std::string& what,
-                       std::optional<Vec3> fallback) {
+Vec3 Reader::point_key(const Value& obj, const char* key, const std::string& what, std::optional<Vec3> fallback) {
   const Vec3 p = vec3_key(obj, key, what, fallback);
   if (!within_coordinate_range(p))  // a fallback is always in range: the key is there
     fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
@@ -154,8 +144,7 @@ Vec3 Reader::point_key(const Value& obj, const char* key, const std::string& wha
   return p;
 }
 
-double Reader::size_key(const Value& obj, const char* key, const std::string& what,
-                        std::optional<double> fallback) {
+double Reader::size_key(const Value& obj, const char* key, const std::string& what, std::optional<double> fallback) {
   const double x = number_key(obj, key, what, fallback);
   if (!within_coordinate_range(x))
     fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
@@ -172,14 +161,12 @@ Vec3 Reader::color_key(const Value& obj, const char* key, const std::string& wha
   return c;
 }
 
-bool Reader::boolean_key(const Value& obj, const char* key, const std::string& what,
-                         bool fallback) {
+bool Reader::boolean_key(const Value& obj, const char* key, const std::string& what, bool fallback) {
   const Value* v = obj.find(key);
   if (!v) return fallback;
   const Resolved r = resolve(*v);
   if (!r.value->is(Kind::boolean))
-    fail(v->loc, "expected true or false for the " + what + " " + key + ", got " +
-                     describe(*r.value) + r.via);
+    fail(v->loc, "expected true or false for the " + what + " " + key + ", got " + describe(*r.value) + r.via);
   return r.value->boolean;
 }
 
@@ -190,8 +177,7 @@ std::string Reader::string_key(const Value& obj, const char* key, const std::str
   const Value* v = found ? found : &require_key(obj, key, what);
   const Resolved r = resolve(*v);
   if (!r.value->is(Kind::string))
-    fail(v->loc, "expected a string for the " + what + " " + key + ", got " +
-                     describe(*r.value) + r.via);
+    fail(v->loc, "expected a string for the " + what + " " + key + ", got " + describe(*r.value) + r.via);
   return r.value->string;
 }
 
@@ -229,22 +215,25 @@ void Reader::read_params(const Value& root) {
   require_object(*ps, "params");
   for (const json::Member& m : ps->members) {
     if (!is_identifier(m.key)) {
-      sink_.error(m.key_loc, "param name " + io::quote(m.key) +
-                                 " is not an identifier (letters, digits, _; not starting "
-                                 "with a digit; at most 64 characters)",
+      sink_.error(m.key_loc,
+                  "param name " + io::quote(m.key) +
+                      " is not an identifier (letters, digits, _; not starting "
+                      "with a digit; at most 64 characters)",
                   line_text(m.key_loc.line, m.key_loc.col));
       continue;
     }
     const Value& v = m.value;
-    bool ok = v.is(Kind::number) || v.is(Kind::boolean) ||
-              (v.is(Kind::string) && !is_param_reference(v.string));
+    bool ok = v.is(Kind::number) || v.is(Kind::boolean) || (v.is(Kind::string) && !is_param_reference(v.string));
     if (v.is(Kind::array)) {
       ok = true;
       for (const Value& e : v.items) ok = ok && e.is(Kind::number);
     }
     if (!ok) {
-      sink_.error(v.loc, "param '" + m.key + "' must be a number, a string (not a $reference), "
-                             "a boolean or an array of numbers, got " + describe(v),
+      sink_.error(v.loc,
+                  "param '" + m.key +
+                      "' must be a number, a string (not a $reference), "
+                      "a boolean or an array of numbers, got " +
+                      describe(v),
                   line_text(v.loc.line, v.loc.col));
       continue;
     }
@@ -260,9 +249,10 @@ void Reader::apply_defines(const Value& root) {
     if (it == params_.end()) {
       std::vector<std::string> names;
       for (const auto& [n, p] : params_) names.push_back(n);
-      sink_.error(where, "-D " + key + "=" + text + " names no declared param" +
-                             (names.empty() ? std::string("; the scene declares no params")
-                                            : "; declared params: " + io::join_names(names)),
+      sink_.error(where,
+                  "-D " + key + "=" + text + " names no declared param" +
+                      (names.empty() ? std::string("; the scene declares no params")
+                                     : "; declared params: " + io::join_names(names)),
                   line_text(where.line, where.col));
       continue;
     }
@@ -282,13 +272,16 @@ void Reader::apply_defines(const Value& root) {
       for (const Value& e : v.items) ok = ok && e.is(Kind::number);
     }
     if (!ok) {
-      sink_.error(where, "-D " + key + "=" + text + ": a param value must be a number, a "
-                             "string, a boolean or an array of numbers", line_text(where.line, where.col));
+      sink_.error(where,
+                  "-D " + key + "=" + text +
+                      ": a param value must be a number, a "
+                      "string, a boolean or an array of numbers",
+                  line_text(where.line, where.col));
       continue;
     }
     Param& p = it->second;
-    scene_.warnings.push_back("-D " + key + "=" + text + " overrides " + key + " = " +
-                              json::to_text(*p.declared) + " at " + p.loc.str());
+    scene_.warnings.push_back("-D " + key + "=" + text + " overrides " + key + " = " + json::to_text(*p.declared) +
+                              " at " + p.loc.str());
     p.override_value = std::move(v);
     p.override_text = text;
   }
@@ -305,20 +298,22 @@ void Reader::read_camera(const Value& v) {
   c.up = point_key(v, "up", "camera", Vec3{0, 0, 1});
   c.fov_deg = number_key(v, "fov_deg", "camera", 45.0);
   if (!(c.fov_deg > 0 && c.fov_deg < 180))
-    fail_value(*v.find("fov_deg"), "the camera fov_deg must be in (0, 180), got " +
-                                     json::to_text(*resolve(*v.find("fov_deg")).value));
+    fail_value(*v.find("fov_deg"),
+               "the camera fov_deg must be in (0, 180), got " + json::to_text(*resolve(*v.find("fov_deg")).value));
   const std::string conv = string_key(v, "fov_convention", "camera", "image_edges");
   if (conv == "image_edges") c.fov_convention = FovConvention::image_edges;
-  else if (conv == "pixel_centers") c.fov_convention = FovConvention::pixel_centers;
+  else if (conv == "pixel_centers")
+    c.fov_convention = FovConvention::pixel_centers;
   else
-    fail(v.find("fov_convention")->loc, "the camera fov_convention must be \"image_edges\" or "
-                                        "\"pixel_centers\", got " + io::quote(conv));
+    fail(v.find("fov_convention")->loc,
+         "the camera fov_convention must be \"image_edges\" or "
+         "\"pixel_centers\", got " +
+             io::quote(conv));
   c.width = c.height = 512;
   if (const Value* res = v.find("resolution")) {
     const Resolved r = resolve(*res);
     if (!r.value->is(Kind::array) || r.value->items.size() != 2)
-      fail(res->loc, "expected [width, height] for the camera resolution, got " +
-                         describe(*r.value) + r.via);
+      fail(res->loc, "expected [width, height] for the camera resolution, got " + describe(*r.value) + r.via);
     int* dims[2] = {&c.width, &c.height};
     for (int i = 0; i < 2; ++i) {
       const Value& e = r.value->items[static_cast<size_t>(i)];
@@ -343,15 +338,13 @@ void Reader::read_camera(const Value& v) {
 }
 
 // kd, ks: in the colour range (core/scene_io/scene_ranges.h).
-static void require_coefficient(Reader& r, const Value& obj, const char* key, double x,
-                                const std::string& what) {
+static void require_coefficient(Reader& r, const Value& obj, const char* key, double x, const std::string& what) {
   if (!(x >= 0 && x <= kMaxColorValue))
     r.fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*r.resolve(*obj.find(key)).value) +
                                      " is out of range: " + kColorRangeReason);
 }
 
-static void require_nonnegative(Reader& r, const Value& obj, const char* key, double x,
-                                const std::string& what) {
+static void require_nonnegative(Reader& r, const Value& obj, const char* key, double x, const std::string& what) {
   if (x < 0) r.fail_value(*obj.find(key), "the " + what + " " + key + " must be >= 0");
 }
 
@@ -395,8 +388,7 @@ void Reader::read_lights(const Value& v) {
       check_keys(o, {"type", "position", "color", "intensity", "shadows"}, what);
       const Value& type = require_key(o, "type", what);
       if (!type.is(Kind::string) || type.string != "point")
-        fail(type.loc, "unknown light type " + describe(type) + " in " + what +
-                           "; valid types: point");
+        fail(type.loc, "unknown light type " + describe(type) + " in " + what + "; valid types: point");
       Light l;
       l.loc = o.loc;
       l.position = point_key(o, "position", what);
@@ -406,8 +398,7 @@ void Reader::read_lights(const Value& v) {
       l.color = color * intensity;
       for (int c = 0; c < 3; ++c)
         if (!(l.color[c] <= kMaxColorValue))
-          fail_value(o, "the " + what + " color times its intensity is out of range: " +
-                            kColorRangeReason);
+          fail_value(o, "the " + what + " color times its intensity is out of range: " + kColorRangeReason);
       l.casts_shadows = boolean_key(o, "shadows", what, true);
       scene_.lights.push_back(l);
     } catch (const FieldError& e) {
@@ -418,12 +409,10 @@ void Reader::read_lights(const Value& v) {
 
 void Reader::report_unused() {
   for (const auto& [name, p] : params_)
-    if (!p.used && !p.override_value)
-      scene_.warnings.push_back(p.loc.str() + ": param '" + name + "' is never used");
+    if (!p.used && !p.override_value) scene_.warnings.push_back(p.loc.str() + ": param '" + name + "' is never used");
   for (const auto& [name, i] : materials_)
     if (!material_used_[i])
-      scene_.warnings.push_back(scene_.materials[i].loc.str() + ": material '" + name +
-                                "' is never used");
+      scene_.warnings.push_back(scene_.materials[i].loc.str() + ": material '" + name + "' is never used");
 }
 
 Scene Reader::read() {
@@ -440,14 +429,12 @@ Scene Reader::read() {
       sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
     }
   };
-  check_keys(root, {"$schema", "conetrace_scene", "params", "camera", "background", "materials",
-                    "lights", "shapes"},
+  check_keys(root, {"$schema", "conetrace_scene", "params", "camera", "background", "materials", "lights", "shapes"},
              "the scene");
   section([&] {
     const Value& version = require_key(root, "conetrace_scene", "the scene (format version 1)");
     if (!version.is(Kind::number) || version.number != 1)
-      fail(version.loc, "unsupported conetrace_scene version " + describe(version) +
-                            "; this build reads version 1");
+      fail(version.loc, "unsupported conetrace_scene version " + describe(version) + "; this build reads version 1");
   });
   section([&] {
     // "$schema" lets editors find scenes/scene.schema.json; the loader only checks its type.

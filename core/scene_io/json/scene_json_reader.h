@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_io/json/json_reader.h"
 #include "core/scene.h"
+#include "core/scene_io/json/json_reader.h"
 #include "core/scene_io/scene_io_text.h"
 
 namespace ct::scene_json {
@@ -39,11 +39,9 @@ class Reader {
   // fail() at v's location, with define_prefix(v).
   [[noreturn]] void fail_value(const json::Value& v, std::string message) const;
   // Unknown keys are errors (recorded, not thrown) that list the valid ones.
-  void check_keys(const json::Value& obj, const std::vector<std::string>& valid,
-                  const std::string& what);
+  void check_keys(const json::Value& obj, const std::vector<std::string>& valid, const std::string& what);
   const json::Value& require_object(const json::Value& v, const std::string& what) const;
-  const json::Value& require_key(const json::Value& obj, const char* key,
-                                 const std::string& what) const;
+  const json::Value& require_key(const json::Value& obj, const char* key, const std::string& what) const;
   Resolved resolve(const json::Value& v);
   double number(const json::Value& v, const std::string& what);
   double number_key(const json::Value& obj, const char* key, const std::string& what,
@@ -59,8 +57,7 @@ class Reader {
   double size_key(const json::Value& obj, const char* key, const std::string& what,
                   std::optional<double> fallback = std::nullopt);
   Vec3 color_key(const json::Value& obj, const char* key, const std::string& what);
-  bool boolean_key(const json::Value& obj, const char* key, const std::string& what,
-                   bool fallback);
+  bool boolean_key(const json::Value& obj, const char* key, const std::string& what, bool fallback);
   std::string string_key(const json::Value& obj, const char* key, const std::string& what,
                          std::optional<std::string> fallback = std::nullopt);
   // The "material" key (optional): an index into scene.materials.

@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "core/limits.h"
+#include "core/scene_io/json/scene_json_reader.h"
 #include "core/scene_io/mesh/mesh_io_cgal.h"
 #include "core/scene_io/polygon_util.h"
-#include "core/scene_io/json/scene_json_reader.h"
 #include "core/scene_io/scene_loaders.h"
 #include "core/scene_io/tessellate.h"
 
@@ -17,16 +17,14 @@ namespace ct::scene_json {
 using json::Kind;
 using json::Value;
 
-static const std::vector<std::string> kShapeTypes = {"sphere", "plane",    "polygon",
-                                                     "cylinder", "cone", "mesh"};
+static const std::vector<std::string> kShapeTypes = {"sphere", "plane", "polygon", "cylinder", "cone", "mesh"};
 
 // The "vertices" of a polygon: 3 to kMaxPolygonVertices points.
 static std::vector<Vec3> polygon_vertices(Reader& r, const Value& key) {
   const Resolved res = r.resolve(key);
   const Value& vs = *res.value;
   if (!vs.is(Kind::array))
-    r.fail(key.loc, "expected an array of [x, y, z] vertices for the polygon, got " +
-                        json::to_text(vs) + res.via);
+    r.fail(key.loc, "expected an array of [x, y, z] vertices for the polygon, got " + json::to_text(vs) + res.via);
   if (vs.items.size() < 3)
     r.fail(key.loc, "a polygon needs at least 3 vertices, got " + std::to_string(vs.items.size()));
   if (vs.items.size() > static_cast<size_t>(kMaxPolygonVertices))
@@ -38,17 +36,14 @@ static std::vector<Vec3> polygon_vertices(Reader& r, const Value& key) {
   for (size_t k = 0; k < vs.items.size(); ++k) {
     const Value& item = vs.items[k];
     // The message names the vertex only when there is one to give (hot path).
-    const bool plain = item.is(Kind::array) && item.items.size() == 3 &&
-                       item.items[0].is(Kind::number) && item.items[1].is(Kind::number) &&
-                       item.items[2].is(Kind::number);
-    pts.push_back(plain ? r.vec3(item, kVertex)
-                        : r.vec3(item, "polygon vertices[" + std::to_string(k) + "]"));
+    const bool plain = item.is(Kind::array) && item.items.size() == 3 && item.items[0].is(Kind::number) &&
+                       item.items[1].is(Kind::number) && item.items[2].is(Kind::number);
+    pts.push_back(plain ? r.vec3(item, kVertex) : r.vec3(item, "polygon vertices[" + std::to_string(k) + "]"));
   }
   return pts;
 }
 
-static void add_polygon(Scene& s, const Vec3* corners, size_t n, uint32_t material,
-                        const SourceLoc& loc) {
+static void add_polygon(Scene& s, const Vec3* corners, size_t n, uint32_t material, const SourceLoc& loc) {
   Polygon p;
   p.first = static_cast<uint32_t>(s.vertices.size());
   p.count = static_cast<uint32_t>(n);
@@ -82,8 +77,7 @@ static MeshTransform mesh_transform(Reader& r, const Value& mesh) {
     r.require_object(*rv, tw + " rotate");
     r.check_keys(*rv, {"axis", "deg"}, "the " + tw + " rotate");
     t.rotate_axis = r.vec3_key(*rv, "axis", tw + " rotate");
-    if (!(length(t.rotate_axis) > 0))
-      r.fail_value(*rv->find("axis"), "the mesh rotation axis is zero");
+    if (!(length(t.rotate_axis) > 0)) r.fail_value(*rv->find("axis"), "the mesh rotation axis is zero");
     t.rotate_deg = r.number_key(*rv, "deg", tw + " rotate");
   }
   t.translate = r.vec3_key(*tv, "translate", tw, Vec3{0, 0, 0});
@@ -108,8 +102,7 @@ void Reader::read_shape(const Value& v, const std::string& index) {
   const Value& type_v = require_key(v, "type", index);
   if (!type_v.is(Kind::string) ||
       std::find(kShapeTypes.begin(), kShapeTypes.end(), type_v.string) == kShapeTypes.end()) {
-    const std::string guess =
-        type_v.is(Kind::string) ? io::closest_name(type_v.string, kShapeTypes) : "";
+    const std::string guess = type_v.is(Kind::string) ? io::closest_name(type_v.string, kShapeTypes) : "";
     fail(type_v.loc, "unknown shape type " + json::to_text(type_v) + " in " + index +
                          (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                          "; valid types: " + io::join_names(kShapeTypes));
@@ -117,10 +110,14 @@ void Reader::read_shape(const Value& v, const std::string& index) {
   const std::string& type = type_v.string;
   const std::string what = type + " " + index;
   if (type == "sphere") read_sphere(v, what);
-  else if (type == "plane") read_plane(v, what);
-  else if (type == "polygon") read_polygon(v, what, index);
-  else if (type == "cylinder" || type == "cone") read_cylinder_or_cone(v, what, type);
-  else read_mesh(v, what);
+  else if (type == "plane")
+    read_plane(v, what);
+  else if (type == "polygon")
+    read_polygon(v, what, index);
+  else if (type == "cylinder" || type == "cone")
+    read_cylinder_or_cone(v, what, type);
+  else
+    read_mesh(v, what);
 }
 
 void Reader::read_sphere(const Value& v, const std::string& what) {
@@ -129,9 +126,9 @@ void Reader::read_sphere(const Value& v, const std::string& what) {
   sp.center = point_key(v, "center", "sphere");
   sp.radius = size_key(v, "radius", "sphere");
   if (!(sp.radius > 0))
-    fail_value(*v.find("radius"),
-               "the sphere radius must be > 0, got " + json::to_text(*resolve(*v.find("radius")).value) +
-                   " (for the inside only, set \"inside_visible\": true)");
+    fail_value(*v.find("radius"), "the sphere radius must be > 0, got " +
+                                      json::to_text(*resolve(*v.find("radius")).value) +
+                                      " (for the inside only, set \"inside_visible\": true)");
   sp.inside_visible = boolean_key(v, "inside_visible", "sphere", false);
   sp.material = material_key(v, what);
   scene_.spheres.push_back(sp);
@@ -159,8 +156,7 @@ void Reader::read_polygon(const Value& v, const std::string& what, const std::st
   const std::vector<Vec3> pts = polygon_vertices(*this, require_key(v, "vertices", what));
   const uint32_t material = material_key(v, what);
   if (polygon_is_degenerate(pts.data(), pts.size())) {
-    scene_.warnings.push_back(v.loc.str() + ": dropped a degenerate polygon (" + index +
-                              ", zero area)");
+    scene_.warnings.push_back(v.loc.str() + ": dropped a degenerate polygon (" + index + ", zero area)");
     return;
   }
   if (polygon_fate(pts.data(), pts.size()) != PolygonFate::split_nonplanar) {
@@ -193,10 +189,8 @@ void Reader::read_cylinder_or_cone(const Value& v, const std::string& what, cons
     c.base_radius = number_key(v, "base_radius", type);
     c.apex = vec3_key(v, "apex", type);
     c.apex_radius = number_key(v, "apex_radius", type);
-    if (c.base_radius < 0 || c.apex_radius < 0)
-      fail_value(v, "the cone radii must be >= 0");
-    if (c.base_radius == 0 && c.apex_radius == 0)
-      fail_value(v, "the cone radii are both zero");
+    if (c.base_radius < 0 || c.apex_radius < 0) fail_value(v, "the cone radii must be >= 0");
+    if (c.base_radius == 0 && c.apex_radius == 0) fail_value(v, "the cone radii are both zero");
   }
   const std::string problem = cone_problem(c);
   if (!problem.empty()) fail_value(v, "the " + type + ": " + problem);
@@ -209,12 +203,11 @@ void Reader::read_mesh(const Value& v, const std::string& what) {
   const Value& file_v = *v.find("file");
   const std::string ext = io::extension_lower(rel);
   if (ext != "obj" && ext != "ply" && ext != "off")
-    fail(file_v.loc, "the mesh file " + io::quote(rel) +
-                         " must end in .obj, .ply or .off (any case)");
+    fail(file_v.loc, "the mesh file " + io::quote(rel) + " must end in .obj, .ply or .off (any case)");
   namespace fs = std::filesystem;
   const fs::path p(rel);
-  const std::string path =
-      p.is_absolute() ? rel : (fs::path(*file_.path).parent_path() / p).lexically_normal().string();
+  const std::string path = p.is_absolute() ? rel
+                                           : (fs::path(*file_.path).parent_path() / p).lexically_normal().string();
   const MeshTransform t = mesh_transform(*this, v);
   const uint32_t material = material_key(v, what);
   try {
@@ -222,8 +215,7 @@ void Reader::read_mesh(const Value& v, const std::string& what) {
   } catch (const SceneError& e) {
     // The mesh file's own diagnostics, each pointing back at the scene entry.
     for (const Diagnostic& d : e.diagnostics())
-      sink_.error(d.loc, d.message + " (the mesh of " + what + " at " + v.loc.str() + ")",
-                  d.source_line);
+      sink_.error(d.loc, d.message + " (the mesh of " + what + " at " + v.loc.str() + ")", d.source_line);
   }
 }
 

@@ -68,8 +68,7 @@ uint64_t mesh_memory_estimate(const MeshScan& s) {
 
 // CGAL's reader for `ext` over the bytes in memory. On failure, `said` is what CGAL gave
 // as the reason (an exception's text, what it wrote to std::cerr) on one line, cut short.
-bool read_with_cgal(const io::TextFile& file, const std::string& ext,
-                    std::vector<Kernel::Point_3>& points,
+bool read_with_cgal(const io::TextFile& file, const std::string& ext, std::vector<Kernel::Point_3>& points,
                     std::vector<std::vector<std::size_t>>& faces, std::string& said) {
   bool ok = false;
   {
@@ -79,8 +78,10 @@ bool read_with_cgal(const io::TextFile& file, const std::string& ext,
     const auto np = CGAL::parameters::verbose(true);
     try {
       if (ext == "obj") ok = CGAL::IO::read_OBJ(in, points, faces, np);
-      else if (ext == "off") ok = CGAL::IO::read_OFF(in, points, faces, np);
-      else ok = CGAL::IO::read_PLY(in, points, faces, np);
+      else if (ext == "off")
+        ok = CGAL::IO::read_OFF(in, points, faces, np);
+      else
+        ok = CGAL::IO::read_PLY(in, points, faces, np);
     } catch (const std::exception& e) {
       ok = false;
       said = e.what();
@@ -109,15 +110,14 @@ PolygonSoup read_polygon_soup(const io::TextFile& file, const std::string& ext, 
   std::vector<std::vector<std::size_t>> faces;
   std::string said;
   if (!read_with_cgal(file, ext, points, faces, said))
-    io::fail(where, "CGAL could not read the mesh" +
-                        (said.empty() ? std::string(" (it gave no reason)") : ": " + said));
+    io::fail(where,
+             "CGAL could not read the mesh" + (said.empty() ? std::string(" (it gave no reason)") : ": " + said));
 
   PolygonSoup soup;
   soup.points.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     const Vec3 p{points[i].x(), points[i].y(), points[i].z()};
-    if (!is_finite(p))
-      io::fail(where, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+    if (!is_finite(p)) io::fail(where, "vertex " + std::to_string(i) + " has a non-finite coordinate");
     soup.points.push_back(p);
   }
   for (size_t f = 0; f < faces.size(); ++f) {

@@ -17,7 +17,7 @@ namespace ct {
 struct PolygonSoup {
   std::vector<Vec3> points;
   std::vector<std::vector<std::size_t>> faces;  // indices into points
-  std::vector<int> face_lines;  // line of each face in the file; empty for binary files
+  std::vector<int> face_lines;                  // line of each face in the file; empty for binary files
 };
 
 // Reads the file (already in memory) with CGAL. `ext` is "obj", "ply" or "off". Throws
@@ -43,7 +43,7 @@ struct MeshTransform {
 // number of negative scale factors mirrors the mesh, so faces are reversed to keep their
 // orientation.
 // The file must fit `max_memory` (the run's --max-memory).
-void append_mesh(Scene& scene, const std::string& path, const MeshTransform& transform,
-                 uint32_t material, const SourceLoc& loc, uint64_t max_memory);
+void append_mesh(Scene& scene, const std::string& path, const MeshTransform& transform, uint32_t material,
+                 const SourceLoc& loc, uint64_t max_memory);
 
 }  // namespace ct

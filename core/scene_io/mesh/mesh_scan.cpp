@@ -2,10 +2,10 @@
 // problem; none allocates in proportion to a count it read from the file.
 #include "core/scene_io/mesh/mesh_scan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -58,8 +58,8 @@ class Scanner {
     throw Problem{{{f_.path, t.line, t.col}, std::move(msg), io::line_at(f_.data, t.offset)}};
   }
   [[noreturn]] void fail_end(std::string msg) const {
-    throw Problem{{{f_.path, tok_.end_line(), tok_.end_col()}, std::move(msg),
-                   io::line_at(f_.data, tok_.end_offset())}};
+    throw Problem{
+        {{f_.path, tok_.end_line(), tok_.end_col()}, std::move(msg), io::line_at(f_.data, tok_.end_offset())}};
   }
   // At a header line as a whole (no column).
   [[noreturn]] void fail_line(int line, std::string msg) const {
@@ -72,9 +72,7 @@ class Scanner {
   }
 
   // The next token of the current line (false at the line's end).
-  bool same_line(Token& t) {
-    return tok_.peek(t) && !t.first_on_line && (tok_.skip(), true);
-  }
+  bool same_line(Token& t) { return tok_.peek(t) && !t.first_on_line && (tok_.skip(), true); }
   double number(const Token& t, const std::string& what) {
     double v = 0;
     const io::NumberStatus s = io::parse_double(t.text, v);
@@ -106,7 +104,7 @@ class Scanner {
   void off_faces(long long count, long long vertices, const Token& header);
   void off_binary(const Token& header, size_t data_start);
 
-  bool ply_format();  // true for ASCII; sets big_endian_
+  bool ply_format();    // true for ASCII; sets big_endian_
   size_t ply_header();  // the offset where the data starts
   void ply_element(const Token& start);
   void ply_property(const Token& start);
@@ -114,8 +112,8 @@ class Scanner {
   void ply_check_row_counts(size_t data_start, bool ascii) const;
   void ply_ascii(long long vertices);
   void ply_ascii_value(const Property& p, const Token& t, const std::string& where);
-  void ply_ascii_list(const Property& p, const Token& count, bool face_indices,
-                      long long vertices, const std::string& where);
+  void ply_ascii_list(const Property& p, const Token& count, bool face_indices, long long vertices,
+                      const std::string& where);
   void ply_binary(size_t data_start);
 
   const io::TextFile& f_;
@@ -126,11 +124,12 @@ class Scanner {
 
 // OBJ is line-based: a statement is a keyword and the rest of its line.
 void Scanner::obj() {
-  static const char* kIgnored[] = {
-      "vt", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech",
-      "d_interp", "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg",
-      "step", "bmat", "con", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp",
-      "end", "bsp", "bzp", "cdc", "cdp", "res"};
+  static const char* kIgnored[] = {"vt",        "vp",     "bevel", "lod",      "ctech",  "c_interp",
+                                   "usemap",    "usemtl", "stech", "d_interp", "mtllib", "shadow_obj",
+                                   "trace_obj", "o",      "g",     "s",        "p",      "cstype",
+                                   "deg",       "step",   "bmat",  "con",      "curv",   "curv2",
+                                   "surf",      "parm",   "trim",  "hole",     "scrv",   "sp",
+                                   "end",       "bsp",    "bzp",   "cdc",      "cdp",    "res"};
   ObjCounts counts;
   Token t;
   while (next(t)) {
@@ -151,17 +150,15 @@ void Scanner::obj() {
     }
   }
   if (counts.max_index > counts.vertices)
-    fail(counts.max_tok, "vertex index " + std::to_string(counts.max_index) +
-                             " is out of range: the file has " + std::to_string(counts.vertices) +
-                             " vertices");
+    fail(counts.max_tok, "vertex index " + std::to_string(counts.max_index) + " is out of range: the file has " +
+                             std::to_string(counts.vertices) + " vertices");
   if (size() == 0) fail_at_end_of_file("the mesh file is empty");
   // Each face index was checked against the vertices read: faces imply vertices.
   if (counts.faces == 0)
     fail_at_end_of_file("at end of file: the mesh has no faces" +
-                        (counts.vertices == 0 ? std::string(" and no vertices")
-                         : counts.vertices == 1
-                             ? std::string(", only a vertex")
-                             : ", only " + std::to_string(counts.vertices) + " vertices"));
+                        (counts.vertices == 0   ? std::string(" and no vertices")
+                         : counts.vertices == 1 ? std::string(", only a vertex")
+                                                : ", only " + std::to_string(counts.vertices) + " vertices"));
   vertices_ = static_cast<uint64_t>(counts.vertices);
   faces_ = static_cast<uint64_t>(counts.faces);
 }
@@ -201,8 +198,10 @@ void Scanner::obj_face(const Token& start, ObjCounts& counts) {
     if (i == 0) fail(t, "OBJ vertex indices start at 1; got 0");
     // i < -vertices, not -i > vertices: -i overflows for the most negative index.
     if (i < 0 && i < -counts.vertices)
-      fail(t, "the relative vertex index " + std::to_string(i) + " reaches before the first "
-              "vertex (only " + std::to_string(counts.vertices) + " defined so far)");
+      fail(t, "the relative vertex index " + std::to_string(i) +
+                  " reaches before the first "
+                  "vertex (only " +
+                  std::to_string(counts.vertices) + " defined so far)");
     if (i > counts.max_index) {
       counts.max_index = i;
       counts.max_tok = t;
@@ -250,11 +249,9 @@ void Scanner::off() {
   }
   // Each vertex takes at least "0 0 0\n", each face "3 0 1 2\n": counts the file cannot
   // hold are rejected here, before CGAL sizes its arrays by them.
-  if (nv < 0 || nf < 0 || nv > static_cast<long long>(size() / 6) ||
-      nf > static_cast<long long>(size() / 8))
-    fail(tv, "the header declares " + std::string(tv.text) + " vertices and " +
-                 std::string(tf.text) + " faces, more than a " + std::to_string(size()) +
-                 "-byte file can hold");
+  if (nv < 0 || nf < 0 || nv > static_cast<long long>(size() / 6) || nf > static_cast<long long>(size() / 8))
+    fail(tv, "the header declares " + std::string(tv.text) + " vertices and " + std::string(tf.text) +
+                 " faces, more than a " + std::to_string(size()) + "-byte file can hold");
   off_vertices(nv, 3 * normals + 4 * colors + 2 * texcoords, header);
   off_faces(nf, nv, header);
   if (nv == 0 || nf == 0) fail(tv, "the mesh has no vertices or no faces");
@@ -292,8 +289,8 @@ void Scanner::off_faces(long long count, long long vertices, const Token& header
                " faces (header at line " + std::to_string(header.line) + ")");
     const long long k = integer(t, "vertex count of face " + std::to_string(i));
     face_lines_.push_back(t.line);
-    if (k < 3) fail(t, "face " + std::to_string(i) + " has " + std::to_string(k) +
-                           " vertices; a face needs at least 3");
+    if (k < 3)
+      fail(t, "face " + std::to_string(i) + " has " + std::to_string(k) + " vertices; a face needs at least 3");
     if (k > kMaxPolygonVertices)
       fail(t, "face " + std::to_string(i) + " claims " + std::to_string(k) + " vertices (absurd)");
     corners_ += static_cast<uint64_t>(k);
@@ -304,8 +301,7 @@ void Scanner::off_faces(long long count, long long vertices, const Token& header
                         " vertex indices on its line");
       const long long idx = integer(t, "vertex index of face " + std::to_string(i));
       if (idx < 0 || idx >= vertices)
-        fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." +
-                    std::to_string(vertices - 1));
+        fail(t, "vertex index " + std::to_string(idx) + " is out of range 0.." + std::to_string(vertices - 1));
     }
     int extra = 0;
     while (same_line(t)) {
@@ -330,20 +326,18 @@ void Scanner::off_binary(const Token& header, size_t pos) {
   if (counts[0] <= 0 || counts[1] <= 0 ||
       static_cast<uint64_t>(counts[0]) * 12 + static_cast<uint64_t>(counts[1]) * 16 > remaining)
     fail(header, "the binary OFF header declares " + std::to_string(counts[0]) + " vertices and " +
-              std::to_string(counts[1]) + " faces, more than the " + std::to_string(remaining) +
-              " bytes after it can hold (or none)");
+                     std::to_string(counts[1]) + " faces, more than the " + std::to_string(remaining) +
+                     " bytes after it can hold (or none)");
   vertices_ = static_cast<uint64_t>(counts[0]);
   faces_ = static_cast<uint64_t>(counts[1]);
   corners_ = 3 * faces_;
 }
 
-
 static int ply_type_size(std::string_view t, bool& is_float) {
   is_float = t == "float" || t == "float32" || t == "double" || t == "float64";
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32")
-    return 4;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
   if (t == "double" || t == "float64") return 8;
   return 0;
 }
@@ -355,15 +349,15 @@ void Scanner::ply() {
   const size_t data_start = ply_header();
   ply_check_row_counts(data_start, ascii);
   if (ascii) ply_ascii(static_cast<long long>(vertices_));
-  else ply_binary(data_start);
+  else
+    ply_binary(data_start);
 }
 
 // "ply" and the format line.
 bool Scanner::ply_format() {
   Token t;
   if (!next(t))
-    fail_at_end_of_file(size() == 0 ? "the mesh file is empty: expected 'ply'"
-                                    : "at end of file: expected 'ply'");
+    fail_at_end_of_file(size() == 0 ? "the mesh file is empty: expected 'ply'" : "at end of file: expected 'ply'");
   if (t.text != "ply") fail(t, "a PLY file starts with 'ply', got " + io::quote(t.text));
   if (!next(t) || t.text != "format") fail(t, "expected the 'format' line after 'ply'");
   Token fmt;
@@ -371,8 +365,8 @@ bool Scanner::ply_format() {
   const bool ascii = fmt.text == "ascii";
   big_endian_ = fmt.text == "binary_big_endian";
   if (!ascii && !big_endian_ && fmt.text != "binary_little_endian")
-    fail(fmt, "unknown PLY format " + io::quote(fmt.text) +
-                  "; expected ascii, binary_little_endian or binary_big_endian");
+    fail(fmt,
+         "unknown PLY format " + io::quote(fmt.text) + "; expected ascii, binary_little_endian or binary_big_endian");
   skip_line();
   return ascii;
 }
@@ -391,8 +385,7 @@ size_t Scanner::ply_header() {
     } else if (t.text == "end_header") {
       break;
     } else {
-      fail(t, "unknown PLY header line " + io::quote(t.text) +
-                  "; expected comment, element, property or end_header");
+      fail(t, "unknown PLY header line " + io::quote(t.text) + "; expected comment, element, property or end_header");
     }
   }
   vertices_ = static_cast<uint64_t>(ply_vertex_count(t));
@@ -440,8 +433,8 @@ void Scanner::ply_property(const Token& start) {
   // makes it dereference a null pointer).
   if (elements_.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z") &&
       (p.count_size || !p.is_float))
-    fail(name, "vertex coordinate '" + p.name + "' must be a float or a double property, got " +
-                   io::quote(type.text));
+    fail(name,
+         "vertex coordinate '" + p.name + "' must be a float or a double property, got " + io::quote(type.text));
   elements_.back().props.push_back(std::move(p));
   skip_line();
 }
@@ -504,15 +497,16 @@ void Scanner::ply_ascii_value(const Property& p, const Token& t, const std::stri
 }
 
 // A list's items after its count; a face's vertex indices are checked against the vertices.
-void Scanner::ply_ascii_list(const Property& p, const Token& count, bool face_indices,
-                             long long vertices, const std::string& where) {
+void Scanner::ply_ascii_list(const Property& p, const Token& count, bool face_indices, long long vertices,
+                             const std::string& where) {
   const long long k = integer(count, "list count of " + p.name + " in " + where);
   if (k < 0 || k > kMaxPolygonVertices) fail(count, "absurd list count " + std::to_string(k) + " in " + where);
   if (face_indices && k < 3) fail(count, "a face needs at least 3 vertices, got " + std::to_string(k));
   if (face_indices) corners_ += static_cast<uint64_t>(k);
   Token t;
   for (long long j = 0; j < k; ++j) {
-    if (!next(t)) fail_end("the file ends in " + where + ": expected item " + std::to_string(j + 1) + " of " + p.name);
+    if (!next(t))
+      fail_end("the file ends in " + where + ": expected item " + std::to_string(j + 1) + " of " + p.name);
     if (face_indices) {
       const long long idx = integer(t, "vertex index in " + where);
       if (idx < 0 || idx >= vertices)
@@ -554,9 +548,9 @@ void Scanner::ply_binary(size_t pos) {
   for (const Element& e : elements_) {
     for (long long r = 0; r < e.count; ++r) {
       auto where = [&](const Property& p) {
-        return "element '" + e.name + "' row " + std::to_string(r + 1) + " of " +
-               std::to_string(e.count) + " (binary data at byte " + std::to_string(pos) +
-               "; the line shown declares property '" + p.name + "')";
+        return "element '" + e.name + "' row " + std::to_string(r + 1) + " of " + std::to_string(e.count) +
+               " (binary data at byte " + std::to_string(pos) + "; the line shown declares property '" + p.name +
+               "')";
       };
       for (const Property& p : e.props) {
         if (!p.count_size) {
@@ -570,8 +564,7 @@ void Scanner::ply_binary(size_t pos) {
         }
         if (n - pos < static_cast<size_t>(p.count_size)) fail(p.declared, "the file ends in " + where(p));
         const double k = read_count(d + pos, p.count_size, p.count_is_float, big);
-        if (!(k >= 0 && k <= kMaxPolygonVertices))
-          fail(p.declared, "absurd list count in " + where(p));
+        if (!(k >= 0 && k <= kMaxPolygonVertices)) fail(p.declared, "absurd list count in " + where(p));
         pos += static_cast<size_t>(p.count_size);
         if (e.name == "face") corners_ += static_cast<uint64_t>(k);
         const size_t bytes = static_cast<size_t>(k) * static_cast<size_t>(p.size);
@@ -589,8 +582,10 @@ MeshScan scan_mesh_file(const io::TextFile& file, const std::string& ext) {
   MeshScan result;
   try {
     if (ext == "obj") s.obj();
-    else if (ext == "off") s.off();
-    else s.ply();
+    else if (ext == "off")
+      s.off();
+    else
+      s.ply();
   } catch (const Problem& p) {
     result.problem = p.diag;
   }

@@ -31,8 +31,7 @@ std::vector<Vec3> transformed_points(const PolygonSoup& soup, const MeshTransfor
   std::vector<Vec3> pts(soup.points.size());
   for (size_t i = 0; i < pts.size(); ++i) pts[i] = t.apply(soup.points[i]);
   for (const Vec3& p : pts)
-    if (!is_finite(p))
-      io::fail({file.path, 0, 0}, "the transform makes a vertex coordinate overflow");
+    if (!is_finite(p)) io::fail({file.path, 0, 0}, "the transform makes a vertex coordinate overflow");
   return pts;
 }
 
@@ -57,13 +56,12 @@ void report_faces(Scene& scene, const io::TextFile& file, const PolygonSoup& sou
                              " degenerate (zero-area) face" + (n.dropped > 1 ? "s" : "") +
                              " of the mesh (this is the first)");
   if (n.split)
-    scene.warnings.push_back(where(n.first_split) + ": split " + std::to_string(n.split) +
-                             " non-planar face" + (n.split > 1 ? "s" : "") +
-                             " of the mesh into triangles (this is the first" +
-                             (n.fallback ? "; " + std::to_string(n.fallback) +
-                                               " needed a fan: self-intersecting or very large"
-                                         : std::string()) +
-                             ")");
+    scene.warnings.push_back(
+        where(n.first_split) + ": split " + std::to_string(n.split) + " non-planar face" + (n.split > 1 ? "s" : "") +
+        " of the mesh into triangles (this is the first" +
+        (n.fallback ? "; " + std::to_string(n.fallback) + " needed a fan: self-intersecting or very large"
+                    : std::string()) +
+        ")");
   if (n.kept == 0 && soup.face_lines.empty())
     io::fail({file.path, 0, 0}, "every face of the mesh is degenerate (zero area)");
   if (n.kept == 0)
@@ -74,12 +72,13 @@ void report_faces(Scene& scene, const io::TextFile& file, const PolygonSoup& sou
 
 }  // namespace
 
-void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t,
-                 uint32_t material, const SourceLoc& loc, uint64_t max_memory) {
+void append_mesh(Scene& scene, const std::string& path, const MeshTransform& t, uint32_t material,
+                 const SourceLoc& loc, uint64_t max_memory) {
   scene.mesh_files.push_back(path);
   const io::TextFile file = io::read_text_file(path, max_memory);
   const uint64_t used = scene.memory_bytes() + file.data.capacity();
-  const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path), max_memory > used ? max_memory - used : 0);
+  const PolygonSoup soup = read_polygon_soup(file, io::extension_lower(path),
+                                             max_memory > used ? max_memory - used : 0);
   const std::vector<Vec3> pts = transformed_points(soup, t, file);
   const bool mirrored = ((t.scale.x < 0) != (t.scale.y < 0)) != (t.scale.z < 0);
 

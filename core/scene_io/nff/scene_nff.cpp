@@ -33,8 +33,7 @@ struct Field {
   long long vertex = -1, count = 0;
   std::string str() const {
     if (vertex < 0) return name;
-    return std::string(name) + " of vertex " + std::to_string(vertex + 1) + " of " +
-           std::to_string(count);
+    return std::string(name) + " of vertex " + std::to_string(vertex + 1) + " of " + std::to_string(count);
   }
 };
 
@@ -64,8 +63,7 @@ class NffReader {
   }
   // "sphere (s): ", or "polygon (p) started at line 12: " when the error is on a later line.
   static std::string prefix(const Entity& e, const Token& at) {
-    return std::string(e.noun) +
-           (at.line == e.line ? std::string() : " started at line " + std::to_string(e.line)) +
+    return std::string(e.noun) + (at.line == e.line ? std::string() : " started at line " + std::to_string(e.line)) +
            ": ";
   }
 
@@ -111,8 +109,7 @@ double NffReader::number(const Entity& e, const Field& f) {
   double v = 0;
   const io::NumberStatus s = io::parse_double(t.text, v);
   if (s != io::NumberStatus::ok)
-    error_at(t, prefix(e, t) + "expected a number for the " + f.str() + ", " +
-                    io::describe_bad_number(t.text, s));
+    error_at(t, prefix(e, t) + "expected a number for the " + f.str() + ", " + io::describe_bad_number(t.text, s));
   tok_.skip();
   return v;
 }
@@ -129,8 +126,7 @@ long long NffReader::integer(const Entity& e, const Field& f) {
   long long v = 0;
   const io::NumberStatus s = io::parse_int64(t.text, v);
   if (s != io::NumberStatus::ok)
-    error_at(t, prefix(e, t) + "expected an integer for the " + f.str() + ", " +
-                    io::describe_bad_number(t.text, s));
+    error_at(t, prefix(e, t) + "expected an integer for the " + f.str() + ", " + io::describe_bad_number(t.text, s));
   tok_.skip();
   return v;
 }
@@ -147,8 +143,7 @@ void NffReader::keyword(const Entity& e, const char* word, const char* meaning) 
 
 void NffReader::read_view(const Token& start) {
   const Entity e{"view (v)", start.line};
-  if (view_line_)
-    error_at(start, "a second view (v); the first is at line " + std::to_string(view_line_));
+  if (view_line_) error_at(start, "a second view (v); the first is at line " + std::to_string(view_line_));
   if (first_object_line_)
     error_at(start, "the view (v) must come before any object (the first object is at line " +
                         std::to_string(first_object_line_) + ")");
@@ -177,11 +172,11 @@ void NffReader::read_view(const Token& start) {
   tok_.peek(h_tok);
   const long long h = integer(e, {"resolution height"});
   if (!(c.fov_deg > 0 && c.fov_deg < 180))
-    error_at(angle_tok, prefix(e, angle_tok) + "the view angle must be in (0, 180) degrees, got " +
-                            io::quote(angle_tok.text));
+    error_at(angle_tok,
+             prefix(e, angle_tok) + "the view angle must be in (0, 180) degrees, got " + io::quote(angle_tok.text));
   if (c.hither < 0)
-    error_at(hither_tok, prefix(e, hither_tok) + "the hither distance must be >= 0, got " +
-                             io::quote(hither_tok.text));
+    error_at(hither_tok,
+             prefix(e, hither_tok) + "the hither distance must be >= 0, got " + io::quote(hither_tok.text));
   const std::string sides = "1.." + std::to_string(kMaxImageSide) + ", got ";
   if (w < 1 || w > kMaxImageSide)
     error_at(w_tok, prefix(e, w_tok) + "the resolution width must be " + sides + io::quote(w_tok.text));
@@ -239,9 +234,8 @@ void NffReader::read_material(const Token& start) {
   // Consecutive identical f lines (rings.nff has 841) share one material.
   if (current_material_ >= 0) {
     const Material& p = scene_.materials[static_cast<size_t>(current_material_)];
-    if (p.color.x == m.color.x && p.color.y == m.color.y && p.color.z == m.color.z &&
-        p.kd == m.kd && p.ks == m.ks && p.shine == m.shine &&
-        p.transmittance == m.transmittance && p.ior == m.ior)
+    if (p.color.x == m.color.x && p.color.y == m.color.y && p.color.z == m.color.z && p.kd == m.kd && p.ks == m.ks &&
+        p.shine == m.shine && p.transmittance == m.transmittance && p.ior == m.ior)
       return;
   }
   m.name = "f at line " + std::to_string(start.line);
@@ -250,8 +244,7 @@ void NffReader::read_material(const Token& start) {
 }
 
 void NffReader::begin_object(const Token& start) {
-  if (!view_line_)
-    error_at(start, "an object before the view (v); the NFF spec requires the view first");
+  if (!view_line_) error_at(start, "an object before the view (v); the NFF spec requires the view first");
   if (!first_object_line_) first_object_line_ = start.line;
   if (current_material_ < 0) {
     Material m;  // objects before any f: white, Kd = 1
@@ -288,8 +281,8 @@ void NffReader::read_cone(const Token& start) {
   c.apex_radius = number(e, {"apex radius"});
   const std::string problem = cone_problem(c);
   if (!problem.empty()) error_at(start, prefix(e, start) + problem);
-  append_tessellated_cone(scene_, c, options_.cylinder_segments,
-                          static_cast<uint32_t>(current_material_), loc(start));
+  append_tessellated_cone(scene_, c, options_.cylinder_segments, static_cast<uint32_t>(current_material_),
+                          loc(start));
 }
 
 void NffReader::read_polygon(const Token& start, bool patch) {
@@ -299,8 +292,8 @@ void NffReader::read_polygon(const Token& start, bool patch) {
   tok_.peek(count_tok);
   const long long n = integer(e, {"vertex count"});
   if (n < 3)
-    error_at(count_tok, prefix(e, count_tok) + "a polygon needs at least 3 vertices, got " +
-                            io::quote(count_tok.text));
+    error_at(count_tok,
+             prefix(e, count_tok) + "a polygon needs at least 3 vertices, got " + io::quote(count_tok.text));
   if (n > kMaxPolygonVertices)
     error_at(count_tok, prefix(e, count_tok) + "the vertex count " + io::quote(count_tok.text) +
                             " is absurd (the limit is " + std::to_string(kMaxPolygonVertices) + ")");
@@ -318,8 +311,7 @@ void NffReader::read_polygon(const Token& start, bool patch) {
   }
   if (fate == PolygonFate::drop_degenerate) {
     if (degenerate_dropped_++ < kDegenerateWarningsShown)
-      scene_.warnings.push_back(loc(start).str() + ": dropped a degenerate " + e.noun +
-                                " (zero area)");
+      scene_.warnings.push_back(loc(start).str() + ": dropped a degenerate " + e.noun + " (zero area)");
     scene_.vertices.resize(first);
     if (has_patch_normals_) scene_.normals.resize(first);
     return;
@@ -351,8 +343,7 @@ void NffReader::read_polygon_vertices(const Entity& e, long long n, bool patch) 
         nv.z = number(e, {"normal z", i, n});
         const double len = length(nv);
         if (!(len > 0) || !std::isfinite(len))
-          error_at(nt, prefix(e, nt) + "the normal of vertex " + std::to_string(i + 1) +
-                           " is zero or overflows");
+          error_at(nt, prefix(e, nt) + "the normal of vertex " + std::to_string(i + 1) + " is zero or overflows");
         scene_.normals.push_back(nv / len);
       } else if (has_patch_normals_) {
         scene_.normals.push_back(Vec3{});
@@ -368,7 +359,8 @@ void NffReader::read_polygon_vertices(const Entity& e, long long n, bool patch) 
 void NffReader::split_polygon(const Token& start, const Entity& e, size_t first, bool patch) {
   const std::vector<Vec3> pts(scene_.vertices.begin() + static_cast<std::ptrdiff_t>(first), scene_.vertices.end());
   std::vector<Vec3> normals;
-  if (has_patch_normals_) normals.assign(scene_.normals.begin() + static_cast<std::ptrdiff_t>(first), scene_.normals.end());
+  if (has_patch_normals_)
+    normals.assign(scene_.normals.begin() + static_cast<std::ptrdiff_t>(first), scene_.normals.end());
   if (nonplanar_split_++ < kDegenerateWarningsShown)
     scene_.warnings.push_back(loc(start).str() + ": split a non-planar " + e.noun + " (a vertex " +
                               std::to_string(polygon_relative_nonplanarity(pts.data(), pts.size())) +
@@ -395,8 +387,7 @@ void NffReader::split_polygon(const Token& start, const Entity& e, size_t first,
 }
 
 static bool is_entity_name(std::string_view w) {
-  return w == "v" || w == "b" || w == "l" || w == "f" || w == "c" || w == "s" || w == "p" ||
-         w == "pp";
+  return w == "v" || w == "b" || w == "l" || w == "f" || w == "c" || w == "s" || w == "p" || w == "pp";
 }
 
 // Skips to where reading can resume: the next line that starts with an entity name, or,
@@ -406,9 +397,8 @@ void NffReader::resync(bool after_unknown) {
   Token t;
   double unused = 0;
   while (tok_.peek(t)) {
-    if (t.first_on_line &&
-        (is_entity_name(t.text) ||
-         (!after_unknown && io::parse_double(t.text, unused) == io::NumberStatus::not_a_number)))
+    if (t.first_on_line && (is_entity_name(t.text) ||
+                            (!after_unknown && io::parse_double(t.text, unused) == io::NumberStatus::not_a_number)))
       return;
     tok_.skip();
   }
@@ -424,13 +414,20 @@ Scene NffReader::read() {
     try {
       const std::string_view w = t.text;
       if (w == "s") read_sphere(t);
-      else if (w == "p") read_polygon(t, false);
-      else if (w == "pp") read_polygon(t, true);
-      else if (w == "c") read_cone(t);
-      else if (w == "f") read_material(t);
-      else if (w == "l") read_light(t);
-      else if (w == "v") read_view(t);
-      else if (w == "b") read_background(t);
+      else if (w == "p")
+        read_polygon(t, false);
+      else if (w == "pp")
+        read_polygon(t, true);
+      else if (w == "c")
+        read_cone(t);
+      else if (w == "f")
+        read_material(t);
+      else if (w == "l")
+        read_light(t);
+      else if (w == "v")
+        read_view(t);
+      else if (w == "b")
+        read_background(t);
       else {
         unknown = true;
         error_at(t, "unknown NFF entity " + io::quote(w) + "; expected one of " + kEntityList);
@@ -445,10 +442,11 @@ Scene NffReader::read() {
   // when the file has no object either (each object reports the missing view itself).
   if (!any_entity || (!view_line_ && !sink_.any())) {
     const SourceLoc end = io::end_of_file(file_);
-    const std::string problem =
-        any_entity ? "at end of file: no view (v) in the file; NFF requires one before the objects"
-        : file_.data.empty() ? "the file is empty: expected NFF entities"
-                             : "at end of file: the file has only comments: expected NFF entities";
+    const std::string problem = any_entity
+                                    ? "at end of file: no view (v) in the file; NFF requires one before the objects"
+                                : file_.data.empty()
+                                    ? "the file is empty: expected NFF entities"
+                                    : "at end of file: the file has only comments: expected NFF entities";
     sink_.error(end, problem, io::line_number_text(file_.data, end.line, end.col));
   }
   sink_.throw_if_any();
@@ -458,20 +456,18 @@ Scene NffReader::read() {
 Scene NffReader::finish() {
   if (degenerate_dropped_ > kDegenerateWarningsShown)
     scene_.warnings.push_back(*file_.path + ": dropped " + std::to_string(degenerate_dropped_) +
-                              " degenerate polygons in all (the first " +
-                              std::to_string(kDegenerateWarningsShown) + " are listed above)");
+                              " degenerate polygons in all (the first " + std::to_string(kDegenerateWarningsShown) +
+                              " are listed above)");
   if (nonplanar_split_ > kDegenerateWarningsShown)
     scene_.warnings.push_back(*file_.path + ": split " + std::to_string(nonplanar_split_) +
                               " non-planar polygons into triangles in all (the first " +
                               std::to_string(kDegenerateWarningsShown) + " are listed above)");
-  if (scene_.lights.empty())
-    scene_.warnings.push_back(*file_.path + ": the scene has no lights (l)");
+  if (scene_.lights.empty()) scene_.warnings.push_back(*file_.path + ": the scene has no lights (l)");
   // The spec leaves light intensity open; the SPD programs' convention is 1/sqrt(n) each.
   const double k = scene_.lights.empty() ? 1 : 1 / std::sqrt(double(scene_.lights.size()));
   for (Light& l : scene_.lights) l.color = l.color * k;
   if (has_patch_normals_) scene_.normals.resize(scene_.vertices.size());
-  if (scene_.prim_count() == 0)
-    scene_.warnings.push_back(*file_.path + ": the scene has no objects");
+  if (scene_.prim_count() == 0) scene_.warnings.push_back(*file_.path + ": the scene has no objects");
   scene_.finalize();
   return std::move(scene_);
 }

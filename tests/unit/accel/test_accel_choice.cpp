@@ -6,8 +6,8 @@
 #include <string>
 
 #include "accel/accel.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "accel/accel.h"
-#include "tests/unit/shading/row_traces.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
+#include "tests/unit/shading/row_traces.h"
 
 namespace ct {
 namespace {
@@ -67,7 +67,8 @@ void expect_same_as_brute(const Scene& scene, int res, const char* name) {
     for (int y = 0; y < res; ++y)
       for (int x = 0; x < res; ++x)
         for (int c = 0; c < 4; ++c)
-          ASSERT_EQ(img_whole.film.pixel(x, y)[c], img.film.pixel(x, y)[c]) << name << " depth first at " << x << "," << y;
+          ASSERT_EQ(img_whole.film.pixel(x, y)[c], img.film.pixel(x, y)[c])
+              << name << " depth first at " << x << "," << y;
   }
 }
 
@@ -105,10 +106,12 @@ void expect_packets_match_single_cones(const Scene& scene, int res, const char* 
   EXPECT_GT(lists, res * res / 10) << name;
   RenderOptions single = o;
   single.packets = false;
-  const RenderResult a = render_pixels({scene, *accel, o}, nullptr), b = render_pixels({scene, *accel, single}, nullptr);
+  const RenderResult a = render_pixels({scene, *accel, o}, nullptr),
+                     b = render_pixels({scene, *accel, single}, nullptr);
   for (int y = 0; y < res; ++y)
     for (int x = 0; x < res; ++x)
-      for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name << " " << x << "," << y;
+      for (int c = 0; c < 4; ++c)
+        ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name << " " << x << "," << y;
 }
 
 class SpdScenes : public ::testing::TestWithParam<const char*> {};
@@ -126,8 +129,8 @@ TEST_P(SpdScenes, EmbreeStrategiesMatchBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, SpdScenes,
-                         ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree",
-                                           "balls-1", "balls-2"));
+                         ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "balls-1",
+                                           "balls-2"));
 
 TEST(RandomScenes, EmbreeStrategiesMatchBruteForce) {
   std::mt19937_64 rng(2024);
@@ -194,7 +197,8 @@ TEST_P(DepthFirst, SameImageWithMergesAndRepeats) {
     const RenderResult a = render_pixels({s, *accel, o}, nullptr), b = render_pixels({s, *accel, whole}, nullptr);
     for (int y = 0; y < 64; ++y)
       for (int x = 0; x < 64; ++x)
-        for (int c = 0; c < 4; ++c) ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name_of(k) << " " << x << "," << y;
+        for (int c = 0; c < 4; ++c)
+          ASSERT_EQ(a.film.pixel(x, y)[c], b.film.pixel(x, y)[c]) << name_of(k) << " " << x << "," << y;
     EXPECT_GT(a.counters.merged_hits, 100u) << name_of(k);
     // The hit lists themselves, pixel by pixel, each row one run (so that each cone but the
     // first of a row is predicted from its left neighbour).

@@ -98,7 +98,8 @@ TEST(FatPrism, ReachesLittleBeyondAFlatTriangle) {
     const double rho = length(t[1] - t[0]) * std::exp(std::log(1e-6) + std::log(1e6) * u01(rng));
     FatPrism prism;
     ASSERT_TRUE(make_fat_prism(t, n, rho, &prism));
-    for (const Vec3& corner : prism.points) worst = std::max(worst, distance_to_triangle(corner, t[0], t[1], t[2]) / rho);
+    for (const Vec3& corner : prism.points)
+      worst = std::max(worst, distance_to_triangle(corner, t[0], t[1], t[2]) / rho);
   }
   // In the plane a corner is at most 2 rho out (a mitre up to 120 degrees, else two tangent
   // corners at most 1.42 rho out), and the caps are rho off the plane: sqrt(5) = 2.24.
@@ -124,7 +125,8 @@ TEST(FatPrism, QuadsCloseUp) {
         ++edges[{std::min(a, b), std::max(a, b)}];
       }
     }
-    for (const auto& [edge, count] : edges) ASSERT_EQ(count, 2) << "trial " << trial << " edge " << edge.first << "-" << edge.second;
+    for (const auto& [edge, count] : edges)
+      ASSERT_EQ(count, 2) << "trial " << trial << " edge " << edge.first << "-" << edge.second;
   }
 }
 
@@ -177,7 +179,8 @@ TEST(FatPrism, FacingQuadsCatchEveryRayFromTheEye) {
       for (size_t i = 0; i < w.size(); ++i) target += prism.points[i] * (w[i] / sum);
       bool crossed = false;
       for (size_t f = 0; f < q.size() && !crossed; f += 4) {
-        const Vec3 c[4] = {prism.points[q[f]], prism.points[q[f + 1]], prism.points[q[f + 2]], prism.points[q[f + 3]]};
+        const Vec3 c[4] = {prism.points[q[f]], prism.points[q[f + 1]], prism.points[q[f + 2]],
+                           prism.points[q[f + 3]]};
         crossed = segment_crosses_quad(eye, target, c);
       }
       ASSERT_TRUE(crossed) << "trial " << trial << " ray " << k << (trial % 3 == 0 ? " (box)" : "");

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "accel/warnock.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/cone_renderer.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
@@ -52,7 +52,8 @@ void expect_warnock_equals_per_pixel(const Scene& scene, int res, AccelKind kind
         renderer.render_run({y, x, x + 1, false, false, &b.candidates}, scratch, c2, &got, &t2);
         const PixelHits h1 = hits_of(t1), h2 = hits_of(t2);
         bool same = h1.prims == h2.prims;
-        for (size_t i = 0; same && i < h1.coverage.size(); ++i) same = std::fabs(h1.coverage[i] - h2.coverage[i]) <= 1e-12;
+        for (size_t i = 0; same && i < h1.coverage.size(); ++i)
+          same = std::fabs(h1.coverage[i] - h2.coverage[i]) <= 1e-12;
         const double d = std::max({std::fabs(ref.rgb.x - got.rgb.x), std::fabs(ref.rgb.y - got.rgb.y),
                                    std::fabs(ref.rgb.z - got.rgb.z), std::fabs(ref.alpha - got.alpha)});
         std::lock_guard<std::mutex> lock(m);

@@ -99,8 +99,9 @@ TEST(PlaneGroups, CurvedTessellationsHaveNoGroupsAndFlatOnesShareOne) {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const double z = -1.0 - material;
-        test::add_polygon(s, {{i + 0.0, j + 0.0, z}, {i + 1.0, j + 0.0, z}, {i + 1.0, j + 1.0, z}, {i + 0.0, j + 1.0, z}},
-                          material);
+        test::add_polygon(
+            s, {{i + 0.0, j + 0.0, z}, {i + 1.0, j + 0.0, z}, {i + 1.0, j + 1.0, z}, {i + 0.0, j + 1.0, z}},
+            material);
       }
   test::add_polygon(s, {{0, 0, 7}, {1, 0, 7}, {1, 1, 7}}, 0);
   s.finalize();

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <random>
 
-#include "tests/unit/scene_builders.h"
 #include "shading/composite.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "core/plane_groups.h"
 #include "core/scene_io/tessellate.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/list_end.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "accel/accel.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
@@ -72,8 +72,8 @@ TEST(RenderAlpha, AbuttingTrianglesHaveNoCracks) {
   RenderOptions scalar = small(32);
   scalar.composite = CompositeMethod::scalar;
   const AlphaError paper = alpha_error(s, scalar);
-  std::printf("abutting triangles: mask %.5f (max %.5f), scalar %.5f (max %.5f)\n", mask.mean, mask.max,
-              paper.mean, paper.max);
+  std::printf("abutting triangles: mask %.5f (max %.5f), scalar %.5f (max %.5f)\n", mask.mean, mask.max, paper.mean,
+              paper.max);
   EXPECT_LE(mask.mean, 0.01);
   EXPECT_GT(paper.mean, mask.mean);  // the paper's scalar compositing leaks at shared edges
 }

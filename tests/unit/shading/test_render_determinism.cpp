@@ -5,8 +5,8 @@
 #include <cstring>
 
 #include "accel/accel.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {

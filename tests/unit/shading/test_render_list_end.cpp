@@ -13,9 +13,9 @@
 
 #include "accel/accel.h"
 #include "core/scene_io/tessellate.h"
-#include "tests/unit/shading/row_traces.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
+#include "tests/unit/shading/row_traces.h"
 
 namespace ct {
 namespace {
@@ -37,7 +37,8 @@ Scene mixed_scene() {
     ConeSpec c;
     c.base = {2.5 * u(rng), 2.5 * u(rng), 1.5 * u(rng)};
     c.apex = c.base + normalize(Vec3{u(rng), u(rng), 0.5 * u(rng)}) * (2.0 + u(rng));
-    c.base_radius = k < 4 ? 0.8 + 0.2 * u(rng) : 0.1 + 0.15 * (u(rng) + 1);  // a few thick: spheres between their facets
+    c.base_radius = k < 4 ? 0.8 + 0.2 * u(rng)
+                          : 0.1 + 0.15 * (u(rng) + 1);  // a few thick: spheres between their facets
     c.apex_radius = c.base_radius;
     append_tessellated_cone(s, c, 16, 0, SourceLoc{});
   }
@@ -115,7 +116,7 @@ void expect_same_lists(const Scene& s, int res, const Config& c, const std::stri
 // `few`: three of the six settings, for a scene whose cones hold many hits (slow to test
 // every candidate of, under the sanitizers most of all).
 void check_scene(const Scene& s, int res, const std::string& name, bool few = false) {
-  const Config configs[] = {{1, CompositeMethod::mask, true},  {8, CompositeMethod::mask, true},
+  const Config configs[] = {{1, CompositeMethod::mask, true},    {8, CompositeMethod::mask, true},
                             {4, CompositeMethod::scalar, false}, {3, CompositeMethod::mask, true},
                             {2, CompositeMethod::scalar, true},  {1, CompositeMethod::mask, false}};
   for (const Config& c : few ? std::span(configs, 3) : std::span(configs)) {
@@ -124,7 +125,8 @@ void check_scene(const Scene& s, int res, const std::string& name, bool few = fa
     uint64_t skipped = 0;
     expect_same_lists(s, res, c, what, &skipped);
     if (::testing::Test::HasFatalFailure()) return;
-    std::printf("%s: %llu candidates skipped behind the list's end\n", what.c_str(), static_cast<unsigned long long>(skipped));
+    std::printf("%s: %llu candidates skipped behind the list's end\n", what.c_str(),
+                static_cast<unsigned long long>(skipped));
     if (c.k == 1) {
       EXPECT_GT(skipped, 0u) << what << ": the skip must be exercised";
     }

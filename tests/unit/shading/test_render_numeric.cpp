@@ -10,8 +10,8 @@
 
 #include "accel/accel.h"
 #include "core/scene_io/scene_ranges.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
@@ -84,8 +84,8 @@ TEST(RenderNumeric, CameraInsideAHugeSphereIsFiniteAndConeAgreesWithRay) {
     for (AccelKind kind : kAccels) {
       for (const RenderOptions& o : {cone, ray}) {
         const RenderResult r = render_with(s, kind, o);
-        SCOPED_TRACE(std::string(name_of(kind)) + (o.mode == RenderMode::ray ? " ray" : " cone") +
-                     " radius " + std::to_string(radius));
+        SCOPED_TRACE(std::string(name_of(kind)) + (o.mode == RenderMode::ray ? " ray" : " cone") + " radius " +
+                     std::to_string(radius));
         EXPECT_EQ(non_finite_values(r.film), 0);
         const RenderResult& ref = o.mode == RenderMode::ray ? ref_ray : ref_cone;
         EXPECT_EQ(image_channels(r.film), image_channels(ref.film)) << "differs from brute force";

@@ -12,8 +12,8 @@
 
 #include "accel/accel.h"
 #include "core/scene_io/tessellate.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
@@ -73,7 +73,8 @@ TEST(RenderSurfaceMerge, CylindersAsCloseToTheReferenceAsTheirFacets) {
   EXPECT_LE(em, 1.15 * ef + 1e-4);
   // Neither is exact (the bundle's overlaps are composited from 64-sample masks), but the
   // merged image's brightness must be as close to the reference as the facets' is.
-  EXPECT_LE(std::fabs(mean_rgb(m.film) - mean_rgb(r.film)), 1.2 * std::fabs(mean_rgb(f.film) - mean_rgb(r.film)) + 0.002);
+  EXPECT_LE(std::fabs(mean_rgb(m.film) - mean_rgb(r.film)),
+            1.2 * std::fabs(mean_rgb(f.film) - mean_rgb(r.film)) + 0.002);
 }
 
 }  // namespace

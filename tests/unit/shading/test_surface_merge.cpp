@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "core/geometry/cone_hit.h"
-#include "core/plane_groups.h"
 #include "core/geometry/ray_intersect.h"
 #include "core/geometry/surface_visibility.h"
+#include "core/plane_groups.h"
 #include "core/scene_io/tessellate.h"
-#include "tests/unit/scene_builders.h"
 #include "shading/composite.h"
+#include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
@@ -208,8 +208,11 @@ TEST(SurfaceVisibility, HiddenBackFacetsAreBehindTheirOwnFront) {
     // Apexes: along the axis beyond either end (looking in), or anywhere around.
     Vec3 eye;
     const Vec3 axis = normalize(c.apex - c.base);
-    if (trial % 3 == 0) eye = (trial % 2 ? c.apex : c.base) + axis * ((trial % 2 ? 1 : -1) * (0.5 + 3 * u01(rng))) + Vec3{u(rng), u(rng), u(rng)} * 0.3;
-    else eye = mid + normalize(Vec3{u(rng), u(rng), u(rng)}) * (1.5 + 20 * u01(rng));
+    if (trial % 3 == 0)
+      eye = (trial % 2 ? c.apex : c.base) + axis * ((trial % 2 ? 1 : -1) * (0.5 + 3 * u01(rng))) +
+            Vec3{u(rng), u(rng), u(rng)} * 0.3;
+    else
+      eye = mid + normalize(Vec3{u(rng), u(rng), u(rng)}) * (1.5 + 20 * u01(rng));
     for (int k = 0; k < 20; ++k) {
       const double tan_a = std::exp(std::log(1e-4) + std::log(1e4) * u01(rng)) * 0.3;
       const Vec3 aim = mid + Vec3{u(rng), u(rng), u(rng)} * 0.8;
@@ -251,7 +254,8 @@ TEST(SurfaceVisibility, HiddenBackFacetsAreBehindTheirOwnFront) {
       }
     }
   }
-  std::printf("hidden_by_own_front: %d hidden facets, %d rays checked, %d rays seeing a back facet\n", hidden, checked_rays, looked_in);
+  std::printf("hidden_by_own_front: %d hidden facets, %d rays checked, %d rays seeing a back facet\n", hidden,
+              checked_rays, looked_in);
   EXPECT_GT(hidden, 5000);
   EXPECT_GT(checked_rays, 20000);
   EXPECT_GT(looked_in, 200);

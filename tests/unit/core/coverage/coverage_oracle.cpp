@@ -19,9 +19,7 @@ struct V3 {
 };
 V3 sub(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 Real dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(const V3& a, const V3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 V3 lift(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // Frame coordinates, in long double, of a world point relative to the apex.
@@ -293,7 +291,8 @@ Result polygon(const ConeFrame& cone, const Vec3* vertices, int n, Real toleranc
           const Real t = f1 / (f1 - f2);
           const Real rn = r1 + t * (r2 - r1), zn = z1 + t * (z2 - z1);
           if (f1 < 0) r1 = rn, z1 = zn;
-          else r2 = rn, z2 = zn;
+          else
+            r2 = rn, z2 = zn;
         }
         return true;
       };
@@ -397,8 +396,10 @@ bool polygon_hit(const ConeFrame& cone, const Vec3* vertices, int n, Real px, Re
   const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
   auto uv = [&](const V3& p, Real& a, Real& b) {
     if (drop == 0) a = p.y, b = p.z;
-    else if (drop == 1) a = p.z, b = p.x;
-    else a = p.x, b = p.y;
+    else if (drop == 1)
+      a = p.z, b = p.x;
+    else
+      a = p.x, b = p.y;
   };
   Real hu, hv;
   uv(H, hu, hv);
@@ -415,8 +416,7 @@ bool polygon_hit(const ConeFrame& cone, const Vec3* vertices, int n, Real px, Re
   return inside;
 }
 
-double monte_carlo(const ConeFrame& cone, const std::function<bool(Real, Real)>& hit, int n,
-                   uint64_t seed) {
+double monte_carlo(const ConeFrame& cone, const std::function<bool(Real, Real)>& hit, int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const Cap cap(cone);

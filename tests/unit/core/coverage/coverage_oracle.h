@@ -43,8 +43,7 @@ bool polygon_hit(const ConeFrame& cone, const Vec3* vertices, int n, Real px, Re
 
 // Stratified Monte Carlo over the cap (n x n strata of equal solid angle, one jittered
 // direction each): the fraction of directions for which hit(px, py) holds.
-double monte_carlo(const ConeFrame& cone, const std::function<bool(Real, Real)>& hit, int n,
-                   uint64_t seed);
+double monte_carlo(const ConeFrame& cone, const std::function<bool(Real, Real)>& hit, int n, uint64_t seed);
 
 // The planar reference for thin cones: area of the intersection of two disks (radii r1, r2,
 // centre distance d, gap = d - r2 given separately for precision) over pi r1^2.

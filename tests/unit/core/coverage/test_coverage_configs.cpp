@@ -30,8 +30,7 @@ ConeFrame random_cone(Rng& rng, double a_min, double a_max) {
 }
 
 Vec3 frame_direction(const ConeFrame& cone, double theta, double phi) {
-  return cone.frame.to_world(
-      {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+  return cone.frame.to_world({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
 }
 
 Vec3 tangent_point_at_depth(const ConeFrame& cone, double x, double y, double z) {
@@ -46,9 +45,7 @@ SphereCase random_sphere(Rng& rng, double a_min, double a_max) {
   const double phi = rng.uniform(0, 2 * M_PI);
   const double u = rng.uniform(0, 1);
   double beta, gamma;
-  auto partial_gamma = [&](double b) {
-    return rng.uniform(std::fabs(a - b), std::fmin(a + b, M_PI));
-  };
+  auto partial_gamma = [&](double b) { return rng.uniform(std::fabs(a - b), std::fmin(a + b, M_PI)); };
   if (u < 0.45) {
     sc.kind = "partial";
     beta = std::fmin(1.45, a * std::pow(10.0, rng.uniform(-1.5, 1.5)));
@@ -161,7 +158,8 @@ PolygonCase random_polygon(Rng& rng, double a_min, double a_max) {
     std::vector<double> xy;
     if (u < 0.3) {
       pc.kind = "triangle", pc.convex = true;
-      for (int i = 0; i < 3; ++i) xy.push_back(cx + size * rng.uniform(-1, 1)), xy.push_back(cy + size * rng.uniform(-1, 1));
+      for (int i = 0; i < 3; ++i)
+        xy.push_back(cx + size * rng.uniform(-1, 1)), xy.push_back(cy + size * rng.uniform(-1, 1));
     } else if (u < 0.55) {
       pc.kind = "convex", pc.convex = true;
       xy = convex_outline(rng, cx, cy, size, rng.integer(4, 8));

@@ -40,7 +40,8 @@ TEST(CoverageExtremes, SpheresAreFiniteEverywhere) {
         for (double gamma_over : {0.0, 0.5, 0.999999, 1.0, 1.000001, 2.0}) {
           const double gamma = std::fmin(M_PI, (a + beta) * gamma_over);
           const Vec3 c = cone.apex + frame_direction(cone, gamma, rng.uniform(0, 6.28)) * d;
-          for (CoverageMethod m : kMethods) expect_valid(coverage_sphere(cone, c, d * std::sin(beta), m, true), "sphere");
+          for (CoverageMethod m : kMethods)
+            expect_valid(coverage_sphere(cone, c, d * std::sin(beta), m, true), "sphere");
         }
       }
       // Apex inside, on the surface (to rounding: either way), just outside.
@@ -94,7 +95,8 @@ TEST(CoverageExtremes, SphereSweptAcrossTheConeEdgeIsContinuous) {
       for (int k = -200; k <= 200; ++k) {
         const double gamma = a + beta + k * 1e-6 * a;  // external tangency at k = 0
         const double f = coverage_sphere(cone, cone.apex + frame_direction(cone, gamma, 2.0) * d, R,
-                                         CoverageMethod::exact).fraction;
+                                         CoverageMethod::exact)
+                             .fraction;
         ASSERT_TRUE(f >= 0 && f <= 1);
         if (prev >= 0) {
           EXPECT_LE(std::fabs(f - prev), 2e-6 + 1e-12) << a << " " << beta_ratio << " " << k;
@@ -120,7 +122,8 @@ TEST(CoverageExtremes, TangentContactFromInsideIsContinuous) {
       for (int k = -100; k <= 100; ++k) {
         const double gamma = std::fabs(a - beta) + k * 1e-7 * a;
         if (gamma < 0) continue;
-        const double f = coverage_sphere(cone, frame_direction(cone, gamma, 0) * d, R, CoverageMethod::exact).fraction;
+        const double f = coverage_sphere(cone, frame_direction(cone, gamma, 0) * d, R, CoverageMethod::exact)
+                             .fraction;
         if (prev >= 0) {
           EXPECT_LE(std::fabs(f - prev), 1e-6) << a << " " << beta << " " << k;
         }
@@ -137,8 +140,8 @@ TEST(CoverageExtremes, SpreadSweepIsContinuousAndPlanarAtTheThinEnd) {
   struct SphereCaseFixed {
     double beta, gap;  // silhouette radius and axis-to-silhouette gap, as angles
   };
-  for (const SphereCaseFixed& g : {SphereCaseFixed{1e-9, 0.5e-9}, SphereCaseFixed{0.5, 0.3e-9},
-                                   SphereCaseFixed{2e-9, -1e-9}}) {
+  for (const SphereCaseFixed& g :
+       {SphereCaseFixed{1e-9, 0.5e-9}, SphereCaseFixed{0.5, 0.3e-9}, SphereCaseFixed{2e-9, -1e-9}}) {
     const Vec3 dir = frame_direction(make_cone(0.1, {0, 0, 0}, {0, 0, 1}), g.beta + g.gap, 0.3);
     const double d = 1e4;
     const Vec3 c = dir * d;
@@ -158,7 +161,8 @@ TEST(CoverageExtremes, SpreadSweepIsContinuousAndPlanarAtTheThinEnd) {
     // of curvature is tan(beta) / tan(a) ~ 5e8 and its centre that far away.
     const ConeFrame thin = make_cone(1e-9, {0, 0, 0}, {0, 0, 1});
     const double f = coverage_sphere(thin, c, R, CoverageMethod::exact).fraction;
-    const oracle::Real T = thin.tan_a, r2 = std::tan(oracle::Real(g.beta)) / T, gap = std::tan(oracle::Real(g.gap)) / T;
+    const oracle::Real T = thin.tan_a, r2 = std::tan(oracle::Real(g.beta)) / T,
+                       gap = std::tan(oracle::Real(g.gap)) / T;
     const double ref = static_cast<double>(oracle::planar_lens_fraction(1, r2, gap + r2, gap));
     EXPECT_NEAR(f, ref, 1e-6) << g.beta;
   }
@@ -244,12 +248,12 @@ TEST(CoverageExtremes, DegeneratePolygons) {
     const Vec3 o = cone.apex, w = cone.frame.w, u = cone.frame.u, v = cone.frame.v;
     const double s = std::fmax(std::tan(a), 1e-3);
     const std::vector<std::vector<Vec3>> zero_area = {
-        {o + w, o + w, o + w},                                         // one point three times
-        {o + w - u * s, o + w, o + w + u * s},                         // collinear through the axis
-        {o + w - u * s, o + w + u * s, o + w - u * s, o + w + u * s},  // back and forth
+        {o + w, o + w, o + w},                                                        // one point three times
+        {o + w - u * s, o + w, o + w + u * s},                                        // collinear through the axis
+        {o + w - u * s, o + w + u * s, o + w - u * s, o + w + u * s},                 // back and forth
         {o + w * 1.0 - u * s, o + w * 2.0 - u * (2 * s), o + w * 3.0 - u * (3 * s)},  // on a line through the apex
-        {o, o + w + u * s, o + w - u * s},                             // edge-on: its plane contains the apex
-        {o + u * s, o + w + u * s, o + w * 2.0 + u * s},                // edge-on, plane through the axis direction
+        {o, o + w + u * s, o + w - u * s},                // edge-on: its plane contains the apex
+        {o + u * s, o + w + u * s, o + w * 2.0 + u * s},  // edge-on, plane through the axis direction
     };
     for (const auto& poly : zero_area) {
       for (CoverageMethod m : kMethods) {
@@ -259,8 +263,8 @@ TEST(CoverageExtremes, DegeneratePolygons) {
       }
     }
     // Repeated vertices in an otherwise fine polygon do not change its coverage.
-    const std::vector<Vec3> quad = {o + w - u * s - v * s, o + w + u * (0.5 * s) - v * s, o + w + u * (0.5 * s) + v * s,
-                                    o + w - u * s + v * s};
+    const std::vector<Vec3> quad = {o + w - u * s - v * s, o + w + u * (0.5 * s) - v * s,
+                                    o + w + u * (0.5 * s) + v * s, o + w - u * s + v * s};
     const std::vector<Vec3> quad_rep = {quad[0], quad[1], quad[1], quad[2], quad[3], quad[3], quad[0]};
     for (CoverageMethod m : kMethods) {
       const double f1 = coverage_polygon(cone, quad.data(), 4, m).fraction;

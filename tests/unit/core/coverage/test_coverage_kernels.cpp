@@ -53,8 +53,8 @@ TEST(CoverageKernels, CapSegmentIsAccurateInEveryRegime) {
     const double s = std::sin(0.5 * rho), versin = 2 * s * s;
     const double t = tan2_half_from_versin(versin);
     const Real cap = 4 * kPiL * t / (1 + t);
-    for (double psi : {1e-9, 1e-6, 1e-3, 0.1, 1.0, 1.5, kPi / 2 - 1e-9, kPi / 2, kPi / 2 + 1e-9, 2.0,
-                       3.0, kPi - 1e-9, kPi, kPi + 1e-9, 4.0, 5.5, 2 * kPi - 1e-6, 2 * kPi - 1e-9}) {
+    for (double psi : {1e-9, 1e-6, 1e-3, 0.1, 1.0, 1.5, kPi / 2 - 1e-9, kPi / 2, kPi / 2 + 1e-9, 2.0, 3.0, kPi - 1e-9,
+                       kPi, kPi + 1e-9, 4.0, 5.5, 2 * kPi - 1e-6, 2 * kPi - 1e-9}) {
       const Real ref = segment_reference(t, psi);
       const double got = cap_segment_solid_angle(t, psi);
       const double err = static_cast<double>(std::fabs(got - ref) / (ref + 1e-16L * cap));

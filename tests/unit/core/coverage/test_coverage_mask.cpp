@@ -91,13 +91,15 @@ TEST(CoverageMask, PopcountTracksTheFractionForBigOverlaps) {
   for (int i = 0; i < 4000; ++i) {
     const auto p = testcfg::random_plane(rng, 1e-6, 1.4);
     const Coverage c = coverage_plane(p.cone, p.point, p.normal, CoverageMethod::exact, true);
-    if (c.fraction > 0.2 && c.fraction < 0.8) worst_plane = std::fmax(worst_plane, std::fabs(popcount(c.mask) / 64.0 - c.fraction));
+    if (c.fraction > 0.2 && c.fraction < 0.8)
+      worst_plane = std::fmax(worst_plane, std::fabs(popcount(c.mask) / 64.0 - c.fraction));
     const auto s = testcfg::random_sphere(rng, 1e-6, 1.4);
     const Coverage d = coverage_sphere(s.cone, s.center, s.radius, CoverageMethod::exact, true);
-    if (d.fraction > 0.2 && d.fraction < 0.8) worst_sphere = std::fmax(worst_sphere, std::fabs(popcount(d.mask) / 64.0 - d.fraction));
+    if (d.fraction > 0.2 && d.fraction < 0.8)
+      worst_sphere = std::fmax(worst_sphere, std::fabs(popcount(d.mask) / 64.0 - d.fraction));
   }
-  std::printf("|popcount/64 - fraction| for fractions in (0.2, 0.8): planes %.3f, spheres %.3f\n",
-              worst_plane, worst_sphere);
+  std::printf("|popcount/64 - fraction| for fractions in (0.2, 0.8): planes %.3f, spheres %.3f\n", worst_plane,
+              worst_sphere);
   EXPECT_LE(worst_plane, 0.06);
   EXPECT_LE(worst_sphere, 0.08);
 }
@@ -177,7 +179,8 @@ TEST(CoverageMask, BuildersEqualThePerSampleTests) {
       const PlaneView pv = view_plane(pc.cone, pc.point, pc.normal);
       if (!pv.on_plane && pc.cone.tan_a > 0) {
         ASSERT_EQ(plane_mask(pc.cone, pv),
-                  build_mask(pc.cone, [&](TangentPoint q) { return plane_contains(pc.cone, pv, q); })) << i;
+                  build_mask(pc.cone, [&](TangentPoint q) { return plane_contains(pc.cone, pv, q); }))
+            << i;
         ++planes;
       }
       const auto gc = testcfg::random_polygon(rng, a_min, 1.4);
@@ -254,11 +257,13 @@ TEST(CoverageMask, SamplePositionsEqualTheScalarReference) {
     mask_sample_set_reference(cone, ref);
     const MaskSampleSet& got = mask_sample_set(cone);
     for (int k = 0; k < kMaskSamples; ++k) {
-      ASSERT_TRUE(same(got.x[k], ref.x[k]) && same(got.y[k], ref.y[k]) && same(got.r2[k], ref.r2[k])) << a << " " << k;
+      ASSERT_TRUE(same(got.x[k], ref.x[k]) && same(got.y[k], ref.y[k]) && same(got.r2[k], ref.r2[k]))
+          << a << " " << k;
       EXPECT_EQ(got.r2[k], got.x[k] * got.x[k] + got.y[k] * got.y[k]);
     }
     EXPECT_TRUE(same(got.x_min, ref.x_min) && same(got.x_max, ref.x_max) && same(got.y_min, ref.y_min) &&
-                same(got.y_max, ref.y_max)) << a;
+                same(got.y_max, ref.y_max))
+        << a;
   }
 }
 

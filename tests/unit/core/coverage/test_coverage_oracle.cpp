@@ -91,16 +91,19 @@ TEST(CoverageOracle, AgreesWithStratifiedMonteCarlo) {
     if (shape == 0) {
       const auto c = testcfg::random_sphere(rng, 1e-3, 1.4);
       ref = static_cast<double>(oracle::sphere(c.cone, c.center, c.radius).fraction);
-      mc = oracle::monte_carlo(c.cone, [&](Real x, Real y) { return oracle::sphere_hit(c.cone, c.center, c.radius, x, y); }, 300, i);
+      mc = oracle::monte_carlo(
+          c.cone, [&](Real x, Real y) { return oracle::sphere_hit(c.cone, c.center, c.radius, x, y); }, 300, i);
     } else if (shape == 1) {
       const auto c = testcfg::random_plane(rng, 1e-3, 1.4);
       ref = static_cast<double>(oracle::plane(c.cone, c.point, c.normal).fraction);
-      mc = oracle::monte_carlo(c.cone, [&](Real x, Real y) { return oracle::plane_hit(c.cone, c.point, c.normal, x, y); }, 300, i);
+      mc = oracle::monte_carlo(
+          c.cone, [&](Real x, Real y) { return oracle::plane_hit(c.cone, c.point, c.normal, x, y); }, 300, i);
     } else {
       const auto c = testcfg::random_polygon(rng, 1e-3, 1.4);
       const int n = static_cast<int>(c.v.size());
       ref = static_cast<double>(oracle::polygon(c.cone, c.v.data(), n).fraction);
-      mc = oracle::monte_carlo(c.cone, [&](Real x, Real y) { return oracle::polygon_hit(c.cone, c.v.data(), n, x, y); }, 300, i);
+      mc = oracle::monte_carlo(
+          c.cone, [&](Real x, Real y) { return oracle::polygon_hit(c.cone, c.v.data(), n, x, y); }, 300, i);
     }
     worst = std::fmax(worst, std::fabs(mc - ref));
     EXPECT_NEAR(mc, ref, 3e-3) << "config " << i;

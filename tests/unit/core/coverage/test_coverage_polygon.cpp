@@ -36,8 +36,8 @@ TEST(CoveragePolygon, MatchesOracleOverRandomConfigurations) {
     ASSERT_TRUE(ap.fraction >= 0 && ap.fraction <= 1) << i;
     const double e_ex = std::fabs(ex.fraction - ref), e_ap = std::fabs(ap.fraction - ref);
     table.add(c.cone.half_angle, e_ex, e_ap);
-    EXPECT_LE(e_ex, 1e-6) << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle
-                          << " oracle " << ref << " exact " << ex.fraction;
+    EXPECT_LE(e_ex, 1e-6) << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " oracle " << ref
+                          << " exact " << ex.fraction;
     EXPECT_LE(e_ap, kApproxPolygonBound[testcfg::ErrorTable::band(c.cone.half_angle)])
         << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
@@ -70,7 +70,8 @@ TEST(CoveragePolygon, BigPolygonsHoldingTheConeMatchTheOracle) {
     const double rr = radius * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
     const Vec3 target = centre + (f.u * std::cos(phi) + f.v * std::sin(phi)) * rr;
     const double elevation = i % 5 == 0 ? 1e-3 + 0.05 * u(rng) : 0.1 + 1.4 * u(rng);
-    const Vec3 out = normalize(f.u * std::cos(2 * M_PI * u(rng)) + f.v * std::sin(2 * M_PI * u(rng))) * std::cos(elevation) +
+    const Vec3 out = normalize(f.u * std::cos(2 * M_PI * u(rng)) + f.v * std::sin(2 * M_PI * u(rng))) *
+                         std::cos(elevation) +
                      f.w * (std::sin(elevation) * (i % 3 ? 1 : -1));
     const Vec3 apex = target + out * radius * std::exp(std::log(0.1) + std::log(1e3) * u(rng));
     const double a = std::exp(std::log(1e-6) + std::log(3e5) * u(rng));  // 1e-6 .. 0.3 rad
@@ -138,8 +139,8 @@ TEST(CoveragePolygon, CentroidLiesInsideTheCoveredPartOfConvexPolygons) {
       ++checked;
       EXPECT_LE(cov.cx * cov.cx + cov.cy * cov.cy, 1.0) << i;
       EXPECT_TRUE(oracle::polygon_hit(c.cone, c.v.data(), n, cov.cx, cov.cy))
-          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " f=" << cov.fraction
-          << " c=(" << cov.cx << ", " << cov.cy << ")";
+          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " f=" << cov.fraction << " c=("
+          << cov.cx << ", " << cov.cy << ")";
     }
   }
   EXPECT_GT(checked, 1000);
@@ -156,12 +157,13 @@ TEST(CoveragePolygon, LongEdgesMatchTheOracle) {
     const ConeFrame cone = testcfg::random_cone(rng, 1e-6, 1.4);
     const double T = cone.tan_a, R = rng.log_uniform(2, 1000);
     // The edge at signed distance h (cone radii) from the axis; a sliver when |h| ~ 1.
-    const double h = rng.chance(0.5) ? rng.uniform(-1.02, 1.02) : (rng.chance(0.5) ? 1 : -1) * (1 - rng.log_uniform(1e-9, 1e-2));
+    const double h = rng.chance(0.5) ? rng.uniform(-1.02, 1.02)
+                                     : (rng.chance(0.5) ? 1 : -1) * (1 - rng.log_uniform(1e-9, 1e-2));
     const double ang = rng.uniform(0, 2 * M_PI), ex = std::cos(ang), ey = std::sin(ang), nx = -ey, ny = ex;
     const double t1 = -R * rng.uniform(0.3, 1), t2 = R * rng.uniform(0.3, 1);
     const double far = h + (rng.chance(0.5) ? 1 : -1) * R * rng.uniform(0.5, 1), along = rng.uniform(-0.5, 0.5) * R;
-    const double xy[6] = {h * nx + t1 * ex, h * ny + t1 * ey, h * nx + t2 * ex, h * ny + t2 * ey, far * nx + along * ex,
-                          far * ny + along * ey};
+    const double xy[6] = {h * nx + t1 * ex, h * ny + t1 * ey,      h * nx + t2 * ex,
+                          h * ny + t2 * ey, far * nx + along * ex, far * ny + along * ey};
     const double tilt = rng.uniform(0, 1.0), az = rng.uniform(0, 2 * M_PI);
     const Vec3 pn{std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt)};
     const double depth = rng.log_uniform(1e-2, 1e3);
@@ -200,11 +202,14 @@ TEST(CoveragePolygon, FanProductsEqualPerPieceSums) {
   using namespace coverage_detail;
   struct PerPiece {
     double t2, inv_versin, inv_cos, solid = 0;
-    void sector(const FanPoint& u, const FanPoint& v) { solid += std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y); }
+    void sector(const FanPoint& u, const FanPoint& v) {
+      solid += std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y);
+    }
     double lift(const FanPoint& p) const { return p.r == 1.0 ? inv_cos : std::sqrt(1.0 + t2 * p.r * p.r); }
     void triangle(const FanPoint& p, const FanPoint& q) {
       const double nb = lift(p), nc = lift(q);
-      solid += 2.0 * std::atan(t2 * (p.x * q.y - p.y * q.x) / (nb * nc + nb + nc + 1.0 + t2 * (p.x * q.x + p.y * q.y))) *
+      solid += 2.0 *
+               std::atan(t2 * (p.x * q.y - p.y * q.x) / (nb * nc + nb + nc + 1.0 + t2 * (p.x * q.x + p.y * q.y))) *
                inv_versin;
     }
   };

@@ -31,8 +31,8 @@ TEST(CoverageSphere, MatchesOracleOverRandomConfigurations) {
     ASSERT_TRUE(ap.fraction >= 0 && ap.fraction <= 1) << i;
     const double e_ex = std::fabs(ex.fraction - ref), e_ap = std::fabs(ap.fraction - ref);
     table.add(c.cone.half_angle, e_ex, e_ap);
-    EXPECT_LE(e_ex, 1e-6) << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle
-                          << " oracle " << ref << " exact " << ex.fraction;
+    EXPECT_LE(e_ex, 1e-6) << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " oracle " << ref
+                          << " exact " << ex.fraction;
     EXPECT_LE(e_ap, kApproxSphereBound[testcfg::ErrorTable::band(c.cone.half_angle)])
         << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle;
   }
@@ -49,7 +49,8 @@ TEST(CoverageSphere, ClosedFormCases) {
               expect, 1e-13);
   EXPECT_EQ(coverage_sphere(cone, cone.apex - cone.frame.w * d, 1.0, CoverageMethod::exact).fraction, 0.0);
   // Containing the whole cone.
-  EXPECT_EQ(coverage_sphere(cone, cone.apex + cone.frame.w * d, d * std::sin(0.5), CoverageMethod::exact).fraction, 1.0);
+  EXPECT_EQ(coverage_sphere(cone, cone.apex + cone.frame.w * d, d * std::sin(0.5), CoverageMethod::exact).fraction,
+            1.0);
 }
 
 TEST(CoverageSphere, HalfCoveredWhenTheSilhouetteIsAGreatCircleThroughTheAxis) {
@@ -84,8 +85,8 @@ TEST(CoverageSphere, CentroidLiesInsideTheCoveredPart) {
       const double r2 = cov.cx * cov.cx + cov.cy * cov.cy;
       EXPECT_LE(r2, 1.0) << i;
       EXPECT_TRUE(oracle::sphere_hit(c.cone, c.center, c.radius, cov.cx, cov.cy))
-          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " f=" << cov.fraction
-          << " c=(" << cov.cx << ", " << cov.cy << ")";
+          << "config " << i << " (" << c.kind << ") a=" << c.cone.half_angle << " f=" << cov.fraction << " c=("
+          << cov.cx << ", " << cov.cy << ")";
     }
   }
   EXPECT_GT(checked, 2000);

@@ -22,7 +22,8 @@ TEST(ConeMayTouch, NeverRejectsACoveredPrimitive) {
       const Vec3 c{3 * u(rng), 3 * u(rng), 3 * u(rng)};
       const double size = std::exp(-5 + 5.5 * u01(rng));
       if (i % 5 == 0) {
-        test::add_polygon(s, {c, c + Vec3{size, 0, 0}, c + Vec3{size, size, 0.3 * size}, c + Vec3{0, size, 0.3 * size}});
+        test::add_polygon(s,
+                          {c, c + Vec3{size, 0, 0}, c + Vec3{size, size, 0.3 * size}, c + Vec3{0, size, 0.3 * size}});
       } else {
         test::add_polygon(s, {c, c + Vec3{size * u(rng), size * u(rng), size * u(rng)},
                               c + Vec3{size * u(rng), size * u(rng), size * u(rng)}});
@@ -53,7 +54,8 @@ TEST(ConeMayTouch, NeverRejectsACoveredPrimitive) {
       }
     }
   }
-  std::printf("cone_may_touch: %d covered primitives, %d rejected in all, %d wrongly\n", covered, rejected, rejected_wrongly);
+  std::printf("cone_may_touch: %d covered primitives, %d rejected in all, %d wrongly\n", covered, rejected,
+              rejected_wrongly);
   EXPECT_GT(covered, 5000);
   EXPECT_EQ(rejected_wrongly, 0);
 }

@@ -56,12 +56,11 @@ inline std::string load_error(const std::string& path, const SceneLoadOptions& o
   return {};
 }
 
-inline std::string data_path(const std::string& name) {
-  return std::string(CT_SOURCE_DIR) + "/tests/data/" + name;
-}
+inline std::string data_path(const std::string& name) { return std::string(CT_SOURCE_DIR) + "/tests/data/" + name; }
 
 }  // namespace ct::test
 
 #define EXPECT_CONTAINS(haystack, needle) \
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos) \
-      << "expected to find \"" << (needle) << "\" in:\n" << (haystack)
+      << "expected to find \"" << (needle) << "\" in:\n" \
+      << (haystack)

@@ -56,8 +56,7 @@ TEST(Tessellate, NegativeRadiiFaceInward) {
   const Scene s = tessellate({{0, 0, 0}, -1, {0, 0, 1}, -1}, 8);
   for (const Polygon& p : s.polygons) {
     EXPECT_LT(dot(p.normal, Vec3{p.bound_center.x, p.bound_center.y, 0}), 0);
-    EXPECT_NEAR(std::hypot(s.vertices[p.first].x, s.vertices[p.first].y), facet_radius(1, 8),
-                1e-12);
+    EXPECT_NEAR(std::hypot(s.vertices[p.first].x, s.vertices[p.first].y), facet_radius(1, 8), 1e-12);
   }
 }
 

@@ -7,9 +7,7 @@
 namespace ct::json {
 namespace {
 
-Value parse_text(const std::string& text) {
-  return parse(text, std::make_shared<const std::string>("t.json"));
-}
+Value parse_text(const std::string& text) { return parse(text, std::make_shared<const std::string>("t.json")); }
 
 std::string error_of(const std::string& text) {
   try {
@@ -21,11 +19,10 @@ std::string error_of(const std::string& text) {
   return {};
 }
 
-#define EXPECT_ERROR(text, needle)                                                    \
-  do {                                                                                \
-    const std::string err_ = error_of(text);                                          \
-    EXPECT_NE(err_.find(needle), std::string::npos) << "want \"" << (needle) << "\" in:\n" \
-                                                    << err_;                          \
+#define EXPECT_ERROR(text, needle) \
+  do { \
+    const std::string err_ = error_of(text); \
+    EXPECT_NE(err_.find(needle), std::string::npos) << "want \"" << (needle) << "\" in:\n" << err_; \
   } while (0)
 
 TEST(JsonReader, PositionsOfValuesAndKeys) {

@@ -21,8 +21,8 @@ std::string scene_text(const std::string& shapes, const std::string& extra = "")
          extra + "\"shapes\": [\n" + shapes + "\n]}\n";
 }
 // Shapes start on line 7 (line 8 with one line of extra keys).
-std::string json_error(const std::string& name, const std::string& shapes,
-                       const std::string& extra = "", const SceneLoadOptions& o = {}) {
+std::string json_error(const std::string& name, const std::string& shapes, const std::string& extra = "",
+                       const SceneLoadOptions& o = {}) {
   return load_error(write_file(name, scene_text(shapes, extra)), o);
 }
 
@@ -103,10 +103,9 @@ TEST(JsonScene, MinimalDefaults) {
 
 TEST(JsonScene, MeshTransformApplies) {
   const std::string dir = CT_SOURCE_DIR "/tests/data/";
-  const std::string shapes =
-      "{\"type\": \"mesh\", \"file\": \"" + dir +
-      "tetra.off\", \"transform\": {\"scale\": [2, 3, 4], \"rotate\": {\"axis\": [0, 0, 1], "
-      "\"deg\": 90}, \"translate\": [10, 0, 0]}}";
+  const std::string shapes = "{\"type\": \"mesh\", \"file\": \"" + dir +
+                             "tetra.off\", \"transform\": {\"scale\": [2, 3, 4], \"rotate\": {\"axis\": [0, 0, 1], "
+                             "\"deg\": 90}, \"translate\": [10, 0, 0]}}";
   const Scene s = load_scene(write_file("mesh.json", scene_text(shapes)));
   ASSERT_EQ(s.polygons.size(), 4u);
   // Vertex (1,0,0) -> scale (2,0,0) -> rotate 90 about z (0,2,0) -> translate (10,2,0).
@@ -120,8 +119,7 @@ TEST(JsonScene, MeshTransformApplies) {
 
 TEST(JsonScene, ParamsAndDefines) {
   const std::string extra = "\"params\": {\"r\": 1, \"c\": [1, 2, 3], \"mat\": \"m\"},\n";
-  const std::string shapes =
-      "{\"type\": \"sphere\", \"center\": \"$c\", \"radius\": \"$r\", \"material\": \"$mat\"}";
+  const std::string shapes = "{\"type\": \"sphere\", \"center\": \"$c\", \"radius\": \"$r\", \"material\": \"$mat\"}";
   const std::string path = write_file("params.json", scene_text(shapes, extra));
   const Scene s = load_scene(path);
   EXPECT_EQ(s.spheres[0].radius, 1);
@@ -151,16 +149,18 @@ TEST(JsonScene, ParamsAndDefines) {
 }
 
 TEST(JsonSceneErrors, UndefinedParam) {
-  const std::string e = json_error("undef.json", "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
-                                                 "\"radius\": \"$radius\"}",
+  const std::string e = json_error("undef.json",
+                                   "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
+                                   "\"radius\": \"$radius\"}",
                                    "\"params\": {\"r\": 1},\n");
   EXPECT_CONTAINS(e, "undef.json:8:51");
   EXPECT_CONTAINS(e, "undefined param '$radius'; declared params: r");
 }
 
 TEST(JsonSceneErrors, UnknownKeysListTheValidOnes) {
-  const std::string e = json_error("keys.json", "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
-                                                "\"radus\": 1}");
+  const std::string e = json_error("keys.json",
+                                   "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
+                                   "\"radus\": 1}");
   EXPECT_CONTAINS(e, "keys.json:7:41");
   EXPECT_CONTAINS(e, "unknown key 'radus' in sphere shapes[0]; did you mean 'radius'?");
   EXPECT_CONTAINS(e, "valid keys: type, center, radius, material, inside_visible");
@@ -173,8 +173,9 @@ TEST(JsonSceneErrors, UnknownKeysListTheValidOnes) {
 }
 
 TEST(JsonSceneErrors, UnknownMaterial) {
-  const std::string e = json_error("mat.json", "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
-                                               "\"radius\": 1, \"material\": \"gold\"}");
+  const std::string e = json_error("mat.json",
+                                   "{\"type\": \"sphere\", \"center\": [0, 0, 0], "
+                                   "\"radius\": 1, \"material\": \"gold\"}");
   EXPECT_CONTAINS(e, "mat.json:7:66");
   EXPECT_CONTAINS(e, "unknown material 'gold'");
   EXPECT_CONTAINS(e, "defined materials: m");
@@ -197,21 +198,24 @@ TEST(JsonSceneErrors, ValuesAndRanges) {
                   "pn.json:7:47: error: the plane normal is zero");
   EXPECT_CONTAINS(json_error("p2.json", "{\"type\": \"polygon\", \"vertices\": [[0,0,0],[1,0,0]]}"),
                   "a polygon needs at least 3 vertices, got 2");
-  EXPECT_CONTAINS(json_error("cyl.json", "{\"type\": \"cylinder\", \"base\": [0,0,0], \"apex\": "
-                                         "[0,0,0], \"radius\": 1}"),
+  EXPECT_CONTAINS(json_error("cyl.json",
+                             "{\"type\": \"cylinder\", \"base\": [0,0,0], \"apex\": "
+                             "[0,0,0], \"radius\": 1}"),
                   "coincide");
-  EXPECT_CONTAINS(json_error("cone.json", "{\"type\": \"cone\", \"base\": [0,0,0], \"apex\": "
-                                          "[0,0,1], \"base_radius\": 0, \"apex_radius\": 0}"),
+  EXPECT_CONTAINS(json_error("cone.json",
+                             "{\"type\": \"cone\", \"base\": [0,0,0], \"apex\": "
+                             "[0,0,1], \"base_radius\": 0, \"apex_radius\": 0}"),
                   "both zero");
-  EXPECT_CONTAINS(json_error("bool.json", "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1, "
-                                          "\"inside_visible\": 1}"),
+  EXPECT_CONTAINS(json_error("bool.json",
+                             "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1, "
+                             "\"inside_visible\": 1}"),
                   "expected true or false");
 }
 
 TEST(JsonSceneErrors, DegeneratePolygonIsAWarning) {
-  const Scene s = load_scene(write_file("deg.json", scene_text(
-      "{\"type\": \"polygon\", \"vertices\": [[0,0,0],[1,1,1],[2,2,2]]},\n"
-      "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1, \"material\": \"m\"}")));
+  const Scene s = load_scene(write_file(
+      "deg.json", scene_text("{\"type\": \"polygon\", \"vertices\": [[0,0,0],[1,1,1],[2,2,2]]},\n"
+                             "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1, \"material\": \"m\"}")));
   EXPECT_EQ(s.polygons.size(), 0u);
   ASSERT_FALSE(s.warnings.empty());
   EXPECT_CONTAINS(s.warnings[0], "deg.json:7:1: dropped a degenerate polygon");
@@ -219,8 +223,7 @@ TEST(JsonSceneErrors, DegeneratePolygonIsAWarning) {
 
 TEST(JsonSceneErrors, CameraSpec) {
   auto cam = [](const std::string& c) {
-    return load_error(write_file("cam.json", "{\"conetrace_scene\": 1,\n\"camera\": {" + c +
-                                                 "},\n\"shapes\": []}"));
+    return load_error(write_file("cam.json", "{\"conetrace_scene\": 1,\n\"camera\": {" + c + "},\n\"shapes\": []}"));
   };
   EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"fov_deg\": 180"), "cam.json:2:55");
   EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"fov_deg\": 180"), "(0, 180)");
@@ -228,8 +231,7 @@ TEST(JsonSceneErrors, CameraSpec) {
                   "width must be an integer 1..16384, got 0");
   EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"up\": [0,1,0], \"resolution\": [64, 99999]"),
                   "cam.json:2:78");
-  EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"up\": [0,1,0], \"resolution\": [64.5, 9]"),
-                  "integer");
+  EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"up\": [0,1,0], \"resolution\": [64.5, 9]"), "integer");
   EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0]"), "parallel");
   EXPECT_CONTAINS(cam("\"at\": [0,0,0]"), "cam.json:2:11: error: camera lacks the required key 'from'");
   EXPECT_CONTAINS(cam("\"from\": [0,0,1], \"at\": [0,0,0], \"up\": [0,1,0], \"fov_convention\": \"edges\""),
@@ -245,8 +247,8 @@ TEST(JsonSceneErrors, DocumentLevel) {
                   "v2.json:1:21: error: unsupported conetrace_scene version 2");
   EXPECT_CONTAINS(load_error(write_file("dup.json", "{\"conetrace_scene\": 1,\n \"conetrace_scene\": 1}")),
                   "dup.json:2:2: error: duplicate key 'conetrace_scene' (first at 1:2)");
-  const std::string deep = "{\"conetrace_scene\": 1, \"params\": {\"x\": " +
-                           std::string(5000, '[') + std::string(5000, ']') + "}}";
+  const std::string deep = "{\"conetrace_scene\": 1, \"params\": {\"x\": " + std::string(5000, '[') +
+                           std::string(5000, ']') + "}}";
   EXPECT_CONTAINS(load_error(write_file("deep.json", deep)), "nesting deeper than 200");
   std::string garbage;
   for (int i = 0; i < 5000; ++i) garbage += static_cast<char>((i * 7919 + 13) % 256);
@@ -256,7 +258,8 @@ TEST(JsonSceneErrors, DocumentLevel) {
 }
 
 TEST(JsonSceneErrors, SeveralErrorsAtOnce) {
-  const std::string e = json_error("many.json",
+  const std::string e = json_error(
+      "many.json",
       "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 0},\n"
       "{\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1, \"material\": \"x\"},\n"
       "{\"type\": \"box\"}");
@@ -266,8 +269,7 @@ TEST(JsonSceneErrors, SeveralErrorsAtOnce) {
 }
 
 TEST(JsonSceneErrors, MeshProblemsPointAtBothFiles) {
-  const std::string shapes = "{\"type\": \"mesh\", \"file\": \"" CT_SOURCE_DIR
-                             "/tests/data/bad_number.obj\"}";
+  const std::string shapes = "{\"type\": \"mesh\", \"file\": \"" CT_SOURCE_DIR "/tests/data/bad_number.obj\"}";
   const std::string e = json_error("badmesh.json", shapes);
   EXPECT_CONTAINS(e, "bad_number.obj:2:5");
   EXPECT_CONTAINS(e, "badmesh.json:7:1");

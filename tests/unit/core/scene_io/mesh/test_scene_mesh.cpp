@@ -2,8 +2,8 @@
 // broken ones give file:line:col errors.
 #include <cmath>
 
-#include "core/scene_io/polygon_util.h"
 #include "core/scene.h"
+#include "core/scene_io/polygon_util.h"
 #include "tests/unit/core/scene_io/test_scene_io_helpers.h"
 
 namespace ct {
@@ -62,8 +62,7 @@ TEST(Mesh, NonPlanarFacesAreSplitDegenerateOnesDropped) {
 
 TEST(Mesh, EarClippingHandlesNonConvexFaces) {
   // A U shape (area 5), slightly non-planar: a fan from vertex 0 would fold over.
-  const Vec3 u[] = {{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {2, 2, 0.01},
-                    {2, 1, 0}, {1, 1, 0}, {1, 2, 0.01}, {0, 2, 0}};
+  const Vec3 u[] = {{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {2, 2, 0.01}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0.01}, {0, 2, 0}};
   bool fallback = true;
   const std::vector<uint32_t> tris = triangulate_mesh_face(u, 8, fallback);
   EXPECT_FALSE(fallback);
@@ -99,8 +98,7 @@ TEST(MeshErrors, TextFormatsNameTheLine) {
   EXPECT_CONTAINS(load_error(data_path("bad_value.ply")),
                   "bad_value.ply:11:5: error: expected a number for the z in element 'vertex' row 2 of 3");
   EXPECT_CONTAINS(load_error(data_path("bad_index.ply")), "bad_index.ply:13:7");
-  EXPECT_CONTAINS(load_error(data_path("truncated_binary.ply")),
-                  "the file ends in element 'face' row 1 of 1");
+  EXPECT_CONTAINS(load_error(data_path("truncated_binary.ply")), "the file ends in element 'face' row 1 of 1");
   const std::string g = load_error(data_path("garbage.obj"));
   EXPECT_CONTAINS(g, "garbage.obj:");
   EXPECT_LT(g.size(), 1000u);
@@ -133,8 +131,7 @@ TEST(MeshErrors, EmptyAndMissing) {
 // What the whole file lacks is reported where the file ends ("at end of file"), 1:1 when it
 // is empty; a binary PLY's bad value at the header line that declares its property.
 TEST(MeshErrors, WholeFileProblemsHaveALine) {
-  EXPECT_CONTAINS(load_error(test::write_file("empty2.obj", "")),
-                  "empty2.obj:1:1: error: the mesh file is empty");
+  EXPECT_CONTAINS(load_error(test::write_file("empty2.obj", "")), "empty2.obj:1:1: error: the mesh file is empty");
   EXPECT_CONTAINS(load_error(test::write_file("empty2.off", "")), "empty2.off:1:1: error: the mesh file is empty");
   EXPECT_CONTAINS(load_error(test::write_file("empty2.ply", "")), "empty2.ply:1:1: error: the mesh file is empty");
   EXPECT_CONTAINS(load_error(test::write_file("vertex_only.obj", "v 0 0 0\n")),
@@ -151,16 +148,19 @@ TEST(MeshErrors, WholeFileProblemsHaveALine) {
   EXPECT_CONTAINS(load_error(test::write_file("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n")),
                   "flat.obj:4: error: every face of the mesh is degenerate (zero area)");
 
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
-                    "property float y\nproperty float z\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
   const size_t data = ply.size();
   const float xyz[9] = {0, 0, 0, std::nanf(""), 0, 0, 0, 1, 0};
   ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
   const std::string e = load_error(test::write_file("nan_binary.ply", ply));
-  EXPECT_CONTAINS(e, "nan_binary.ply:4:16: error: x is not finite in element 'vertex' row 2 of 3 "
-                     "(binary data at byte " + std::to_string(data + 12) +
-                         "; the line shown declares property 'x')\n    property float x\n"
-                         "                   ^");
+  EXPECT_CONTAINS(e,
+                  "nan_binary.ply:4:16: error: x is not finite in element 'vertex' row 2 of 3 "
+                  "(binary data at byte " +
+                      std::to_string(data + 12) +
+                      "; the line shown declares property 'x')\n    property float x\n"
+                      "                   ^");
   EXPECT_CONTAINS(load_error(data_path("truncated_binary.ply")), "truncated_binary.ply:");
   // CGAL's reader fails, giving no reason, on a float property beyond float's range.
   EXPECT_CONTAINS(load_error(test::write_file("huge_float.ply",

@@ -28,11 +28,10 @@ size_t count_patches(const Scene& s) {
 TEST(NffSpd, EveryDatabaseLoadsWithItsCounts) {
   // polygons = "p" + "pp" entities (cylinders are counted apart).
   const SpdCounts expected[] = {
-      {"balls.nff", 7381, 1, 0, 0, 3},     {"balls-1.nff", 10, 1, 0, 0, 3},
-      {"balls-2.nff", 91, 1, 0, 0, 3},     {"balls-5.nff", 66430, 1, 0, 0, 3},
-      {"gears.nff", 0, 9345, 0, 0, 5},     {"mount.nff", 4, 8192, 0, 0, 1},
-      {"rings.nff", 4200, 1, 0, 4200, 3},  {"teapot.nff", 0, 2292, 2256, 0, 2},
-      {"tetra.nff", 0, 4096, 0, 0, 1},     {"tree.nff", 4095, 1, 0, 4095, 7},
+      {"balls.nff", 7381, 1, 0, 0, 3},    {"balls-1.nff", 10, 1, 0, 0, 3},     {"balls-2.nff", 91, 1, 0, 0, 3},
+      {"balls-5.nff", 66430, 1, 0, 0, 3}, {"gears.nff", 0, 9345, 0, 0, 5},     {"mount.nff", 4, 8192, 0, 0, 1},
+      {"rings.nff", 4200, 1, 0, 4200, 3}, {"teapot.nff", 0, 2292, 2256, 0, 2}, {"tetra.nff", 0, 4096, 0, 0, 1},
+      {"tree.nff", 4095, 1, 0, 4095, 7},
   };
   for (const SpdCounts& e : expected) {
     SCOPED_TRACE(e.file);
@@ -149,8 +148,7 @@ TEST(Nff, ConeTessellated) {
   const Polygon& p = s.polygons[8];
   const Vec3 c = p.bound_center;
   EXPECT_LT(dot(p.normal, Vec3{c.x, c.y, 0}), 0);
-  EXPECT_GT(dot(s.polygons[0].normal, Vec3{s.polygons[0].bound_center.x,
-                                           s.polygons[0].bound_center.y, 0}), 0);
+  EXPECT_GT(dot(s.polygons[0].normal, Vec3{s.polygons[0].bound_center.x, s.polygons[0].bound_center.y, 0}), 0);
 }
 
 TEST(Nff, DegeneratePolygonDroppedWithWarning) {
@@ -218,8 +216,9 @@ TEST(NffErrors, TruncatedEntitiesNameTheirStart) {
 TEST(NffErrors, MissingRadiusBeforeTheNextEntity) {
   const std::string e = nff_error("missing.nff", "s 0 0 0\ns 1 1 1 1\ns 2 2 2 bad\n");
   // Both errors are reported: recovery resumes at the next line's entity.
-  EXPECT_CONTAINS(e, "missing.nff:9:1: error: sphere (s) started at line 8: expected a number "
-                     "for the sphere radius, got 's'");
+  EXPECT_CONTAINS(e,
+                  "missing.nff:9:1: error: sphere (s) started at line 8: expected a number "
+                  "for the sphere radius, got 's'");
   EXPECT_CONTAINS(e, "missing.nff:10:9: error: sphere (s): expected a number");
   // A misspelt entity right after a broken one is reported too.
   const std::string m = nff_error("misspelt.nff", "s 0 0 0 x\nsphere 1 2 3 4\n");
@@ -241,8 +240,7 @@ TEST(NffErrors, PolygonCounts) {
 
 TEST(NffErrors, ViewRules) {
   auto view = [](const std::string& angle, const std::string& res) {
-    return "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle " + angle + "\nhither 0\nresolution " + res +
-           "\ns 0 0 0 1\n";
+    return "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle " + angle + "\nhither 0\nresolution " + res + "\ns 0 0 0 1\n";
   };
   const std::string a = load_error(write_file("angle.nff", view("180", "64 64")));
   EXPECT_CONTAINS(a, "angle.nff:5:7");
@@ -252,8 +250,9 @@ TEST(NffErrors, ViewRules) {
   EXPECT_CONTAINS(r, "res.nff:7:15");
   EXPECT_CONTAINS(r, "1..16384");
   EXPECT_CONTAINS(load_error(write_file("res0.nff", view("45", "0 64"))), "1..16384");
-  const std::string k = load_error(write_file("kw.nff", "v\nfrom 0 0 5\nlookat 0 0 0\n"
-                                                       "up 0 0 1\ns 0 0 0 1\ns 1 1 1 1\n"));
+  const std::string k = load_error(write_file("kw.nff",
+                                              "v\nfrom 0 0 5\nlookat 0 0 0\n"
+                                              "up 0 0 1\ns 0 0 0 1\ns 1 1 1 1\n"));
   EXPECT_CONTAINS(k, "kw.nff:3:1");
   EXPECT_CONTAINS(k, "expected the 'at' keyword");
   EXPECT_EQ(k.find("before the view"), std::string::npos) << k;  // no cascade
@@ -265,8 +264,9 @@ TEST(NffErrors, ViewRules) {
                   "second.nff:9:1: error: a second view (v); the first is at line 1");
   EXPECT_CONTAINS(nff_error("latelight.nff", "s 0 0 0 1\nl 1 1 1\n"),
                   "latelight.nff:9:1: error: the light (l) must come before any object");
-  EXPECT_CONTAINS(load_error(write_file("up.nff", "v from 0 0 5 at 0 0 0 up 0 0 1 angle 45 "
-                                                  "hither 0 resolution 8 8\n")),
+  EXPECT_CONTAINS(load_error(write_file("up.nff",
+                                        "v from 0 0 5 at 0 0 0 up 0 0 1 angle 45 "
+                                        "hither 0 resolution 8 8\n")),
                   "parallel");
 }
 
