@@ -9,10 +9,13 @@
 namespace ct {
 
 enum FilmChannel : int {
-  kR, kG, kB, kA,
-  kDepth,          // distance to the nearest hit's representative point (0: background)
-  kCandidates,     // per-pixel counters (kConeWorkCounters, in its order), every cone
-  kInoutTests,     // the pixel launched included
+  kR,
+  kG,
+  kB,
+  kA,
+  kDepth,       // distance to the nearest hit's representative point (0: background)
+  kCandidates,  // per-pixel counters (kConeWorkCounters, in its order), every cone
+  kInoutTests,  // the pixel launched included
   kCoverageEvals,
   kHits,
   kBaseChannels

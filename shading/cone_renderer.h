@@ -24,9 +24,10 @@ class ConeRenderer final : public PixelRenderer {
  private:
   // One pixel's primary cone through every stage. render_cone and composite are inlined
   // into render_run, as ConeTracer's stages are into trace (cone_tracer.h says why).
-  [[gnu::always_inline]] PixelResult render_cone(int x, const Cone& cone, const ConeFrame& frame,
-                                                 const CandidateSource& source, double first_depth, RenderScratch& s,
-                                                 RenderCounters& counters, PixelTrace* trace) const;
+  [[gnu::always_inline]] inline PixelResult render_cone(int x, const Cone& cone, const ConeFrame& frame,
+                                                        const CandidateSource& source, double first_depth,
+                                                        RenderScratch& s, RenderCounters& counters,
+                                                        PixelTrace* trace) const;
   // Where the first culling pass of the run's pixel x stops: its left neighbour's settled
   // depth, grown by a margin; INFINITY when there is none.
   double depth_from_left(const PixelRun& run, int x, const RenderScratch& s) const;
@@ -36,8 +37,8 @@ class ConeRenderer final : public PixelRenderer {
   // end); packet.n = 0 when the accelerator could not cull them as a packet.
   void cull_packet(const PixelRun& run, int x, RenderScratch& s) const;
   // Shades each visible hit of the list and composites them over the background.
-  [[gnu::always_inline]] void composite(const HitList& hits, const Cone& cone, RenderCounters& counters,
-                                        PixelResult& px, PixelTrace* trace) const;
+  [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderCounters& counters,
+                                               PixelResult& px, PixelTrace* trace) const;
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
 
   const Scene& scene_;

@@ -43,7 +43,7 @@ class Cutoff {
   }
   double depth() const { return depth_; }
   // An opaque hit: the cutoff may move nearer.
-  [[gnu::always_inline]] void add_opaque(const ConeHit& h);
+  [[gnu::always_inline]] inline void add_opaque(const ConeHit& h);
 
  private:
   struct OpaqueHit {
@@ -107,17 +107,17 @@ class ConeTracer {
   // as calls they cost six_spheres 3% of its render's instructions under callgrind, a
   // scene of six spheres and a plane where a cone's fixed cost is most of its work.
   // Appends one pass's candidates to s.arrived and counts them.
-  [[gnu::always_inline]] void gather(const ConeFrame& pass, ConeKind kind, const CandidateSource& source,
-                                     bool first_pass, std::vector<uint32_t>& arrived, ConeCounters& cc) const;
+  [[gnu::always_inline]] inline void gather(const ConeFrame& pass, ConeKind kind, const CandidateSource& source,
+                                            bool first_pass, std::vector<uint32_t>& arrived, ConeCounters& cc) const;
   // Tests the candidates of one pass front to back; the cutoff and the hits carry over to
   // the next pass.
-  [[gnu::always_inline]] void test_front_to_back(const ConeFrame& frame, ConeScratch& s, ConeCounters& cc,
-                                                 RenderCounters& counters) const;
+  [[gnu::always_inline]] inline void test_front_to_back(const ConeFrame& frame, ConeScratch& s, ConeCounters& cc,
+                                                        RenderCounters& counters) const;
   // Whether a candidate beyond the cutoff is a piece of a visible polygon it would merge into.
   bool merges_into_visible(ConeScratch& s, uint32_t prim) const;
   double settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const;
   // Builds the list of K from every hit into s.hits.
-  [[gnu::always_inline]] void build_list(ConeScratch& s, RenderCounters& counters) const;
+  [[gnu::always_inline]] inline void build_list(ConeScratch& s, RenderCounters& counters) const;
   static double merge_slack(const Scene& scene);
 
   const Scene& scene_;

@@ -57,9 +57,9 @@ void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
   out << std::setprecision(9);
   out << "pixel " << x << "," << y << " (" << name_of(o.mode) << " mode)\n";
   const Cone& c = trace.cone;
-  out << "  cone: origin (" << c.origin.x << ", " << c.origin.y << ", " << c.origin.z << ") dir ("
-      << c.dir.x << ", " << c.dir.y << ", " << c.dir.z << ") tan_spread " << c.tan_spread
-      << " virtual_offset " << c.virtual_offset << " t_min " << c.t_min << "\n";
+  out << "  cone: origin (" << c.origin.x << ", " << c.origin.y << ", " << c.origin.z << ") dir (" << c.dir.x << ", "
+      << c.dir.y << ", " << c.dir.z << ") tan_spread " << c.tan_spread << " virtual_offset " << c.virtual_offset
+      << " t_min " << c.t_min << "\n";
   const ConeCounters& pc = counters.of(ConeKind::primary);
   out << "  ";
   for (size_t i = 0; i < kConeWorkCounters.size(); ++i)
@@ -67,15 +67,16 @@ void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
   out << " (kept " << trace.hits.size() << " of K=" << o.hitlist << ")\n";
   for (size_t i = 0; i < trace.hits.size(); ++i) {
     const ConeHit& h = trace.hits[i];
-    const char* kind = scene.kind(h.prim) == PrimKind::sphere ? "sphere"
-                       : scene.kind(h.prim) == PrimKind::polygon ? "polygon" : "plane";
-    out << "  hit " << i << ": " << kind << " #" << scene.local_index(h.prim) << " ("
-        << scene.loc_of(h.prim).str() << ") depth " << h.depth << " coverage " << h.coverage
-        << " mask " << std::popcount(h.mask) << "/64 weight " << trace.weights[i] << " colour ("
-        << trace.colors[i].x << ", " << trace.colors[i].y << ", " << trace.colors[i].z << ")\n";
+    const char* kind = scene.kind(h.prim) == PrimKind::sphere    ? "sphere"
+                       : scene.kind(h.prim) == PrimKind::polygon ? "polygon"
+                                                                 : "plane";
+    out << "  hit " << i << ": " << kind << " #" << scene.local_index(h.prim) << " (" << scene.loc_of(h.prim).str()
+        << ") depth " << h.depth << " coverage " << h.coverage << " mask " << std::popcount(h.mask) << "/64 weight "
+        << trace.weights[i] << " colour (" << trace.colors[i].x << ", " << trace.colors[i].y << ", "
+        << trace.colors[i].z << ")\n";
   }
-  out << "  result: rgb (" << px.rgb.x << ", " << px.rgb.y << ", " << px.rgb.z << ") alpha " << px.alpha
-      << " depth " << px.depth << "\n";
+  out << "  result: rgb (" << px.rgb.x << ", " << px.rgb.y << ", " << px.rgb.z << ") alpha " << px.alpha << " depth "
+      << px.depth << "\n";
   out << "  shadow rays " << counters.shadow_rays << ", ray tests " << counters.ray_tests << "\n";
 }
 

@@ -18,14 +18,14 @@ constexpr double kMinHitCoverage = 1e-12;
 constexpr double kFullCoverage = 1.0 - 1e-9;
 
 struct ConeHit {
-  double depth = 0;       // distance from the apex to the representative point
+  double depth = 0;  // distance from the apex to the representative point
   uint32_t prim = 0;
   bool faces_apex = true;  // a polygon's geometric normal points to the apex's side
-  double coverage = 0;    // fraction of the cone, (0, 1]
-  CoverageMask mask = 0;  // sample directions covered (kFullMask when coverage is 1)
-  Vec3 point;             // representative point: centroid direction of the covered part
-  Vec3 normal;            // shading normal there, facing the apex
-  double footprint = 0;   // cone radius at the representative point
+  double coverage = 0;     // fraction of the cone, (0, 1]
+  CoverageMask mask = 0;   // sample directions covered (kFullMask when coverage is 1)
+  Vec3 point;              // representative point: centroid direction of the covered part
+  Vec3 normal;             // shading normal there, facing the apex
+  double footprint = 0;    // cone radius at the representative point
 };
 
 enum class ConeKind : uint8_t { primary, shadow, reflection, refraction, block, count };
@@ -42,12 +42,12 @@ bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim);
 
 // Coverage of `prim` by the cone and, when > 0 within the cone's depth range, the hit.
 // Counts one coverage evaluation (and one hit).
-bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim,
-                   CoverageMethod method, ConeHit* hit, ConeCounters& counters);
+bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim, CoverageMethod method, ConeHit* hit,
+                   ConeCounters& counters);
 
 // Both steps for one candidate.
-inline bool test_candidate(const Scene& scene, const ConeFrame& cone, uint32_t prim,
-                           CoverageMethod method, ConeHit* hit, ConeCounters& counters) {
+inline bool test_candidate(const Scene& scene, const ConeFrame& cone, uint32_t prim, CoverageMethod method,
+                           ConeHit* hit, ConeCounters& counters) {
   ++counters.candidates;
   ++counters.inout_tests;
   if (!cone_may_touch(scene, cone, prim)) return false;

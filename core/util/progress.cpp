@@ -45,8 +45,8 @@ void Progress::draw(uint64_t done, bool final) {
   bar[width] = 0;
   const double t = clock_.seconds();
   const double eta = frac > 0 ? t * (1 - frac) / frac : 0;
-  std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.1fs elapsed, %.1fs left ", label_.c_str(), bar,
-               100 * frac, t, final ? 0.0 : eta);
+  std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.1fs elapsed, %.1fs left ", label_.c_str(), bar, 100 * frac, t,
+               final ? 0.0 : eta);
   if (final) std::fputc('\n', stderr);
   std::fflush(stderr);
 }

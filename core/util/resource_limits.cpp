@@ -34,11 +34,16 @@ uint64_t parse_byte_size(const std::string& text) {
   if (unit.size() > 1) throw std::invalid_argument("unknown size unit in '" + text + "'; use K, M, G or T");
   if (!unit.empty()) {
     switch (unit[0]) {
-      case 'k': case 'K': scale = 0x1p10; break;
-      case 'm': case 'M': scale = 0x1p20; break;
-      case 'g': case 'G': scale = 0x1p30; break;
-      case 't': case 'T': scale = 0x1p40; break;
-      case 'b': case 'B': break;
+      case 'k':
+      case 'K': scale = 0x1p10; break;
+      case 'm':
+      case 'M': scale = 0x1p20; break;
+      case 'g':
+      case 'G': scale = 0x1p30; break;
+      case 't':
+      case 'T': scale = 0x1p40; break;
+      case 'b':
+      case 'B': break;
       default: throw std::invalid_argument("unknown size unit in '" + text + "'; use K, M, G or T");
     }
   }

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/util/atomic_file.h"
 #include "core/image_io/image_io.h"
+#include "core/util/atomic_file.h"
 #include "tools/conetrace/commands.h"
 #include "tools/conetrace/image_metrics.h"
 #include "tools/conetrace/output_paths.h"
@@ -40,8 +40,8 @@ int run_compare(const CompareArgs& a) {
     throw UsageError("image sizes differ: " + std::to_string(ia.width) + "x" + std::to_string(ia.height) + " vs " +
                      std::to_string(ib.width) + "x" + std::to_string(ib.height));
   std::string note;
-  const std::vector<std::string> channels =
-      select_channels(a.channels, a.channels_option->count() > 0, ia, a.a, ib, a.b, &note);
+  const std::vector<std::string> channels = select_channels(a.channels, a.channels_option->count() > 0, ia, a.a, ib,
+                                                            a.b, &note);
   if (!note.empty()) std::fprintf(stderr, "conetrace: note: %s\n", note.c_str());
   int width = 8;
   for (const std::string& name : channels) width = std::max(width, static_cast<int>(name.size()));
@@ -55,9 +55,10 @@ int run_compare(const CompareArgs& a) {
                 m.max_abs, static_cast<unsigned long long>(m.nan_a), static_cast<unsigned long long>(m.nan_b),
                 static_cast<unsigned long long>(m.inf_a), static_cast<unsigned long long>(m.inf_b));
     // NaN metrics (no pixel finite in both) become null.
-    out[name] = {{"rmse", m.rmse},   {"mean_abs", m.mean_abs}, {"max_abs", m.max_abs},
-                 {"nan_a", m.nan_a}, {"nan_b", m.nan_b},       {"inf_a", m.inf_a},
-                 {"inf_b", m.inf_b}, {"pixels_compared", m.compared}};
+    out[name] = {{"rmse", m.rmse},       {"mean_abs", m.mean_abs},
+                 {"max_abs", m.max_abs}, {"nan_a", m.nan_a},
+                 {"nan_b", m.nan_b},     {"inf_a", m.inf_a},
+                 {"inf_b", m.inf_b},     {"pixels_compared", m.compared}};
     if (!m.all_finite()) non_finite += (non_finite.empty() ? "" : ", ") + name;
   }
   if (!a.json_path.empty()) {

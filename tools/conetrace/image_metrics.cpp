@@ -45,16 +45,17 @@ std::vector<std::string> split_request(const std::string& requested, const Image
 }  // namespace
 
 std::vector<std::string> select_channels(const std::string& requested, bool given, const ImageData& a,
-                                         const std::string& a_path, const ImageData& b,
-                                         const std::string& b_path, std::string* note) {
+                                         const std::string& a_path, const ImageData& b, const std::string& b_path,
+                                         std::string* note) {
   std::vector<std::string> names;
   if (!given) {
     std::vector<std::string> missing;
     for (const char* n : {"R", "G", "B", "A"}) {
       const bool in_a = channel_index(a, n) >= 0, in_b = channel_index(b, n) >= 0;
       if (in_a && in_b) names.push_back(n);
-      else missing.push_back(std::string(n) + (in_a || in_b ? " (not in " + (in_a ? b_path : a_path) + ")"
-                                                            : std::string(" (in neither)")));
+      else
+        missing.push_back(std::string(n) + (in_a || in_b ? " (not in " + (in_a ? b_path : a_path) + ")"
+                                                         : std::string(" (in neither)")));
     }
     if (names.empty())
       throw UsageError("the images share none of R, G, B, A (" + a_path + " has " + joined(a.channel_names) + "; " +
@@ -62,10 +63,12 @@ std::vector<std::string> select_channels(const std::string& requested, bool give
     if (!missing.empty()) *note = "comparing " + joined(names) + ": left out " + joined(missing);
     return names;
   }
-  if (requested.empty()) throw UsageError("--channels is empty: name at least one channel, e.g. RGBA or Z,count.hits");
+  if (requested.empty())
+    throw UsageError("--channels is empty: name at least one channel, e.g. RGBA or Z,count.hits");
   names = split_request(requested, a, b);
   for (size_t i = 0; i < names.size(); ++i) {
-    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) != names.begin() + static_cast<long>(i))
+    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) !=
+        names.begin() + static_cast<long>(i))
       throw UsageError("--channels " + requested + ": channel " + names[i] + " is named more than once");
     for (const auto& [im, path] : {std::pair{&a, &a_path}, std::pair{&b, &b_path}})
       if (channel_index(*im, names[i]) < 0)

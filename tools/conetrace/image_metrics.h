@@ -16,12 +16,12 @@ namespace ct::cli {
 // both images have; `note` then says which were left out and why. Throws UsageError for
 // an empty list, a name given twice or a channel an image lacks.
 std::vector<std::string> select_channels(const std::string& requested, bool given, const ImageData& a,
-                                         const std::string& a_path, const ImageData& b,
-                                         const std::string& b_path, std::string* note);
+                                         const std::string& a_path, const ImageData& b, const std::string& b_path,
+                                         std::string* note);
 
 struct ChannelMetrics {
   std::string name;
-  uint64_t compared = 0;  // pixels where both values are finite
+  uint64_t compared = 0;                       // pixels where both values are finite
   double rmse = 0, mean_abs = 0, max_abs = 0;  // over those pixels (NaN if there are none)
   uint64_t nan_a = 0, nan_b = 0, inf_a = 0, inf_b = 0;
   bool all_finite() const { return nan_a + nan_b + inf_a + inf_b == 0; }

@@ -38,7 +38,7 @@ struct Identity {
 
 Identity identify(const std::string& path) {
   Identity id;
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     id.exists = true;
     id.dev = st.st_dev;
@@ -62,7 +62,7 @@ bool same_file(const Identity& a, const Identity& b) {
 
 void check_output_path(const NamedPath& out) {
   if (out.path.empty()) refuse(out, "the path is empty");
-  struct stat st{};
+  struct stat st {};
   if (::stat(out.path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) refuse(out, "is a directory; give a file name");
     // A rename would replace a device or a pipe by a regular file (/dev/null itself).
@@ -103,8 +103,8 @@ void check_no_aliases(const std::vector<NamedPath>& inputs, const std::vector<Na
                                "; an output must not overwrite an input");
     for (size_t e = 0; e < o; ++e)
       if (same_file(out_ids[o], out_ids[e]))
-        refuse(outputs[o], "is the same file as " + outputs[e].what + " " + outputs[e].path +
-                               "; give each output its own file");
+        refuse(outputs[o],
+               "is the same file as " + outputs[e].what + " " + outputs[e].path + "; give each output its own file");
   }
 }
 

@@ -9,8 +9,8 @@
 #include "core/enum_names.h"
 #include "core/image_io/image_io.h"
 #include "core/limits.h"
-#include "core/util/resource_limits.h"
 #include "core/scene.h"
+#include "core/util/resource_limits.h"
 #include "core/util/stats.h"
 #include "shading/color.h"
 #include "tools/conetrace/commands.h"
@@ -77,11 +77,11 @@ void parse_pixel(const std::string& s, int* x, int* y) {
 // built: the scene (already loaded), the accelerator, the film with its AOVs (twice: the
 // EXR writer's copy; one more channel set while Warnock adds its own), the PNG's display
 // encoding, and what the libraries map at start-up.
-void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed,
-                         bool warnock, bool png, uint64_t limit) {
+void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed, bool warnock,
+                         bool png, uint64_t limit) {
   constexpr uint64_t kLibraries = uint64_t{160} << 20;
-  const uint64_t pixels =
-      film_needed ? static_cast<uint64_t>(camera.width()) * static_cast<uint64_t>(camera.height()) : 0;
+  const uint64_t pixels = film_needed ? static_cast<uint64_t>(camera.width()) * static_cast<uint64_t>(camera.height())
+                                      : 0;
   const uint64_t channels = 9 + (warnock ? 10 : 0);
   const uint64_t film = pixels * (2 * channels * sizeof(float) + (png ? 3 * sizeof(float) + 3 : 0));
   const uint64_t accel = accel_memory_estimate(kind, scene);
@@ -102,7 +102,8 @@ void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camer
 std::vector<std::string> partial_paths_for(const std::vector<std::string>& outputs) {
   std::vector<std::string> partials;
   for (const std::string& out : outputs)
-    if (lower_extension(out) == ".exr") partials.push_back(std::filesystem::path(out).replace_extension(".partial.exr").string());
+    if (lower_extension(out) == ".exr")
+      partials.push_back(std::filesystem::path(out).replace_extension(".partial.exr").string());
   if (partials.empty() && !outputs.empty())
     partials.push_back(std::filesystem::path(outputs.front()).replace_extension(".partial.exr").string());
   return partials;
@@ -110,8 +111,9 @@ std::vector<std::string> partial_paths_for(const std::vector<std::string>& outpu
 
 int finish_interrupted(int sig, const std::vector<std::string>& partials, const RenderResult& result) {
   const uint64_t total = static_cast<uint64_t>(result.film.width()) * result.film.height();
-  std::fprintf(stderr, "conetrace: interrupted by %s after %llu of %llu pixels\n", sig == SIGINT ? "SIGINT" : "SIGTERM",
-               static_cast<unsigned long long>(result.pixels_done), static_cast<unsigned long long>(total));
+  std::fprintf(stderr, "conetrace: interrupted by %s after %llu of %llu pixels\n",
+               sig == SIGINT ? "SIGINT" : "SIGTERM", static_cast<unsigned long long>(result.pixels_done),
+               static_cast<unsigned long long>(total));
   // The pixel count fits an EXR int.
   static_assert(kMaxImagePixels <= std::numeric_limits<int>::max());
   const std::map<std::string, int> marks = {{"conetrace:partial", 1},
@@ -237,11 +239,14 @@ OutputPlan plan_outputs(const RenderArgs& a) {
   // for would read as success.
   if (pixel_mode && (!a.outputs.empty() || !a.stats_path.empty()))
     throw UsageError(std::string("--pixel prints how one pixel was computed and writes no file: drop ") +
-                     (a.outputs.empty() ? "--stats" : a.stats_path.empty() ? "-o" : "-o and --stats") +
+                     (a.outputs.empty()      ? "--stats"
+                      : a.stats_path.empty() ? "-o"
+                                             : "-o and --stats") +
                      ", or drop --pixel to render the image");
   OutputPlan plan;
   plan.images = a.outputs;
-  if (plan.images.empty() && !pixel_mode) plan.images.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
+  if (plan.images.empty() && !pixel_mode)
+    plan.images.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
   for (const std::string& out : plan.images) {
     const std::string ext = lower_extension(out);
     if (ext != ".exr" && ext != ".png") throw UsageError("-o " + out + ": the output must end in .exr or .png");
@@ -363,8 +368,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   if (a.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
   if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
   const uint64_t max_memory = max_memory_bytes(a.max_memory);
-  if (a.spp_option->count() > 0 && o.mode != RenderMode::ray)
-    throw UsageError("--spp applies to --mode ray only");
+  if (a.spp_option->count() > 0 && o.mode != RenderMode::ray) throw UsageError("--spp applies to --mode ray only");
   const OutputPlan plan = plan_outputs(a);
   const SceneLoadOptions lo = load_options(a, max_memory);
 

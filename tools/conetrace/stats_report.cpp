@@ -24,9 +24,7 @@ nlohmann::json counters_json(const Counters& c, const Table& table) {
 
 double per(uint64_t a, uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
 
-int threads_used(const RenderOptions& o) {
-  return o.threads > 0 ? o.threads : tbb::info::default_concurrency();
-}
+int threads_used(const RenderOptions& o) { return o.threads > 0 ? o.threads : tbb::info::default_concurrency(); }
 
 nlohmann::json scene_json(const std::string& path, const Scene& scene) {
   return {{"path", path},
@@ -69,7 +67,8 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   nlohmann::json c = counters_json(rc.total(), kConeCounters);
   nlohmann::json by_kind = nlohmann::json::object();
   for (int k = 0; k < static_cast<int>(ConeKind::count); ++k)
-    if (rc.cones[k].cones > 0) by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k], kConeCounters);
+    if (rc.cones[k].cones > 0)
+      by_kind[cone_kind_name(static_cast<ConeKind>(k))] = counters_json(rc.cones[k], kConeCounters);
   c["by_kind"] = by_kind;
   c["rays"] = counters_json(rc, kRayCounters);
   c.update(counters_json(rc, kHitListCounters));
@@ -125,8 +124,10 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                {"total_s", r.load_s + r.build_s + r.render_s + r.write_s}};
   if (r.accel) {
     const BuildInfo& b = r.accel->build_info();
-    j["accel"] = {{"kind", name_of(r.accel->kind())}, {"description", b.description},
-                  {"build_s", b.build_s}, {"memory_bytes", b.memory_bytes}};
+    j["accel"] = {{"kind", name_of(r.accel->kind())},
+                  {"description", b.description},
+                  {"build_s", b.build_s},
+                  {"memory_bytes", b.memory_bytes}};
   }
   j["memory"] = {{"peak_rss_mib", r.peak_rss_mib}};
   const double cones = static_cast<double>(rc.total().cones);
@@ -145,8 +146,8 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
       << " polygons, " << scene.planes.size() << " planes, " << scene.lights.size() << " lights\n";
   out << "image    " << result.film.width() << "x" << result.film.height() << ", "
       << (o.mode == RenderMode::cone ? "cone mode" : "ray mode, " + std::to_string(o.spp) + " spp") << ", "
-      << name_of(o.coverage) << " coverage, K=" << o.hitlist << ", "
-      << threads_used(o) << " threads, accel " << (r.accel ? name_of(r.accel->kind()) : "?") << "\n";
+      << name_of(o.coverage) << " coverage, K=" << o.hitlist << ", " << threads_used(o) << " threads, accel "
+      << (r.accel ? name_of(r.accel->kind()) : "?") << "\n";
   out << "time     load " << r.load_s << " s, build " << r.build_s << " s, render " << r.render_s << " s, write "
       << r.write_s << " s\n";
   if (o.mode == RenderMode::cone) {
