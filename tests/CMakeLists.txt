@@ -16,3 +16,8 @@ set_tests_properties(cli PROPERTIES TIMEOUT 1800)
 
 # The fuzz targets' seeds and regressions, replayed without libFuzzer (tests/fuzz).
 add_subdirectory(fuzz)
+
+# The code as .clang-format lays it out (tools/format formats it; tools/test installs
+# clang-format). Skipped where clang-format is absent.
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/format --check)
+set_tests_properties(format_check PROPERTIES SKIP_RETURN_CODE 2)
