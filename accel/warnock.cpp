@@ -9,14 +9,7 @@
 namespace ct {
 
 WarnockCounters& WarnockCounters::operator+=(const WarnockCounters& o) {
-  blocks += o.blocks;
-  block_inout_tests += o.block_inout_tests;
-  block_coverage_evals += o.block_coverage_evals;
-  background_blocks += o.background_blocks;
-  background_pixels += o.background_pixels;
-  opaque_blocks += o.opaque_blocks;
-  leaf_blocks += o.leaf_blocks;
-  root_candidates += o.root_candidates;
+  add_counters(*this, o, kWarnockCounters);
   return *this;
 }
 

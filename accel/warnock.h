@@ -18,6 +18,7 @@
 #include "accel/accel.h"
 #include "core/camera.h"
 #include "core/geometry/cone_hit.h"
+#include "core/util/counter_table.h"
 
 namespace ct {
 
@@ -29,14 +30,30 @@ struct WarnockOptions {
 };
 
 struct WarnockCounters {
-  uint64_t blocks = 0;                // block cones traced
-  uint64_t block_inout_tests = 0;     // in/out tests against block cones (the root list included)
-  uint64_t block_coverage_evals = 0;  // opaque-cover checks
+  uint64_t blocks = 0;
+  uint64_t block_inout_tests = 0;
+  uint64_t block_coverage_evals = 0;
   uint64_t background_blocks = 0, background_pixels = 0;
   uint64_t opaque_blocks = 0;
-  uint64_t leaf_blocks = 0;  // blocks whose pixels were traced
+  uint64_t leaf_blocks = 0;
   uint64_t root_candidates = 0;
   WarnockCounters& operator+=(const WarnockCounters& o);
+};
+
+// Each counter of the block level, as the stats JSON's "warnock" section names it.
+inline constexpr Counter<WarnockCounters> kWarnockCounters[] = {
+    {"blocks", "blocks", &WarnockCounters::blocks, "block cones traced"},
+    {"block_inout_tests", "block in/out tests", &WarnockCounters::block_inout_tests,
+     "in/out tests against block cones (the root list included)"},
+    {"block_coverage_evals", "block coverage evaluations", &WarnockCounters::block_coverage_evals,
+     "opaque-cover checks of block cones"},
+    {"background_blocks", "background blocks", &WarnockCounters::background_blocks, "blocks no primitive reaches"},
+    {"background_pixels", "background pixels", &WarnockCounters::background_pixels,
+     "pixels of background blocks (no cone traced)"},
+    {"opaque_blocks", "opaque blocks", &WarnockCounters::opaque_blocks,
+     "blocks an opaque primitive covers in front of the rest (the list shrinks to it)"},
+    {"leaf_blocks", "leaf blocks", &WarnockCounters::leaf_blocks, "blocks whose pixels were traced"},
+    {"root_candidates", "root candidates", &WarnockCounters::root_candidates, "candidates of the whole image's cone"},
 };
 
 // What the driver hands to the integrator: a block of pixels [x0, x1) x [y0, y1) at

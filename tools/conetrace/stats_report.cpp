@@ -88,21 +88,15 @@ nlohmann::json warnock_json(const Scene& scene, const RenderResult& result) {
   const uint64_t block_tests = w.block_inout_tests + w.block_coverage_evals;
   // Brute force per pixel runs one in/out test per primitive per pixel, whatever else.
   const uint64_t brute_inout = pixels * scene.prim_count();
-  return {{"blocks", w.blocks},
-          {"leaf_blocks", w.leaf_blocks},
-          {"background_blocks", w.background_blocks},
-          {"background_pixels", w.background_pixels},
-          {"opaque_blocks", w.opaque_blocks},
-          {"root_candidates", w.root_candidates},
-          {"block_inout_tests", w.block_inout_tests},
-          {"block_coverage_evals", w.block_coverage_evals},
-          {"pixel_inout_tests", p.inout_tests},
-          {"pixel_coverage_evals", p.coverage_evals},
-          {"tests_total", block_tests + pixel_tests},
-          {"tests_per_pixel", per(block_tests + pixel_tests, pixels)},
-          {"brute_force_inout_tests", brute_inout},
-          {"inout_tests_removed_vs_brute_force",
-           brute_inout ? 1.0 - double(w.block_inout_tests + p.inout_tests) / double(brute_inout) : 0.0}};
+  nlohmann::json j = {{"pixel_inout_tests", p.inout_tests},
+                      {"pixel_coverage_evals", p.coverage_evals},
+                      {"tests_total", block_tests + pixel_tests},
+                      {"tests_per_pixel", per(block_tests + pixel_tests, pixels)},
+                      {"brute_force_inout_tests", brute_inout},
+                      {"inout_tests_removed_vs_brute_force",
+                       brute_inout ? 1.0 - double(w.block_inout_tests + p.inout_tests) / double(brute_inout) : 0.0}};
+  for (const Counter<WarnockCounters>& c : kWarnockCounters) j[c.name] = w.*c.member;
+  return j;
 }
 
 }  // namespace
