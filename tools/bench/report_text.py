@@ -273,9 +273,10 @@ def threads(results):
                  "are bit-identical for any thread count (`test_render_determinism`). A row under 1.8 is worth "
                  "rerunning on a quiet machine before it is believed: a 2-thread best 10–30% slower than usual "
                  "beside a normal 1-thread time is a neighbour taking one of the two cores." +
-                 (" This kernel schedules by session (`/proc/sys/kernel/sched_autogroup_enabled` = 1): while "
-                  "other sessions keep both cores busy, the benchmark's session gets its share of the machine "
-                  "whatever its thread count, so under load the speed-up tends to 1." if autogroup else "") + "\n")
+                 (" The kernel's autogroup scheduler (`/proc/sys/kernel/sched_autogroup_enabled` = 1) shares "
+                  "the cores between process groups, not threads: while other groups keep both cores busy, "
+                  "the benchmark's group gets its share whatever its thread count, so under load the speed-up "
+                  "tends to 1." if autogroup else "") + "\n")
     return f"""## Threads: 2 over 1 (issue #3)
 
 Render time on one thread over render time on two, cone mode (fat rays) and ray mode
@@ -437,8 +438,7 @@ secondary cones waits for shadow cones.
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
-the commit it measured and its command: figures of earlier code, to rerun before relying
-on them.
+the commit it measured and its command.
 
 **`--accel auto`'s choice** (`choose_accel` in `accel/accel.cpp`, cf6f39d). Render time of
 `conetrace render SCENE --res NxN --threads 1 --accel embree-box` over the same with
@@ -463,19 +463,14 @@ at a polygon over the polygon's bounding radius) exceeds 1.5: tetra, mount and g
 33x33, tree up to 257x257. It errs towards fat rays: tetra at 65x65 and 129x129 and rings
 at 33x33 would be 1.06–1.19x faster with the cone BVH.
 
-**A million polygons** (78a0e44, single runs, 2 threads): tree with
-`--cylinder-segments 256` (1,048,321 facets and 4,095 spheres) at 513x513,
+**A million polygons** (5c2b0d4, single runs, 2 threads, beside a test suite on the same
+cores): tree with `--cylinder-segments 256` (1,048,321 facets and 4,095 spheres) at 513x513,
 `conetrace render ../shared/spd/tree.nff --cylinder-segments 256 --res 513x513 --accel A --stats S.json`.
-Fat rays build in 2.53 s, take 502 bytes per primitive and peak at 1,112 MiB; the cone
-BVH alone builds in 0.85 s, takes 157 bytes and peaks at 548 MiB. Render times are close
-(13.2 s and 13.7 s): the facets are sub-pixel, so the prisms save little (60 candidates per
-cone against 94). Hence the README's advice of `--accel embree-box` for meshes of many
-millions of polygons.
-
-**Fat rays through grown boxes** (`python3 tools/bench/spd_table.py` in the run_all of
-e15611d, before the prisms of `accel/fat_prism.h`): fat rays that pierced axis-aligned boxes
-grown by the cone's radius handed the in/out test 1.35 (gears) to 6.43 (rings) candidates
-per touched primitive, where the prisms hand what the SPD table's fat-ray rows show.
+Fat rays take 502 bytes per primitive (the stats JSON's `accel.memory_bytes`) and peak at
+1,148 MiB; the cone BVH alone takes 157 bytes and peaks at 573 MiB. Fat rays build in
+5.6 s against 1.5 s and render in 8.1 s against 9.6 s: the facets are sub-pixel, so the
+prisms save little (59 candidates per cone against 92). Hence the README's advice of
+`--accel embree-box` for meshes of many millions of polygons.
 """
 
 
