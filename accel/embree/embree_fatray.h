@@ -8,7 +8,7 @@
 //  - spheres as user geometry: the box grown by rho in the BVH, then the axis against the
 //    sphere of radius r + rho, in double.
 // Measured on SPD (BENCHMARKS.md), this hands 1.00-1.36 candidates per touched primitive to
-// the in/out test where grown boxes handed 1.35-6.43.
+// the in/out test.
 // Each primitive is handed over once per cone however often the ray crosses it.
 #pragma once
 
