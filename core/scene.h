@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,18 @@ struct CameraSpec {
   SourceLoc resolution_loc;  // where the scene gives its resolution (none: the default)
 };
 
+// A procedural checkerboard in a flat primitive's plane: squares `size` world units wide,
+// laid out by the rule of shading/texture.h (scenes/FORMAT.md, "Textures").
+struct CheckerTexture {
+  Vec3 colors[2];
+  double size = 1;  // > 0
+};
+
 struct Material {
   std::string name;
   Vec3 color{1, 1, 1};
+  Vec3 emission{0, 0, 0};                 // added to what the lights give, whatever they are
+  std::optional<CheckerTexture> checker;  // when set, replaces `color` as the diffuse albedo
   double kd = 1, ks = 0, shine = 1;
   double transmittance = 0, ior = 1;  // read and kept; transmission is a later issue
   SourceLoc loc;

@@ -4,6 +4,7 @@ add_library(ct_shading STATIC
   list_end.cpp
   merge_index.cpp
   phong.cpp
+  texture.cpp
   render_counters.cpp
   cone_tracer.cpp
   tile_loop.cpp

@@ -4,6 +4,7 @@
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
+#include "shading/texture.h"
 
 namespace ct {
 
@@ -138,7 +139,8 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderCounters& cou
     shine = clamp_phong_exponent(m.shine, footprint / s.radius);
   }
   const ShadowRays shadows(accel_, h.prim, o_.shadows, counters);
-  return shade_phong(scene_, m, h.point, h.normal, view, shine, shadows);
+  return m.emission +
+         shade_phong(scene_, m, albedo(scene_, m, h.prim, h.point), h.point, h.normal, view, shine, shadows);
 }
 
 std::unique_ptr<PixelRenderer> make_pixel_renderer(const RenderSetup& setup) {

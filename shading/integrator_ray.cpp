@@ -8,6 +8,7 @@
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
 #include "shading/shadow_rays.h"
+#include "shading/texture.h"
 
 namespace ct {
 
@@ -66,7 +67,8 @@ class RayRenderer final : public PixelRenderer {
       depth_sum += hit.t;
       const Material& m = scene_.materials[scene_.material_of(hit.prim)];
       const ShadowRays shadows(accel_, hit.prim, o_.shadows, counters);
-      px.rgb += shade_phong(scene_, m, hit.point, hit.normal, -dir, m.shine, shadows);
+      px.rgb += m.emission + shade_phong(scene_, m, albedo(scene_, m, hit.prim, hit.point), hit.point, hit.normal,
+                                         -dir, m.shine, shadows);
     }
     px.alpha = static_cast<double>(hits) / n;
     px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);

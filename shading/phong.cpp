@@ -11,8 +11,8 @@ double clamp_phong_exponent(double shine, double normal_spread) {
   return std::clamp(limit, 1.0, shine);
 }
 
-Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal, const Vec3& view,
-                 double shine, const LightVisibility& vis) {
+Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& albedo, const Vec3& point, const Vec3& normal,
+                 const Vec3& view, double shine, const LightVisibility& vis) {
   Vec3 c;
   for (const Light& light : scene.lights) {
     const Vec3 to_light = light.position - point;
@@ -23,7 +23,7 @@ Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const
     if (ndotl <= 0) continue;
     const double v = vis.visibility(light, point, normal);
     if (v <= 0) continue;
-    Vec3 contrib = m.color * (m.kd * ndotl);
+    Vec3 contrib = albedo * (m.kd * ndotl);
     if (m.ks > 0) {
       const Vec3 r = normal * (2.0 * ndotl) - l;  // mirror of l about the normal
       const double rdotv = dot(r, view);

@@ -1,4 +1,4 @@
-// Phong shading under point lights, as NFF asks: Kd * colour * (N.L) + Ks * (R.V)^shine,
+// Phong shading under point lights, as NFF asks: Kd * albedo * (N.L) + Ks * (R.V)^shine,
 // times the light's colour and its visibility.
 #pragma once
 
@@ -14,10 +14,11 @@ class LightVisibility {
   virtual double visibility(const Light& light, const Vec3& point, const Vec3& normal) const = 0;
 };
 
+// `albedo` is the diffuse colour at the point (shading/texture.h: m.color or its texture's).
 // `view` is the unit direction from the point toward the viewer; `normal` faces it.
-// `shine` is the (possibly clamped) Phong exponent.
-Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& point, const Vec3& normal, const Vec3& view,
-                 double shine, const LightVisibility& vis);
+// `shine` is the (possibly clamped) Phong exponent. A material's emission is not included.
+Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& albedo, const Vec3& point, const Vec3& normal,
+                 const Vec3& view, double shine, const LightVisibility& vis);
 
 // The paper's representative-point rule for highlights: when the normal varies by
 // `normal_spread` radians across the cone's footprint, a lobe narrower than the spread

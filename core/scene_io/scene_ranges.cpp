@@ -111,6 +111,12 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
   for (const Material& m : scene.materials) {
     const std::string what = "material '" + m.name + "':";
     check.color(m.loc, what + " the colour", m.color);
+    check.color(m.loc, what + " the emission", m.emission);
+    if (m.checker) {
+      check.color(m.loc, what + " the checker's first colour", m.checker->colors[0]);
+      check.color(m.loc, what + " the checker's second colour", m.checker->colors[1]);
+      check.size(m.loc, what + " the checker's size", m.checker->size);
+    }
     check.coefficient(m.loc, what + " kd", m.kd);
     check.coefficient(m.loc, what + " ks", m.ks);
   }

@@ -172,3 +172,34 @@ def test_unknown_define(run, tmp_path):
     scene.write_text(GOOD_NFF_HEADER + "s 0 0 0 1\n")
     r = run("render", scene, "-D", "radius=2", "-o", tmp_path / "out.exr")
     assert r.code == 2, r
+
+
+MATERIAL_SCENE = """{{
+  "conetrace_scene": 1,
+  "camera": {{"from": [0, -5, 1], "at": [0, 0, 0], "resolution": [16, 16]}},
+  "materials": {{"m": {material}}},
+  "shapes": [
+    {shape}
+  ]
+}}
+"""
+PLANE = '{{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}}'
+SPHERE = '{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}}'
+
+
+@pytest.mark.parametrize("material,shape,where,message", [
+    ('{"emission": [1, 1]}', PLANE, "4:35", "expected an array of 3 numbers for the material 'm' emission"),
+    ('{"emission": [0, -1, 0]}', PLANE, "4:35", "the material 'm' emission [0, -1, 0] is out of range"),
+    ('{"texture": {"type": "wood", "colors": [[1, 1, 1], [0, 0, 0]]}}', PLANE, "4:43",
+     "unknown texture type the string 'wood'"),
+    ('{"texture": {"type": "checker", "colors": [[1, 1, 1], [0, 0, 0]], "size": -2}}', PLANE, "4:96",
+     "texture size must be > 0"),
+    ('{"texture": {"type": "checker", "colors": [[1, 1, 1, 1], [0, 0, 0]]}}', PLANE, "4:65",
+     "texture colors[0], got an array of 4"),
+    ('{"texture": {"type": "checker", "colors": [[1, 1, 1], [0, 0, 0]]}}', SPHERE, "6:70",
+     "checker needs a plane or polygon"),
+])
+def test_bad_material(run, tmp_path, material, shape, where, message):
+    text = MATERIAL_SCENE.format(material=material, shape=shape.format())
+    r, scene = render_file(run, tmp_path, "material.json", text)
+    assert_clean_failure(r, tmp_path, f"{scene}:{where}:", message)

@@ -91,6 +91,25 @@ def test_ocio_environment_is_honoured(run, tmp_path):
     assert not (tmp_path / "p.png").exists()
 
 
+@pytest.mark.parametrize("mode", ["cone", "ray"])
+def test_checker_example_renders(run, tmp_path, mode):
+    r = run("render", ROOT / "scenes" / "examples" / "checker.json", "--res", "64x48", "--mode", mode,
+            "-o", tmp_path / "c.exr", "-q")
+    assert r.code == 0, r
+    assert r.err == "", r
+
+
+@pytest.mark.parametrize("mode", ["cone", "ray"])
+def test_emission_without_lights_is_the_pixel(run, tmp_path, mode):
+    scene = tmp_path / "lamp.json"
+    scene.write_text('{"conetrace_scene": 1, "camera": {"from": [0, 0, 10], "at": [0, 0, 0], "up": [0, 1, 0],'
+                     ' "resolution": [33, 33]}, "materials": {"lamp": {"emission": [0.25, 0.5, 0.75]}},'
+                     ' "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 2, "material": "lamp"}]}')
+    r = run("render", scene, "--pixel", "16,16", "--mode", mode, *(["--spp", "4"] if mode == "ray" else []))
+    assert r.code == 0, r
+    assert "result: rgb (0.25, 0.5, 0.75) alpha 1" in r.out, r
+
+
 @pytest.mark.parametrize("name", ["balls-1", "balls-2", "tetra"])
 def test_spd_scenes_render(run, tmp_path, name):
     r = run("render", SHARED / "spd" / f"{name}.nff", "--res", "24x24", "-o", tmp_path / "x.exr", "-q")

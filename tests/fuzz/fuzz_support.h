@@ -82,7 +82,8 @@ inline void check_loaded_scene(const Scene& s) {
   CT_FUZZ_CHECK(finite(s.background), "background");
   for (const Light& l : s.lights) CT_FUZZ_CHECK(finite(l.position) && finite(l.color), "light");
   for (const Material& m : s.materials)
-    CT_FUZZ_CHECK(finite(m.color) && std::isfinite(m.kd) && std::isfinite(m.ks) && std::isfinite(m.shine),
+    CT_FUZZ_CHECK(finite(m.color) && finite(m.emission) && std::isfinite(m.kd) && std::isfinite(m.ks) &&
+                      std::isfinite(m.shine),
                   "material " + m.name);
   const auto material_ok = [&](uint32_t m) { return m < s.materials.size(); };  // shading indexes it
   for (const Sphere& sp : s.spheres)

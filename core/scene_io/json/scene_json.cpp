@@ -152,13 +152,18 @@ double Reader::size_key(const Value& obj, const char* key, const std::string& wh
   return x;
 }
 
-Vec3 Reader::color_key(const Value& obj, const char* key, const std::string& what) {
-  const Vec3 c = vec3_key(obj, key, what, Vec3{1, 1, 1});
+Vec3 Reader::color(const Value& v, const std::string& what) {
+  const Vec3 c = vec3(v, what);
   for (int i = 0; i < 3; ++i)
     if (!(c[i] >= 0 && c[i] <= kMaxColorValue))
-      fail_value(*obj.find(key), "the " + what + " " + key + " " + json::to_text(*resolve(*obj.find(key)).value) +
-                                     " is out of range: " + kColorRangeReason);
+      fail_value(v,
+                 "the " + what + " " + json::to_text(*resolve(v).value) + " is out of range: " + kColorRangeReason);
   return c;
+}
+
+Vec3 Reader::color_key(const Value& obj, const char* key, const std::string& what, Vec3 fallback) {
+  const Value* v = obj.find(key);
+  return v ? color(*v, what + " " + key) : fallback;
 }
 
 bool Reader::boolean_key(const Value& obj, const char* key, const std::string& what, bool fallback) {
@@ -354,11 +359,13 @@ void Reader::read_materials(const Value& v) {
     const std::string what = "material '" + m.key + "'";
     try {
       const Value& o = require_object(m.value, what);
-      check_keys(o, {"color", "kd", "ks", "shine", "transmittance", "ior"}, what);
+      check_keys(o, {"color", "kd", "ks", "shine", "transmittance", "ior", "emission", "texture"}, what);
       Material mat;
       mat.name = m.key;
       mat.loc = m.key_loc;
       mat.color = color_key(o, "color", what);
+      mat.emission = color_key(o, "emission", what, Vec3{0, 0, 0});
+      mat.checker = read_texture(o, what);
       mat.kd = number_key(o, "kd", what, 1.0);
       require_coefficient(*this, o, "kd", mat.kd, what);
       mat.ks = number_key(o, "ks", what, 0.0);
@@ -377,6 +384,33 @@ void Reader::read_materials(const Value& v) {
       sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
     }
   }
+}
+
+// The "texture" of a material: {"type": "checker", "colors": [[r, g, b], [r, g, b]], "size": s}.
+// Its "type", like a shape's, is never a "$param".
+std::optional<CheckerTexture> Reader::read_texture(const Value& material, const std::string& what) {
+  const Value* tv = material.find("texture");
+  if (!tv) return std::nullopt;
+  const std::string tw = what + " texture";
+  require_object(*tv, tw);
+  check_keys(*tv, {"type", "colors", "size"}, "the " + tw);
+  const Value& type = require_key(*tv, "type", tw);
+  if (!type.is(Kind::string) || type.string != "checker")
+    fail(type.loc, "unknown texture type " + describe(type) + " in " + what + "; valid types: checker");
+  CheckerTexture t;
+  const Value& cv = require_key(*tv, "colors", tw);
+  const Resolved r = resolve(cv);
+  if (!r.value->is(Kind::array) || r.value->items.size() != 2)
+    fail(cv.loc, "expected an array of 2 colours [[r, g, b], [r, g, b]] for the " + tw + " colors, got " +
+                     (r.value->is(Kind::array) ? "an array of " + std::to_string(r.value->items.size())
+                                               : describe(*r.value)) +
+                     r.via);
+  for (size_t i = 0; i < 2; ++i) t.colors[i] = color(r.value->items[i], tw + " colors[" + std::to_string(i) + "]");
+  t.size = size_key(*tv, "size", tw, 1.0);
+  if (!(t.size > 0))
+    fail_value(*tv->find("size"), "the " + tw + " size must be > 0 (world units a square), got " +
+                                      json::to_text(*resolve(*tv->find("size")).value));
+  return t;
 }
 
 void Reader::read_lights(const Value& v) {

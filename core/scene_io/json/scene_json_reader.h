@@ -56,7 +56,8 @@ class Reader {
                  std::optional<Vec3> fallback = std::nullopt);
   double size_key(const json::Value& obj, const char* key, const std::string& what,
                   std::optional<double> fallback = std::nullopt);
-  Vec3 color_key(const json::Value& obj, const char* key, const std::string& what);
+  Vec3 color(const json::Value& v, const std::string& what);
+  Vec3 color_key(const json::Value& obj, const char* key, const std::string& what, Vec3 fallback = {1, 1, 1});
   bool boolean_key(const json::Value& obj, const char* key, const std::string& what, bool fallback);
   std::string string_key(const json::Value& obj, const char* key, const std::string& what,
                          std::optional<std::string> fallback = std::nullopt);
@@ -82,6 +83,7 @@ class Reader {
   void apply_defines(const json::Value& root);
   void read_camera(const json::Value& v);
   void read_materials(const json::Value& v);
+  std::optional<CheckerTexture> read_texture(const json::Value& material, const std::string& what);
   void read_lights(const json::Value& v);
   void read_shapes(const json::Value& v);  // scene_json_shapes.cpp
   void read_shape(const json::Value& v, const std::string& what);

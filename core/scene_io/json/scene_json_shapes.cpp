@@ -131,6 +131,10 @@ void Reader::read_sphere(const Value& v, const std::string& what) {
                                       " (for the inside only, set \"inside_visible\": true)");
   sp.inside_visible = boolean_key(v, "inside_visible", "sphere", false);
   sp.material = material_key(v, what);
+  if (const Material& m = scene_.materials[sp.material]; m.checker)
+    fail_value(*v.find("material"), "the material '" + m.name + "' of " + what +
+                                        " has a checker texture: checker needs a plane or polygon (its squares lie "
+                                        "in the surface's plane)");
   scene_.spheres.push_back(sp);
   scene_.sphere_locs.push_back(v.loc);
 }

@@ -1,12 +1,15 @@
-# shading/: hit lists, compositing and the list's end (test_shading), and whole renders
-# (test_render: alpha, determinism, surface merges, the list's end, numeric extremes).
+# shading/: hit lists, compositing, the list's end and textures (test_shading), and whole
+# renders (test_render: alpha, determinism, surface merges, the list's end, numeric
+# extremes, materials against closed forms).
 ct_test(test_shading
   test_composite.cpp
   test_surface_merge.cpp
-  test_list_end.cpp)
+  test_list_end.cpp
+  test_texture.cpp)
 ct_test(test_render
   test_render_alpha.cpp
   test_render_determinism.cpp
   test_render_surface_merge.cpp
   test_render_list_end.cpp
-  test_render_numeric.cpp)
+  test_render_numeric.cpp
+  test_render_materials.cpp)

@@ -212,6 +212,81 @@ TEST(JsonSceneErrors, ValuesAndRanges) {
                   "expected true or false");
 }
 
+// A scene whose line 4 is `"materials": {<materials>},` and whose shapes are a plane with
+// material "m" (line 7) and `more` shapes.
+std::string material_scene(const std::string& name, const std::string& materials, const std::string& more = "") {
+  return write_file(name,
+                    "{\n\"conetrace_scene\": 1,\n"
+                    "\"camera\": {\"from\": [0, -5, 0], \"at\": [0, 0, 0]},\n"
+                    "\"materials\": {" +
+                        materials +
+                        "},\n"
+                        "\"lights\": [{\"type\": \"point\", \"position\": [0, -5, 5]}],\n"
+                        "\"shapes\": [\n"
+                        "{\"type\": \"plane\", \"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"material\": \"m\"}" +
+                        more + "\n]}\n");
+}
+
+TEST(JsonScene, EmissionAndCheckerLoad) {
+  const Scene s = load_scene(
+      material_scene("checker.json",
+                     "\"m\": {\"emission\": [0.5, 2, 0], \"texture\": {\"type\": \"checker\", "
+                     "\"colors\": [[1, 0, 0], [0, 0, 1]], \"size\": 0.25}}, \"n\": {}",
+                     ",\n{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1, \"material\": \"n\"}")
+          .substr(0));
+  ASSERT_EQ(s.materials.size(), 2u);
+  const Material& m = s.materials[s.planes[0].material];
+  EXPECT_EQ(m.emission.x, 0.5);
+  EXPECT_EQ(m.emission.y, 2);
+  ASSERT_TRUE(m.checker.has_value());
+  EXPECT_EQ(m.checker->colors[0].x, 1);
+  EXPECT_EQ(m.checker->colors[1].z, 1);
+  EXPECT_EQ(m.checker->size, 0.25);
+  const Material& n = s.materials[s.spheres[0].material];
+  EXPECT_EQ(n.emission.x, 0);  // the defaults: no emission, no texture
+  EXPECT_EQ(n.emission.z, 0);
+  EXPECT_FALSE(n.checker.has_value());
+}
+
+TEST(JsonSceneErrors, EmissionAndTextureValues) {
+  auto err = [](const std::string& name, const std::string& materials, const std::string& more = "") {
+    return load_error(material_scene(name, materials, more));
+  };
+  EXPECT_CONTAINS(err("em2.json", "\"m\": {\"emission\": [1, 1]}"),
+                  "em2.json:4:33: error: expected an array of 3 numbers for the material 'm' emission, got an array "
+                  "of 2");
+  EXPECT_CONTAINS(err("emn.json", "\"m\": {\"emission\": [1, -1, 0]}"),
+                  "emn.json:4:33: error: the material 'm' emission [1, -1, 0] is out of range");
+  const std::string tex = "\"m\": {\"texture\": {\"type\": \"checker\", \"colors\": ";
+  EXPECT_CONTAINS(err("tc1.json", tex + "[[1, 1, 1]]}}"),
+                  "tc1.json:4:62: error: expected an array of 2 colours [[r, g, b], [r, g, b]] for the material 'm' "
+                  "texture colors, got an array of 1");
+  EXPECT_CONTAINS(err("tc4.json", tex + "[[1, 1, 1], [0, 0]]}}"),
+                  "tc4.json:4:74: error: expected an array of 3 numbers for the material 'm' texture colors[1], got "
+                  "an array of 2");
+  EXPECT_CONTAINS(err("tcr.json", tex + "[[1, 1, 1], [0, 0, 2e9]]}}"),
+                  "tcr.json:4:74: error: the material 'm' "
+                  "texture colors[1] [0, 0, 2e+09] is out of "
+                  "range");
+  EXPECT_CONTAINS(err("tsn.json", tex + "[[1, 1, 1], [0, 0, 0]], \"size\": -1}}"),
+                  "tsn.json:4:94: error: the material 'm' texture size must be > 0 (world units a square), got -1");
+  EXPECT_CONTAINS(err("ts0.json", tex + "[[1, 1, 1], [0, 0, 0]], \"size\": 0}}"), "size must be > 0");
+  EXPECT_CONTAINS(err("tty.json", "\"m\": {\"texture\": {\"type\": \"marble\", \"colors\": [[1, 1, 1], [0, 0, 0]]}}"),
+                  "tty.json:4:41: error: unknown texture type the string 'marble' in material 'm'; valid types: "
+                  "checker");
+  EXPECT_CONTAINS(
+      err("tkey.json", tex + "[[1, 1, 1], [0, 0, 0]], \"scale\": 2}}"),
+      "tkey.json:4:86: error: unknown key 'scale' in the material 'm' texture; valid keys: type, colors, size");
+  EXPECT_CONTAINS(err("tnone.json", "\"m\": {\"texture\": {\"type\": \"checker\"}}"),
+                  "material 'm' texture lacks the required key 'colors'");
+  const std::string sphere = err(
+      "tsph.json", tex + "[[1, 1, 1], [0, 0, 0]]}}",
+      ",\n{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 1, \"material\": \"m\"}");
+  EXPECT_CONTAINS(sphere,
+                  "tsph.json:8:66: error: the material 'm' of sphere shapes[1] has a checker texture: checker "
+                  "needs a plane or polygon");
+}
+
 TEST(JsonSceneErrors, DegeneratePolygonIsAWarning) {
   const Scene s = load_scene(write_file(
       "deg.json", scene_text("{\"type\": \"polygon\", \"vertices\": [[0,0,0],[1,1,1],[2,2,2]]},\n"
