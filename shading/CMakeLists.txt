@@ -8,6 +8,7 @@ add_library(ct_shading STATIC
   render_counters.cpp
   cone_tracer.cpp
   tile_loop.cpp
+  deep_samples.cpp
   integrator.cpp
   integrator_cone.cpp
   integrator_ray.cpp

@@ -38,6 +38,9 @@ struct RenderOptions {
   int tile_size = 16;
   bool warnock = false;  // cone mode through the Warnock driver (the caller picks render_warnock)
   WarnockOptions warnock_options;
+  // Keep every pixel's deep samples (RenderResult::deep): one per visible hit-list entry.
+  // Cone mode only: ray mode keeps no hit list, its pixels would come out without samples.
+  bool deep = false;
   // Set (by the CLI's signal handler) to stop: tiles not yet started are skipped, so the
   // film holds the finished ones (RenderResult::pixels_done). Null: never stops.
   const std::atomic<bool>* cancel = nullptr;

@@ -7,6 +7,7 @@
 
 #include "accel/warnock.h"
 #include "core/cone.h"
+#include "core/deep_image.h"
 #include "core/film.h"
 #include "core/geometry/cone_hit.h"
 #include "shading/render_counters.h"
@@ -17,6 +18,7 @@ struct RenderResult {
   Film film;
   RenderCounters counters;
   WarnockCounters warnock;  // zero unless rendered by render_warnock
+  DeepImage deep;           // empty unless RenderOptions::deep
   double render_s = 0;
   uint64_t pixels_done = 0;  // width * height unless RenderOptions::cancel stopped it
 };
@@ -35,6 +37,13 @@ struct PixelTrace {
   std::vector<double> weights;  // visible weight of each
   std::vector<Vec3> colors;     // shaded colour of each
   uint64_t hits_total = 0;      // hits before truncation to K
+  // Empties the lists for the next pixel, keeping their memory.
+  void clear() {
+    hits.clear();
+    weights.clear();
+    colors.clear();
+    hits_total = 0;
+  }
 };
 
 // Writes one pixel's result (colour, alpha, depth, count AOVs) into the film.

@@ -2,7 +2,8 @@
 // with its own counters and scratch (all the per-thread state of a render); blocks of
 // pixels (tiles, or Warnock's leaf blocks) rendered row by row, each row one run, into the
 // film; cancellation polled per block; pixels done and progress counted per block; the
-// counters summed once at the end.
+// counters summed once at the end. With RenderOptions::deep, each run is also traced
+// (PixelTrace) and its pixels' deep samples kept in the worker's arena.
 #pragma once
 
 #include <atomic>
@@ -13,6 +14,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
+#include "core/deep_image.h"
 #include "core/film.h"
 #include "core/util/progress.h"
 #include "core/util/stats.h"
@@ -41,7 +43,8 @@ class TileLoop {
   }
   // Renders the block through `renderer`, unless the render is cancelled: false then.
   bool render_block(const PixelRenderer& renderer, const PixelBlock& block);
-  // The film, the counters of every worker summed, the time and the pixels done.
+  // The film, the counters of every worker summed, the time, the pixels done and the
+  // deep samples.
   RenderResult finish();
 
  private:
@@ -50,10 +53,15 @@ class TileLoop {
     RenderScratch scratch;
     std::vector<PixelResult> row;
     int last_x = -2, last_y = -2;  // the last pixel this worker rendered
+    // Deep output only: how each pixel of the run was made, and where its samples go.
+    std::vector<PixelTrace> traces;
+    DeepSampleArena deep;
   };
+  void keep_deep_samples(Worker& w, int y, int x0, int x1);
   const RenderSetup& setup_;
   Progress* progress_;
   Film film_;
+  DeepImage deep_;  // empty unless RenderOptions::deep
   tbb::task_arena arena_;
   tbb::enumerable_thread_specific<Worker> workers_;
   std::atomic<uint64_t> pixels_done_{0};

@@ -1,6 +1,6 @@
 # shading/: hit lists, compositing, the list's end and textures (test_shading), and whole
 # renders (test_render: alpha, determinism, surface merges, the list's end, numeric
-# extremes, materials against closed forms).
+# extremes, materials against closed forms, deep output).
 ct_test(test_shading
   test_composite.cpp
   test_surface_merge.cpp
@@ -12,4 +12,5 @@ ct_test(test_render
   test_render_surface_merge.cpp
   test_render_list_end.cpp
   test_render_numeric.cpp
-  test_render_materials.cpp)
+  test_render_materials.cpp
+  test_render_deep.cpp)
