@@ -92,6 +92,22 @@ def test_partial_beside_the_png_when_there_is_no_exr(conetrace, startup_cpu, tmp
     assert sorted(p.name for p in tmp_path.iterdir()) == ["view.partial.exr"]
 
 
+def test_deep_output_gets_a_deep_partial(conetrace, startup_cpu, tmp_path):
+    # Cone mode (deep output needs it), slow enough on one thread; K = 2 keeps the deep
+    # samples' memory bound small.
+    proc = start_render(conetrace, startup_cpu, "--res", "4097x4097", "--threads", "1", "--hitlist", "2", "-q",
+                        "-o", tmp_path / "out.deep.exr")
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    partial = tmp_path / "out.deep.partial.exr"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [partial.name]
+    attrs = exr_int_attributes(partial)
+    assert attrs.get("conetrace:partial") == 1, attrs
+    assert 0 < attrs["conetrace:pixels_done"] < 4097 * 4097, attrs
+    assert b"deepscanline" in partial.read_bytes()[:1 << 12]
+
+
 def test_no_partial(conetrace, startup_cpu, tmp_path):
     proc = start_render(conetrace, startup_cpu, *SLOW, "--no-partial", "-o", tmp_path / "out.exr")
     proc.send_signal(signal.SIGINT)

@@ -15,7 +15,7 @@ def test_help_documents_every_option(run):
     r = run("render", "--help")
     assert r.code == 0, r
     for opt in ["-o", "--stats", "--res", "--threads", "--coverage", "--hitlist", "--accel", "--mode", "--spp",
-                "-D", "--pixel", "--footprint", "--composite", "--no-shadows", "--cylinder-segments"]:
+                "-D", "--pixel", "--footprint", "--composite", "--no-shadows", "--cylinder-segments", "--deep"]:
         assert opt in r.out, opt
 
 

@@ -48,6 +48,7 @@ struct RenderArgs {
   bool no_packets = false;
   bool quiet = false;
   bool no_partial = false;
+  bool deep = false;
   std::string max_memory;  // "" = default_memory_limit()
   long long max_rays = kDefaultMaxRays;
   CLI::Option* spp_option = nullptr;

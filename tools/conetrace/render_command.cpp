@@ -1,12 +1,15 @@
 // `conetrace render`: load, build the accelerator, render, write EXR/PNG and stats.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <string_view>
 
 #include "core/enum_names.h"
+#include "core/image_io/deep_exr.h"
 #include "core/image_io/image_io.h"
 #include "core/limits.h"
 #include "core/scene.h"
@@ -33,10 +36,19 @@ CLI::Option* add_choice(CLI::App* command, const std::string& flag, Enum& value,
       ->check(CLI::IsMember(names_of<Enum>()));
 }
 
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
+  return lower(std::filesystem::path(path).extension().string());
+}
+
+// An output named NAME.deep.exr is a deep EXR.
+constexpr std::string_view kDeepSuffix = ".deep.exr";
+bool is_deep_path(const std::string& path) {
+  return lower(std::filesystem::path(path).filename().string()).ends_with(kDeepSuffix);
 }
 
 void parse_resolution(const std::string& s, int* w, int* h) {
@@ -76,14 +88,16 @@ void parse_pixel(const std::string& s, int* x, int* y) {
 // What the render needs at its peak, estimated before the accelerator and the film are
 // built: the scene (already loaded), the accelerator, the film with its AOVs (twice: the
 // EXR writer's copy; one more channel set while Warnock adds its own), the PNG's display
-// encoding, and what the libraries map at start-up.
+// encoding, the deep samples at their most (`deep_samples` a pixel; twice: the deep
+// writer's encoding), and what the libraries map at start-up.
 void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed, bool warnock,
-                         bool png, uint64_t limit) {
+                         bool png, int deep_samples, uint64_t limit) {
   constexpr uint64_t kLibraries = uint64_t{160} << 20;
   const uint64_t pixels = film_needed ? static_cast<uint64_t>(camera.width()) * static_cast<uint64_t>(camera.height())
                                       : 0;
   const uint64_t channels = 9 + (warnock ? 10 : 0);
-  const uint64_t film = pixels * (2 * channels * sizeof(float) + (png ? 3 * sizeof(float) + 3 : 0));
+  const uint64_t film = pixels * (2 * channels * sizeof(float) + (png ? 3 * sizeof(float) + 3 : 0)) +
+                        (deep_samples > 0 ? 2 * deep_image_bytes_bound(pixels, deep_samples) : 0);
   const uint64_t accel = accel_memory_estimate(kind, scene);
   const uint64_t scene_bytes = scene.memory_bytes();
   const uint64_t needed = kLibraries + scene_bytes + accel + film;
@@ -97,19 +111,25 @@ void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camer
   throw UsageError("the render " + over_memory_limit(needed, what, limit) + hint);
 }
 
-// Where the finished tiles go when a signal stops the render: beside each EXR output, or
-// beside the first output when there is none.
-std::vector<std::string> partial_paths_for(const std::vector<std::string>& outputs) {
-  std::vector<std::string> partials;
+// Where the finished tiles go when a signal stops the render.
+struct PartialOutput {
+  std::string path;
+  bool deep;  // a deep EXR, beside a deep output
+};
+
+// Beside each EXR output (NAME.partial.exr, NAME.deep.partial.exr deep), or beside the
+// first output when there is none.
+std::vector<PartialOutput> partial_paths_for(const std::vector<std::string>& outputs) {
+  std::vector<PartialOutput> partials;
   for (const std::string& out : outputs)
     if (lower_extension(out) == ".exr")
-      partials.push_back(std::filesystem::path(out).replace_extension(".partial.exr").string());
+      partials.push_back({std::filesystem::path(out).replace_extension(".partial.exr").string(), is_deep_path(out)});
   if (partials.empty() && !outputs.empty())
-    partials.push_back(std::filesystem::path(outputs.front()).replace_extension(".partial.exr").string());
+    partials.push_back({std::filesystem::path(outputs.front()).replace_extension(".partial.exr").string(), false});
   return partials;
 }
 
-int finish_interrupted(int sig, const std::vector<std::string>& partials, const RenderResult& result) {
+int finish_interrupted(int sig, const std::vector<PartialOutput>& partials, const RenderResult& result) {
   const uint64_t total = static_cast<uint64_t>(result.film.width()) * result.film.height();
   std::fprintf(stderr, "conetrace: interrupted by %s after %llu of %llu pixels\n",
                sig == SIGINT ? "SIGINT" : "SIGTERM", static_cast<unsigned long long>(result.pixels_done),
@@ -119,9 +139,13 @@ int finish_interrupted(int sig, const std::vector<std::string>& partials, const 
   const std::map<std::string, int> marks = {{"conetrace:partial", 1},
                                             {"conetrace:pixels_done", static_cast<int>(result.pixels_done)},
                                             {"conetrace:pixels_total", static_cast<int>(total)}};
-  for (const std::string& p : partials) {
-    write_exr(p, result.film, marks);
-    std::fprintf(stderr, "conetrace: wrote the finished tiles to %s\n", p.c_str());
+  for (const PartialOutput& p : partials) {
+    if (p.deep) {
+      write_deep_exr(p.path, result.deep, marks);
+    } else {
+      write_exr(p.path, result.film, marks);
+    }
+    std::fprintf(stderr, "conetrace: wrote the finished tiles to %s\n", p.path.c_str());
   }
   return 128 + sig;
 }
@@ -132,14 +156,24 @@ void add_scene_and_output_options(CLI::App* r, RenderArgs& a) {
   r->add_option("scene", a.scene, "Scene file")->required();
   r->add_option("-o,--output", a.outputs,
                 "Output image(s): .exr (linear RGBA + AOVs) and/or .png (OCIO display transform); "
-                "repeat for both. Default: SCENE_STEM.exr in the current directory");
+                "repeat for both. Default: SCENE_STEM.exr in the current directory. A name ending in .deep.exr "
+                "is a deep EXR (--deep)");
+  r->add_flag("--deep", a.deep,
+              "Also write a deep EXR (OpenEXR deep scanline): NAME.deep.exr beside the first EXR output NAME.exr, "
+              "else beside the first output (SCENE_STEM.deep.exr without -o); any -o ending in .deep.exr is one, "
+              "without --deep. "
+              "Cone mode only. Per pixel one sample per hit-list entry it sees, front to back: R G B premultiplied "
+              "by A, A the fraction of what lies behind that the sample hides (so \"over\" gives the pixel's "
+              "coverage), Z = ZBack the hit's depth (surfaces are point samples). Pixels with no hit have no "
+              "samples: the background is not a sample but the header's conetrace:background (linear RGB); the "
+              "flat image is the flattened samples plus background x (1 - A)");
   r->add_option("--stats", a.stats_path, "Write counters, timings and settings as JSON");
   r->add_option("--res", a.res, "Resolution WIDTHxHEIGHT (default: the scene's)");
   r->add_option("-D,--define", a.defines, "Override a scene parameter: -D name=value (JSON scenes)");
   r->add_flag("-q,--quiet", a.quiet, "No progress bar and no summary");
   r->add_flag("--no-partial", a.no_partial,
               "On SIGINT or SIGTERM, write nothing (default: the finished tiles go to NAME.partial.exr beside "
-              "each EXR output, or beside the first output)");
+              "each EXR output, deep beside a deep one, or beside the first output)");
   add_max_memory_option(r, a.max_memory);
   r->add_option("--max-rays", a.max_rays,
                 "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^" +
@@ -221,6 +255,7 @@ RenderOptions render_options(const RenderArgs& a) {
   o.warnock_options.min_block = a.warnock_min_block;
   o.warnock_options.stop_unchanged = a.warnock_stop_unchanged;
   o.warnock_options.opaque_cover = !a.no_warnock_opaque;
+  o.deep = a.deep || std::any_of(a.outputs.begin(), a.outputs.end(), is_deep_path);
   return o;
 }
 
@@ -228,7 +263,7 @@ RenderOptions render_options(const RenderArgs& a) {
 // and every path it may write, --stats included.
 struct OutputPlan {
   std::vector<std::string> images;
-  std::vector<std::string> partials;
+  std::vector<PartialOutput> partials;
   std::vector<NamedPath> paths;
 };
 
@@ -237,16 +272,26 @@ OutputPlan plan_outputs(const RenderArgs& a) {
   const bool pixel_mode = !a.pixel.empty();
   // --pixel prints a trace and renders no image: a silent exit 0 without the files asked
   // for would read as success.
-  if (pixel_mode && (!a.outputs.empty() || !a.stats_path.empty()))
-    throw UsageError(std::string("--pixel prints how one pixel was computed and writes no file: drop ") +
-                     (a.outputs.empty()      ? "--stats"
-                      : a.stats_path.empty() ? "-o"
-                                             : "-o and --stats") +
+  if (pixel_mode && (!a.outputs.empty() || !a.stats_path.empty() || a.deep)) {
+    std::vector<std::string> given;
+    if (!a.outputs.empty()) given.push_back("-o");
+    if (a.deep) given.push_back("--deep");
+    if (!a.stats_path.empty()) given.push_back("--stats");
+    std::string drop = given[0];
+    for (size_t i = 1; i < given.size(); ++i) drop += (i + 1 == given.size() ? " and " : ", ") + given[i];
+    throw UsageError("--pixel prints how one pixel was computed and writes no file: drop " + drop +
                      ", or drop --pixel to render the image");
+  }
   OutputPlan plan;
   plan.images = a.outputs;
   if (plan.images.empty() && !pixel_mode)
     plan.images.push_back(std::filesystem::path(a.scene).stem().string() + ".exr");
+  if (a.deep && std::none_of(plan.images.begin(), plan.images.end(), is_deep_path)) {
+    const auto flat_exr = std::find_if(plan.images.begin(), plan.images.end(),
+                                       [](const std::string& p) { return lower_extension(p) == ".exr"; });
+    const std::string& beside = flat_exr != plan.images.end() ? *flat_exr : plan.images.front();
+    plan.images.push_back(std::filesystem::path(beside).replace_extension(kDeepSuffix).string());
+  }
   for (const std::string& out : plan.images) {
     const std::string ext = lower_extension(out);
     if (ext != ".exr" && ext != ".png") throw UsageError("-o " + out + ": the output must end in .exr or .png");
@@ -254,7 +299,7 @@ OutputPlan plan_outputs(const RenderArgs& a) {
   }
   if (!a.stats_path.empty()) plan.paths.push_back({"--stats", a.stats_path});
   if (!a.no_partial) plan.partials = partial_paths_for(plan.images);
-  for (const std::string& p : plan.partials) plan.paths.push_back({"the partial output", p});
+  for (const PartialOutput& p : plan.partials) plan.paths.push_back({"the partial output", p.path});
   for (const NamedPath& out : plan.paths) check_output_path(out);
   check_no_aliases({{"the scene", a.scene}}, plan.paths);
   return plan;
@@ -338,11 +383,14 @@ RenderResult render_cancellable(const RenderSetup& setup, bool verbose) {
   return result;
 }
 
-void write_images(const std::vector<std::string>& images, const Film& film, const DisplayEncoder* display,
+void write_images(const std::vector<std::string>& images, const RenderResult& result, const DisplayEncoder* display,
                   RunReport& report) {
   Stopwatch write_clock;
+  const Film& film = result.film;
   for (const std::string& out : images) {
-    if (lower_extension(out) == ".exr") {
+    if (is_deep_path(out)) {
+      write_deep_exr(out, result.deep);
+    } else if (lower_extension(out) == ".exr") {
       write_exr(out, film);
     } else {
       write_png_rgb8(out, film.width(), film.height(), display->encode(film));
@@ -369,6 +417,9 @@ int run_render(const RenderArgs& a, const char* argv0) {
   if (!a.res.empty()) parse_resolution(a.res, &o.width, &o.height);
   const uint64_t max_memory = max_memory_bytes(a.max_memory);
   if (a.spp_option->count() > 0 && o.mode != RenderMode::ray) throw UsageError("--spp applies to --mode ray only");
+  if (o.deep && o.mode != RenderMode::cone)
+    throw UsageError(std::string(a.deep ? "--deep" : "a .deep.exr output") +
+                     " needs --mode cone: a deep sample is a hit-list entry, and ray mode keeps no hit list");
   const OutputPlan plan = plan_outputs(a);
   const SceneLoadOptions lo = load_options(a, max_memory);
 
@@ -382,7 +433,8 @@ int run_render(const RenderArgs& a, const char* argv0) {
   check_ray_budget(o, camera, a.max_rays);
   CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == RayPrecision::float_triangles};
   const AccelKind kind = a.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : a.accel;
-  check_render_memory(scene, kind, camera, a.pixel.empty(), a.warnock, any_png(plan.images), max_memory);
+  check_render_memory(scene, kind, camera, a.pixel.empty(), a.warnock, any_png(plan.images), o.deep ? o.hitlist : 0,
+                      max_memory);
 
   Stopwatch build_clock;
   const std::unique_ptr<Accel> accel = make_accel(a.accel, scene, hints);
@@ -397,7 +449,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   const RenderResult result = render_cancellable(RenderSetup(scene, *accel, camera, o), !a.quiet);
   if (const int sig = interrupting_signal()) return finish_interrupted(sig, plan.partials, result);
   report.render_s = result.render_s;
-  write_images(plan.images, result.film, display.get(), report);
+  write_images(plan.images, result, display.get(), report);
   report.peak_rss_mib = peak_rss_mib();
   if (!a.stats_path.empty()) write_stats_json(a.stats_path, report, scene, result);
   if (!a.quiet) print_summary(std::cout, report, scene, result);

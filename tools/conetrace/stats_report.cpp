@@ -124,6 +124,8 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
                   {"memory_bytes", b.memory_bytes}};
   }
   j["memory"] = {{"peak_rss_mib", r.peak_rss_mib}};
+  if (!result.deep.empty())
+    j["deep"] = {{"samples", result.deep.sample_count()}, {"memory_bytes", result.deep.memory_bytes()}};
   const double cones = static_cast<double>(rc.total().cones);
   j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
                      {"rays_per_s", r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays) / r.render_s : 0.0}};
@@ -169,6 +171,9 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
   }
   out << "shadows  " << rc.shadow_rays << " shadow rays\n";
   out << std::setprecision(1) << "memory   peak " << r.peak_rss_mib << " MiB\n";
+  if (!result.deep.empty())
+    out << "deep     " << result.deep.sample_count() << " samples, " << result.deep.memory_bytes() / 1048576.0
+        << " MiB\n";
   for (const std::string& f : r.outputs) out << "wrote    " << f << "\n";
   out.flags(old_flags);
 }

@@ -17,10 +17,11 @@ BUILD_PACKAGES=(
 # What the tests and benchmarks add (tools/test only): GoogleTest, Google Benchmark, Python
 # for the CLI tests, clang's libFuzzer for the short fuzzing runs, mount(8) for the output
 # tests that fill a small tmpfs (a minimal Debian root lacks it), clang-format for the
-# format check (tools/format --check).
+# format check (tools/format --check), oiiotool (openimageio-tools, with Qt 5) as the deep
+# output tests' independent reader and flattener.
 TEST_PACKAGES=(
   libgtest-dev libbenchmark-dev python3 python3-pip python3-venv clang libclang-rt-14-dev mount
-  clang-format
+  clang-format openimageio-tools
 )
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
