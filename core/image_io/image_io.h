@@ -24,7 +24,7 @@ struct ImageData {
   std::vector<float> pixels;  // interleaved
 };
 // Bad input throws SceneError naming the file: not a regular file (checked before OIIO
-// opens it: /dev/zero would never end), not an image OIIO reads, truncated or corrupt, or
+// opens it: /dev/zero would never end), not an image OIIO reads, deep, truncated or corrupt, or
 // more than `max_bytes` (the run's memory limit) as float pixels.
 ImageData read_image(const std::string& path, uint64_t max_bytes);
 

@@ -101,6 +101,9 @@ ImageData read_image(const std::string& path, uint64_t max_bytes) {
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
     bad_image(path, "the image has no pixels, or is a volume (" + std::to_string(spec.width) + "x" +
                         std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+  if (spec.deep)
+    bad_image(path,
+              "a deep image: conetrace reads flat images only (flatten it first, e.g. oiiotool IN --flatten -o OUT)");
   if (values > max_bytes / sizeof(float))
     bad_image(path, "the image (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
                         std::to_string(spec.nchannels) + " channels) " +

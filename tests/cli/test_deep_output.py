@@ -130,3 +130,10 @@ def test_full_disk_leaves_no_deep_file(run, tmp_path):
         assert list(mnt.iterdir()) == []
     finally:
         subprocess.run(["umount", "-l", str(mnt)], check=False)
+
+
+def test_compare_refuses_a_deep_image(run, tmp_path):
+    assert run("render", SIX_SPHERES, "--res", "16x16", "-q", "-o", tmp_path / "x.exr", "--deep").code == 0
+    r = run("compare", tmp_path / "x.deep.exr", tmp_path / "x.exr")
+    assert r.code == 2, r
+    assert "a deep image" in r.err and "--flatten" in r.err, r
