@@ -54,10 +54,20 @@ struct Material {
   bool opaque() const { return transmittance <= 0; }
 };
 
+// Point lights are NFF's: `color` is what a surface facing them receives at any distance
+// (unattenuated), unless `falloff` (a JSON light given by its power), when it is an
+// intensity falling off as 1/d^2. A directional light's `color` is the irradiance on a
+// surface facing it. A spherical light's `color` is its radiance: a surface facing it
+// receives radiance * pi sin^2(a), where a is the angle its radius subtends.
+enum class LightType : uint8_t { point, directional, sphere };
+
 struct Light {
-  Vec3 position;
-  Vec3 color{1, 1, 1};  // already scaled to the intensity the shader uses
-  double radius = 0;    // 0 = point light (hard shadows); spherical lights come later
+  LightType type = LightType::point;
+  Vec3 position;        // point and sphere: the centre
+  Vec3 direction;       // directional: unit, the way its light travels
+  double radius = 0;    // sphere: > 0
+  Vec3 color{1, 1, 1};  // see above, already scaled by the intensity, radiance or power
+  bool falloff = false;
   bool casts_shadows = true;
   SourceLoc loc;
 };

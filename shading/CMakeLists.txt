@@ -5,6 +5,9 @@ add_library(ct_shading STATIC
   merge_index.cpp
   phong.cpp
   texture.cpp
+  light_sample.cpp
+  shadow_rays.cpp
+  shadow_cones.cpp
   render_counters.cpp
   cone_tracer.cpp
   tile_loop.cpp

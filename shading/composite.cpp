@@ -185,4 +185,35 @@ double composite_weights(const HitList& hits, CompositeMethod method, double* we
   return std::min(alpha, 1.0);
 }
 
+double composite_transmittance(const Scene& scene, const HitList& hits, CompositeMethod method) {
+  if (method == CompositeMethod::scalar) {
+    double through = 1;
+    for (int i = 0; i < hits.size(); ++i) {
+      const ConeHit& h = hits[i];
+      through *= 1.0 - h.coverage * (1.0 - scene.materials[scene.material_of(h.prim)].transmittance);
+    }
+    return std::clamp(through, 0.0, 1.0);
+  }
+  double reaching[kMaskSamples];  // what reaches each sample direction through the hits so far
+  std::fill_n(reaching, kMaskSamples, 1.0);
+  double blocked = 0;
+  for (int i = 0; i < hits.size(); ++i) {
+    const ConeHit& h = hits[i];
+    const double t = scene.materials[scene.material_of(h.prim)].transmittance;
+    const int own = std::popcount(h.mask);
+    double reach = 0;
+    if (own > 0) {
+      for (CoverageMask m = h.mask; m; m &= m - 1) reach += reaching[std::countr_zero(m)];
+      reach /= own;
+      for (CoverageMask m = h.mask; m; m &= m - 1) reaching[std::countr_zero(m)] *= t;
+    } else {
+      // Smaller than the sample spacing: as reached as the cone on average.
+      for (double r : reaching) reach += r;
+      reach /= kMaskSamples;
+    }
+    blocked += h.coverage * (1.0 - t) * reach;
+  }
+  return std::clamp(1.0 - blocked, 0.0, 1.0);
+}
+
 }  // namespace ct

@@ -102,4 +102,11 @@ inline bool mergeable(const Scene& scene, const ConeHit& a, uint32_t prim, bool 
 // Visible weight of each hit, front to back; returns their sum, the pixel's alpha, in [0, 1].
 double composite_weights(const HitList& hits, CompositeMethod method, double* weights);
 
+// What a shadow cone's occluders let through of the light, in [0, 1]: front to back, each
+// hit blocks its coverage of what still reaches it, times its opacity (1 - its material's
+// transmittance). With masks each sample direction keeps its own transmittance, so that
+// occluders overlapping each other do not count twice; for opaque occluders the blocked
+// fraction is composite_weights' alpha.
+double composite_transmittance(const Scene& scene, const HitList& hits, CompositeMethod method);
+
 }  // namespace ct

@@ -9,6 +9,7 @@
 
 #include "shading/cone_tracer.h"
 #include "shading/pixel_renderer.h"
+#include "shading/shadow_cones.h"
 
 namespace ct {
 
@@ -37,15 +38,16 @@ class ConeRenderer final : public PixelRenderer {
   // end); packet.n = 0 when the accelerator could not cull them as a packet.
   void cull_packet(const PixelRun& run, int x, RenderScratch& s) const;
   // Shades each visible hit of the list and composites them over the background.
-  [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderCounters& counters,
-                                               PixelResult& px, PixelTrace* trace) const;
-  Vec3 shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const;
+  [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderScratch& s,
+                                               RenderCounters& counters, PixelResult& px, PixelTrace* trace) const;
+  Vec3 shade(const ConeHit& h, const Cone& cone, RenderScratch& s, RenderCounters& counters) const;
 
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;
   const RenderOptions& o_;
   ConeTracer tracer_;
+  ShadowConeSetup shadows_;
   bool packets_;      // neighbouring cones culled as one packet
   bool depth_first_;  // culled cones stop their first pass where the neighbours settled
 };

@@ -81,6 +81,9 @@ struct CandidateSource {
     inherited,  // `list` for the only pass: a Warnock block's, which knows no depth
   } kind = culled;
   std::span<const uint32_t> list;
+  // A primitive the cone must not see: the sphere a shadow cone leaves (shadow_cones.h).
+  static constexpr uint32_t kNone = UINT32_MAX;
+  uint32_t skip = kNone;
 };
 
 // The outcome beside the scratch's hit list.
@@ -101,6 +104,7 @@ class ConeTracer {
   // way the list is the one a single pass would build.
   TracedCone trace(const ConeFrame& frame, ConeKind kind, const CandidateSource& source, double first_depth,
                    ConeScratch& s, RenderCounters& counters) const;
+  const Accel& accel() const { return accel_; }
 
  private:
   // The stages are inlined into trace (always_inline; each is called from there only):

@@ -16,8 +16,8 @@ constexpr double kDepthFirstMargin = 1.1;
 
 ConeRenderer::ConeRenderer(const RenderSetup& setup)
     : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
-      tracer_(setup.scene, setup.accel, setup.options), packets_(o_.packets && accel_.batches_primary_cones()),
-      depth_first_(o_.depth_first && o_.occlusion_cull) {}
+      tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
+      packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
 // the run, when the tile loop says it was the last one), so that the counts do not depend
@@ -103,19 +103,19 @@ PixelResult ConeRenderer::render_cone(int x, const Cone& cone, const ConeFrame& 
   if (traced.hits_found == 0) {
     px = background();
   } else {
-    composite(s.primary.hits, cone, counters, px, trace);
+    composite(s.primary.hits, cone, s, counters, px, trace);
   }
   px.primary = traced.work;
   return px;
 }
 
-void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderCounters& counters, PixelResult& px,
-                             PixelTrace* trace) const {
+void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratch& s, RenderCounters& counters,
+                             PixelResult& px, PixelTrace* trace) const {
   double weights[kMaxHitList];
   px.alpha = composite_weights(hits, o_.composite, weights);
   if (hits.size() > 0) px.depth = hits[0].depth;
   for (int i = 0; i < hits.size(); ++i) {
-    const Vec3 c = weights[i] > 0 ? shade(hits[i], cone, counters) : Vec3{};
+    const Vec3 c = weights[i] > 0 ? shade(hits[i], cone, s, counters) : Vec3{};
     px.rgb += c * weights[i];
     if (trace) {
       trace->hits.push_back(hits[i]);
@@ -126,21 +126,26 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderCounte
   px.rgb += scene_.background * (1.0 - px.alpha);
 }
 
-Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderCounters& counters) const {
+Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderScratch& s, RenderCounters& counters) const {
   const Material& m = scene_.materials[scene_.material_of(h.prim)];
   const Vec3 view = normalize(cone.apex() - h.point);
   double shine = m.shine;
   if (o_.phong_clamp && scene_.kind(h.prim) == PrimKind::sphere) {
     // The normal turns by footprint / R radians across the footprint on a sphere;
     // flat polygons and planes have a single normal.
-    const Sphere& s = scene_.spheres[scene_.local_index(h.prim)];
+    const Sphere& sphere = scene_.spheres[scene_.local_index(h.prim)];
     const double cos_i = std::fabs(dot(h.normal, view));
     const double footprint = h.footprint / std::max(cos_i, 0.05);
-    shine = clamp_phong_exponent(m.shine, footprint / s.radius);
+    shine = clamp_phong_exponent(m.shine, footprint / sphere.radius);
   }
-  const ShadowRays shadows(accel_, h.prim, o_.shadows, counters);
-  return m.emission +
-         shade_phong(scene_, m, albedo(scene_, m, h.prim, h.point), h.point, h.normal, view, shine, shadows);
+  const Vec3 base = albedo(scene_, m, h.prim, h.point);
+  if (o_.shadow_method == ShadowMethod::ray) {
+    const ShadowSamples samples{0, o_.shadow_rays, o_.shadow_rays, point_rotation(h.point)};
+    const ShadowRays rays(accel_, h.point, h.prim, o_.shadows, samples, counters);
+    return m.emission + shade_phong(scene_, m, base, h.point, h.normal, view, shine, rays);
+  }
+  const ShadowCones cones(shadows_, h, view, s.shadow, counters);
+  return m.emission + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
 }
 
 std::unique_ptr<PixelRenderer> make_pixel_renderer(const RenderSetup& setup) {

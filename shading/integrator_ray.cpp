@@ -66,7 +66,9 @@ class RayRenderer final : public PixelRenderer {
       ++hits;
       depth_sum += hit.t;
       const Material& m = scene_.materials[scene_.material_of(hit.prim)];
-      const ShadowRays shadows(accel_, hit.prim, o_.shadows, counters);
+      const int per_hit = std::max(1, o_.shadow_rays);
+      const ShadowSamples samples{k * per_hit, per_hit, n * per_hit, rot};
+      const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, samples, counters);
       px.rgb += m.emission + shade_phong(scene_, m, albedo(scene_, m, hit.prim, hit.point), hit.point, hit.normal,
                                          -dir, m.shine, shadows);
     }

@@ -15,24 +15,26 @@ Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& albedo, cons
                  const Vec3& view, double shine, const LightVisibility& vis) {
   Vec3 c;
   for (const Light& light : scene.lights) {
-    const Vec3 to_light = light.position - point;
-    const double dist = length(to_light);
-    if (!(dist > 0)) continue;
-    const Vec3 l = to_light / dist;
-    const double ndotl = dot(normal, l);
-    if (ndotl <= 0) continue;
-    const double v = vis.visibility(light, point, normal);
+    const LightSample ls = sample_light(light, point);
+    if (!(ls.distance > 0)) continue;
+    const double f = cosine_factor(ls, normal);
+    if (f <= 0) {
+      vis.faces_away(light);
+      continue;
+    }
+    const double v = vis.visibility(light, ls);
     if (v <= 0) continue;
-    Vec3 contrib = albedo * (m.kd * ndotl);
-    if (m.ks > 0) {
-      const Vec3 r = normal * (2.0 * ndotl) - l;  // mirror of l about the normal
+    Vec3 contrib = albedo * (m.kd * f);
+    const double ndotl = dot(normal, ls.dir);
+    if (m.ks > 0 && ndotl > 0) {
+      const Vec3 r = normal * (2.0 * ndotl) - ls.dir;  // mirror of the light's direction about the normal
       const double rdotv = dot(r, view);
       if (rdotv > 0) {
         const double s = m.ks * std::pow(rdotv, shine);
         contrib += Vec3{s, s, s};
       }
     }
-    c += contrib * light.color * v;
+    c += contrib * ls.peak * v;
   }
   return c;
 }

@@ -1,17 +1,22 @@
-// Phong shading under point lights, as NFF asks: Kd * albedo * (N.L) + Ks * (R.V)^shine,
-// times the light's colour and its visibility.
+// Phong shading, as NFF asks: Kd * albedo * (N.L) + Ks * (R.V)^shine, times each light's
+// irradiance (shading/light_sample.h: the cosine law for points, the horizon-clipped form
+// factor for spheres) and its visible fraction (shadow rays or shadow cones).
 #pragma once
 
 #include "core/scene.h"
 #include "core/vec3.h"
+#include "shading/light_sample.h"
 
 namespace ct {
 
-// Visibility of one light from the shading point, in [0, 1] (hard shadows: 0 or 1).
+// Visibility of one light from the shading point, in [0, 1]: the fraction of it that
+// nothing between covers. The point and what else it needs are the implementation's.
 class LightVisibility {
  public:
   virtual ~LightVisibility() = default;
-  virtual double visibility(const Light& light, const Vec3& point, const Vec3& normal) const = 0;
+  virtual double visibility(const Light& light, const LightSample& sample) const = 0;
+  // The light lies wholly below the surface's horizon: nothing was traced toward it.
+  virtual void faces_away(const Light&) const {}
 };
 
 // `albedo` is the diffuse colour at the point (shading/texture.h: m.color or its texture's).

@@ -6,6 +6,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   for (int k = 0; k < static_cast<int>(ConeKind::count); ++k) cones[k] += o.cones[k];
   add_counters(*this, o, kRayCounters);
   add_counters(*this, o, kHitListCounters);
+  add_counters(*this, o, kShadowCounters);
   return *this;
 }
 

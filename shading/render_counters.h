@@ -13,6 +13,8 @@ struct RenderCounters {
   uint64_t primary_rays = 0, shadow_rays = 0, ray_tests = 0, ray_hits = 0;
   uint64_t hitlist_overflows = 0, behind_list_end = 0, merged_hits = 0, surface_merged_hits = 0;
   uint64_t hidden_back_facets = 0, depth_first_repeats = 0;
+  uint64_t shadows_facing_away = 0, shadow_empty_culls = 0, shadow_cones_clear = 0;
+  uint64_t shadow_cones_matched = 0;
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;
   ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
@@ -39,5 +41,18 @@ inline constexpr Counter<RenderCounters> kHitListCounters[] = {
      "candidates skipped as back facets their own cylinder hides"},
     {"depth_first_repeats", "depth-first repeats", &RenderCounters::depth_first_repeats,
      "cones whose depth-first culling had to run again over the whole depth"}};
+
+// What shadows skipped (the stats JSON's counters.shadows); the cones traced are
+// counters.by_kind.shadow, the rays counters.rays.shadow.
+inline constexpr Counter<RenderCounters> kShadowCounters[] = {
+    {"facing_away", "lights facing away", &RenderCounters::shadows_facing_away,
+     "shading points whose surface faces away from a light that casts shadows: nothing traced"},
+    {"empty_culls", "empty shadow culls", &RenderCounters::shadow_empty_culls,
+     "shadow cones whose culling found no candidate"},
+    {"clear", "clear shadow cones", &RenderCounters::shadow_cones_clear,
+     "shadow cones with no occluder in them (empty culls included)"},
+    {"matched", "re-traced shadow cones", &RenderCounters::shadow_cones_matched,
+     "shadow cones toward spherical lights traced again from the start disk matched at their nearest occluder "
+     "(counted in by_kind.shadow too)"}};
 
 }  // namespace ct

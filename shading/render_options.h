@@ -17,6 +17,13 @@ inline constexpr EnumName<RenderMode> kRenderModeNames[] = {
     {RenderMode::cone, "cone", "one cone per pixel"}, {RenderMode::ray, "ray", "--spp rays over each pixel's cone"}};
 constexpr std::span<const EnumName<RenderMode>> enum_names(RenderMode) { return kRenderModeNames; }
 
+// How cone mode shadows each hit (ray mode always traces rays).
+enum class ShadowMethod { cone, ray };
+inline constexpr EnumName<ShadowMethod> kShadowMethodNames[] = {
+    {ShadowMethod::cone, "cone", "one cone per hit and light, from the footprint: fuzzy and anti-aliased"},
+    {ShadowMethod::ray, "ray", "--shadow-rays rays per hit and light from the representative point"}};
+constexpr std::span<const EnumName<ShadowMethod>> enum_names(ShadowMethod) { return kShadowMethodNames; }
+
 struct RenderOptions {
   RenderMode mode = RenderMode::cone;
   CoverageMethod coverage = CoverageMethod::exact;
@@ -32,6 +39,8 @@ struct RenderOptions {
   bool depth_first = true;     // cull up to the previous cone's settled depth first (exact)
   bool packets = true;         // neighbouring pixels' fat rays as one packet (same image)
   bool shadows = true;
+  ShadowMethod shadow_method = ShadowMethod::cone;
+  int shadow_rays = 1;  // per hit and spherical light (points and directions: 1)
   // Tessellated cylinders as objects: the facets of one that face the apex the same way are
   // one hit, and back facets that only its own front could show are skipped.
   bool surface_merge = true;

@@ -11,6 +11,7 @@
 #include "accel/accel.h"
 #include "core/cone.h"
 #include "shading/cone_tracer.h"
+#include "shading/shadow_cones.h"
 
 namespace ct {
 
@@ -43,6 +44,7 @@ struct SettledDepths {
 
 struct RenderScratch {
   ConeScratch primary;
+  ShadowScratch shadow;  // a shadow cone's, traced while the primary cone's list is shaded
   PrimaryPacket packet;
   SettledDepths settled;
 };

@@ -1,9 +1,12 @@
-// Hard shadows from point lights: one shadow ray from the representative point to the
-// light. Spherical lights and shadow cones (fuzzy shadows) plug in behind the same
-// LightVisibility interface in a later stage.
+// Shadows by rays: from the shading point toward the light, one ray for a point or a
+// directional light, `count` rays spread uniformly in solid angle over the cap a spherical
+// light subtends (stratified: a sunflower spiral, its indices shuffled so that it does not
+// follow the primary rays' spiral). The visible fraction of the rays is the light's
+// visibility: ray mode's twin of shadow cones, and at many rays their reference.
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 #include "accel/accel.h"
 #include "shading/phong.h"
@@ -20,24 +23,39 @@ inline double shadow_ray_offset(const Vec3& p) {
   return 1e-6 * std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z)));
 }
 
+// Which of a pixel's shadow samples one hit takes: rays [first, first + count) of `total`
+// spread over the light, the spiral turned by `rotation` radians. Ray mode's k-th primary
+// ray of N takes [k count, (k + 1) count) of N count, so that the pixel's rays together
+// cover the light stratified.
+struct ShadowSamples {
+  int first = 0, count = 1, total = 1;
+  double rotation = 0;
+};
+
+// A rotation of the sample spiral from a point's coordinates (deterministic).
+double point_rotation(const Vec3& p);
+
+// Unit direction of shadow sample `index` of `total` over the cap of half angle a around
+// `axis` (sin_a = sin a), uniform in solid angle.
+Vec3 cap_sample(const Vec3& axis, double sin_a, int index, int total, double rotation);
+
 class ShadowRays final : public LightVisibility {
  public:
-  ShadowRays(const Accel& accel, uint32_t self, bool enabled, RenderCounters& counters)
-      : accel_(accel), self_(self), enabled_(enabled), counters_(counters) {}
+  ShadowRays(const Accel& accel, const Vec3& point, uint32_t self, bool enabled, const ShadowSamples& samples,
+             RenderCounters& counters)
+      : accel_(accel), point_(point), self_(self), enabled_(enabled), samples_(samples), counters_(counters) {}
 
-  double visibility(const Light& light, const Vec3& point, const Vec3& normal) const override {
-    if (!enabled_ || !light.casts_shadows) return 1.0;
-    const Vec3 d = light.position - point;
-    const double dist = length(d);
-    Ray ray{point, d / dist, shadow_ray_offset(point), dist};
-    ++counters_.shadow_rays;
-    return accel_.ray_occluded(ray, self_, &counters_.ray_tests) ? 0.0 : 1.0;
+  double visibility(const Light& light, const LightSample& s) const override;
+  void faces_away(const Light& light) const override {
+    if (enabled_ && light.casts_shadows) ++counters_.shadows_facing_away;
   }
 
  private:
   const Accel& accel_;
+  Vec3 point_;
   uint32_t self_;
   bool enabled_;
+  ShadowSamples samples_;
   RenderCounters& counters_;
 };
 

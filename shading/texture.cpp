@@ -31,12 +31,9 @@ Vec3 checker_color(const CheckerTexture& t, const Vec3& normal, const Vec3& poin
 Vec3 albedo(const Scene& scene, const Material& m, uint32_t prim, const Vec3& point) {
   if (!m.checker) return m.color;
   switch (scene.kind(prim)) {
-    case PrimKind::plane:
-      return checker_color(*m.checker, scene.planes[scene.local_index(prim)].normal, point);
-    case PrimKind::polygon:
-      return checker_color(*m.checker, scene.polygons[scene.local_index(prim)].normal, point);
-    case PrimKind::sphere:
-      break;
+    case PrimKind::plane: return checker_color(*m.checker, scene.planes[scene.local_index(prim)].normal, point);
+    case PrimKind::polygon: return checker_color(*m.checker, scene.polygons[scene.local_index(prim)].normal, point);
+    case PrimKind::sphere: break;
   }
   return m.color;
 }

@@ -104,7 +104,8 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
   check.coordinate(c.loc, "the camera's up", c.up);
   check.size(c.loc, "the camera's hither", c.hither);
   for (const Light& l : scene.lights) {
-    check.coordinate(l.loc, "the light's position", l.position);
+    if (l.type != LightType::directional) check.coordinate(l.loc, "the light's position", l.position);
+    if (l.type == LightType::sphere) check.size(l.loc, "the light's radius", l.radius);
     check.color(l.loc, "the light's colour times its intensity", l.color);
   }
   check.color(scene.background_loc, "the background", scene.background);

@@ -36,6 +36,8 @@ struct RenderArgs {
   int spp = 1;
   int cylinder_segments = 16;
   bool no_shadows = false;
+  ShadowMethod shadow = ShadowMethod::cone;
+  int shadow_rays = 1;
   bool no_phong_clamp = false;
   RayPrecision ray_precision = RayPrecision::exact;
   bool warnock = false;
@@ -52,6 +54,7 @@ struct RenderArgs {
   std::string max_memory;  // "" = default_memory_limit()
   long long max_rays = kDefaultMaxRays;
   CLI::Option* spp_option = nullptr;
+  CLI::Option* shadow_option = nullptr;
 };
 
 // `conetrace compare` exits 3 when a compared channel holds NaN or inf.

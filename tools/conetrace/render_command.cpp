@@ -199,7 +199,12 @@ void add_quality_options(CLI::App* r, RenderArgs& a) {
               "of one cylinder that face the eye the same way are one hit, as the paper counts objects, shaded "
               "once at the largest piece's point, and back facets that only its own front could show are "
               "skipped)");
-  r->add_flag("--no-shadows", a.no_shadows, "Do not trace shadow rays");
+  r->add_flag("--no-shadows", a.no_shadows, "No shadows: every light reaches every point that faces it");
+  a.shadow_option = add_choice(r, "--shadow", a.shadow, "Shadows in cone mode (ray mode traces rays)");
+  r->add_option("--shadow-rays", a.shadow_rays,
+                "Shadow rays per hit toward each spherical light, stratified over it (--mode ray, or "
+                "--shadow ray); point and directional lights take one")
+      ->check(CLI::Range(1, kMaxSpp));
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
 }
@@ -246,6 +251,8 @@ RenderOptions render_options(const RenderArgs& a) {
   o.spp = a.spp;
   o.threads = a.threads;
   o.shadows = !a.no_shadows;
+  o.shadow_method = a.mode == RenderMode::ray ? ShadowMethod::ray : a.shadow;
+  o.shadow_rays = a.shadow_rays;
   o.phong_clamp = !a.no_phong_clamp;
   o.occlusion_cull = !a.no_occlusion_cull;
   o.depth_first = !a.no_depth_first;
@@ -420,6 +427,8 @@ int run_render(const RenderArgs& a, const char* argv0) {
   if (o.deep && o.mode != RenderMode::cone)
     throw UsageError(std::string(a.deep ? "--deep" : "a .deep.exr output") +
                      " needs --mode cone: a deep sample is a hit-list entry, and ray mode keeps no hit list");
+  if (a.shadow_option->count() > 0 && o.mode == RenderMode::ray)
+    throw UsageError("--shadow applies to --mode cone only (ray mode traces --shadow-rays rays)");
   const OutputPlan plan = plan_outputs(a);
   const SceneLoadOptions lo = load_options(a, max_memory);
 

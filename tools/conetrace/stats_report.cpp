@@ -47,6 +47,8 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"accel", r.accel ? name_of(r.accel->kind()) : "?"},
                       {"accel_requested", name_of(r.accel_requested)},
                       {"shadows", o.shadows},
+                      {"shadow", name_of(o.shadow_method)},
+                      {"shadow_rays", o.shadow_rays},
                       {"phong_clamp", o.phong_clamp},
                       {"occlusion_cull", o.occlusion_cull},
                       {"depth_first", o.depth_first},
@@ -72,6 +74,7 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   c["by_kind"] = by_kind;
   c["rays"] = counters_json(rc, kRayCounters);
   c.update(counters_json(rc, kHitListCounters));
+  c["shadows"] = counters_json(rc, kShadowCounters);
   const ConeCounters& p = rc.of(ConeKind::primary);
   nlohmann::json per_cone = nlohmann::json::object();
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);
@@ -169,7 +172,10 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
     out << "rays     " << rc.primary_rays << " primary (" << (r.render_s > 0 ? rc.primary_rays / r.render_s / 1e6 : 0)
         << " M/s), " << rc.ray_hits << " hit\n";
   }
-  out << "shadows  " << rc.shadow_rays << " shadow rays\n";
+  const ConeCounters& sc = rc.of(ConeKind::shadow);
+  out << "shadows  " << sc.cones << " shadow cones (" << rc.shadow_cones_clear << " clear, "
+      << (sc.cones ? static_cast<double>(sc.candidates) / sc.cones : 0.0) << " candidates each), " << rc.shadow_rays
+      << " shadow rays\n";
   out << std::setprecision(1) << "memory   peak " << r.peak_rss_mib << " MiB\n";
   if (!result.deep.empty())
     out << "deep     " << result.deep.sample_count() << " samples, " << result.deep.memory_bytes() / 1048576.0

@@ -413,26 +413,73 @@ std::optional<CheckerTexture> Reader::read_texture(const Value& material, const 
   return t;
 }
 
+// A light's strength: `intensity` (point and directional lights, default 1), `radiance`
+// (spherical lights) or `power` (point and spherical lights, in the scene's units: a point
+// light of power P has intensity P / (4 pi) and falls off as 1/d^2; a sphere of radius R
+// and power P has radiance P / (4 pi^2 R^2)). One of them at most; a sphere needs one.
+static const char* const kStrengthKeys[] = {"intensity", "radiance", "power"};
+
 void Reader::read_lights(const Value& v) {
   if (!v.is(Kind::array)) fail(v.loc, "expected an array for lights, got " + describe(v));
   for (size_t i = 0; i < v.items.size(); ++i) {
     const std::string what = "lights[" + std::to_string(i) + "]";
     try {
       const Value& o = require_object(v.items[i], what);
-      check_keys(o, {"type", "position", "color", "intensity", "shadows"}, what);
       const Value& type = require_key(o, "type", what);
-      if (!type.is(Kind::string) || type.string != "point")
-        fail(type.loc, "unknown light type " + describe(type) + " in " + what + "; valid types: point");
+      const std::string t = type.is(Kind::string) ? type.string : "";
       Light l;
       l.loc = o.loc;
-      l.position = point_key(o, "position", what);
-      const Vec3 color = color_key(o, "color", what);
-      const double intensity = number_key(o, "intensity", what, 1.0);
-      require_coefficient(*this, o, "intensity", intensity, what);
-      l.color = color * intensity;
+      std::vector<std::string> keys = {"type", "color", "shadows"};
+      if (t == "point") {
+        keys.insert(keys.end(), {"position", "intensity", "power"});
+      } else if (t == "directional") {
+        l.type = LightType::directional;
+        keys.insert(keys.end(), {"direction", "intensity"});
+      } else if (t == "sphere") {
+        l.type = LightType::sphere;
+        keys.insert(keys.end(), {"position", "radius", "radiance", "power"});
+      } else {
+        fail(type.loc,
+             "unknown light type " + describe(type) + " in " + what + "; valid types: point, directional, sphere");
+      }
+      check_keys(o, keys, what);
+      if (l.type == LightType::directional) {
+        const Vec3 d = vec3_key(o, "direction", what);
+        const double len = length(d);
+        if (!(len > 0) || !std::isfinite(len))
+          fail_value(*o.find("direction"), "the " + what + " direction is zero (or overflows): it has no direction");
+        l.direction = d / len;
+      } else {
+        l.position = point_key(o, "position", what);
+      }
+      if (l.type == LightType::sphere) {
+        l.radius = size_key(o, "radius", what);
+        if (!(l.radius > 0)) fail_value(*o.find("radius"), "the " + what + " radius must be > 0");
+      }
+      const char* strength = nullptr;
+      for (const char* k : kStrengthKeys) {
+        if (!o.find(k)) continue;
+        if (strength) fail(o.find(k)->loc, "the " + what + " has both " + strength + " and " + k + ": give one");
+        strength = k;
+      }
+      if (!strength && l.type == LightType::sphere)
+        fail(o.loc, "the " + what + " (a sphere) needs its radiance or its power");
+      double scale = 1.0;
+      if (strength) {
+        scale = number_key(o, strength, what);
+        require_coefficient(*this, o, strength, scale, what);
+      }
+      const std::string s = strength ? strength : "intensity";
+      if (s == "power" && l.type == LightType::point) {
+        scale /= 4.0 * M_PI;
+        l.falloff = true;
+      } else if (s == "power") {
+        scale /= 4.0 * M_PI * M_PI * l.radius * l.radius;
+      }
+      l.color = color_key(o, "color", what) * scale;
       for (int c = 0; c < 3; ++c)
         if (!(l.color[c] <= kMaxColorValue))
-          fail_value(o, "the " + what + " color times its intensity is out of range: " + kColorRangeReason);
+          fail_value(o, "the " + what + " color times its " + s + " is out of range: " + kColorRangeReason);
       l.casts_shadows = boolean_key(o, "shadows", what, true);
       scene_.lights.push_back(l);
     } catch (const FieldError& e) {

@@ -1,11 +1,14 @@
-# shading/: hit lists, compositing, the list's end and textures (test_shading), and whole
+# shading/: hit lists, compositing, the list's end, textures, lights and shadow cones
+# against closed forms (test_shading), and whole
 # renders (test_render: alpha, determinism, surface merges, the list's end, numeric
-# extremes, materials against closed forms, deep output).
+# extremes, materials and shadows against closed forms and ray mode, deep output).
 ct_test(test_shading
   test_composite.cpp
   test_surface_merge.cpp
   test_list_end.cpp
-  test_texture.cpp)
+  test_texture.cpp
+  test_light_sample.cpp
+  test_shadow_cones.cpp)
 ct_test(test_render
   test_render_alpha.cpp
   test_render_determinism.cpp
@@ -13,4 +16,5 @@ ct_test(test_render
   test_render_list_end.cpp
   test_render_numeric.cpp
   test_render_materials.cpp
-  test_render_deep.cpp)
+  test_render_deep.cpp
+  test_render_shadows.cpp)

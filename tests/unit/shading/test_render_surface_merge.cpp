@@ -69,7 +69,7 @@ TEST(RenderSurfaceMerge, CylindersAsCloseToTheReferenceAsTheirFacets) {
               ef, mean_rgb(m.film), mean_rgb(f.film), mean_rgb(r.film));
   EXPECT_GT(m.counters.surface_merged_hits, 1000u);
   EXPECT_EQ(f.counters.surface_merged_hits, 0u);
-  EXPECT_LT(m.counters.shadow_rays, f.counters.shadow_rays);
+  EXPECT_LT(m.counters.of(ConeKind::shadow).cones, f.counters.of(ConeKind::shadow).cones);  // one per object
   EXPECT_LE(em, 1.15 * ef + 1e-4);
   // Neither is exact (the bundle's overlaps are composited from 64-sample masks), but the
   // merged image's brightness must be as close to the reference as the facets' is.

@@ -62,7 +62,7 @@ TEST(CheckerTexture, ParityAtWorldPointsOnAFloor) {
   expect_vec(plane_albedo(s, {0.5, 0.5, 0}), kFirst);
   expect_vec(plane_albedo(s, {1.5, 0.5, 0}), kSecond);
   expect_vec(plane_albedo(s, {1.5, 1.5, 0}), kFirst);
-  expect_vec(plane_albedo(s, {-0.5, 0.5, 0}), kSecond);   // floor(-0.5) = -1
+  expect_vec(plane_albedo(s, {-0.5, 0.5, 0}), kSecond);  // floor(-0.5) = -1
   expect_vec(plane_albedo(s, {-0.5, -0.5, 0}), kFirst);
   expect_vec(plane_albedo(s, {-2.5, 7.25, 0}), kFirst);  // -3 + 7
   expect_vec(plane_albedo(s, {-2.5, 6.25, 0}), kSecond);

@@ -1,0 +1,119 @@
+// Render tests of shadows: cone mode's footprint-widened shadow cones against ray mode at
+// high spp over the same footprint, where a hard shadow edge crosses pixels (each pixel's
+// value is its lit fraction) and in a penumbra; and pixel values against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "accel/accel.h"
+#include "shading/integrator.h"
+#include "tests/unit/scene_builders.h"
+
+namespace ct {
+namespace {
+
+struct FloorError {
+  double mean = 0, max = 0;
+  int pixels = 0;
+};
+
+// |cone - ray| of the red channel over the pixels the floor alone covers (alpha 1 in both,
+// depth that of the floor), relative to the lit floor's value `lit`.
+FloorError floor_error(const Scene& scene, RenderOptions cone_opts, int spp, int shadow_rays, double lit) {
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(scene);
+  cone_opts.mode = RenderMode::cone;
+  RenderOptions ray_opts = cone_opts;
+  ray_opts.mode = RenderMode::ray;
+  ray_opts.spp = spp;
+  ray_opts.shadow_method = ShadowMethod::ray;
+  ray_opts.shadow_rays = shadow_rays;
+  const RenderResult cone = render_pixels({scene, *accel, cone_opts}, nullptr);
+  const RenderResult ray = render_pixels({scene, *accel, ray_opts}, nullptr);
+  FloorError e;
+  for (int y = 0; y < cone.film.height(); ++y)
+    for (int x = 0; x < cone.film.width(); ++x) {
+      const float* c = cone.film.pixel(x, y);
+      const float* r = ray.film.pixel(x, y);
+      const double d = std::fabs(c[kR] - r[kR]) / lit;
+      e.mean += d;
+      e.max = std::max(e.max, d);
+      ++e.pixels;
+    }
+  e.mean /= e.pixels;
+  return e;
+}
+
+// Looking straight down at a floor; a half-plane occluder above the eye (the camera does
+// not see it) casts an edge tilted 10 degrees across the image from a point light far above,
+// so that the edge crosses pixels at every fraction.
+Scene edge_scene(const Light& light) {
+  Scene s = test::empty_scene(24, 10, 30);
+  s.background = {0, 0, 0};
+  s.lights = {light};
+  const double c = std::cos(0.17), sn = std::sin(0.17);
+  auto at = [&](double u, double v) { return Vec3{0.137 + u * c - v * sn, u * sn + v * c, 20}; };
+  test::add_polygon(s, {at(0, -100), at(100, -100), at(100, 100), at(0, 100)});
+  test::add_plane(s, {0, 0, 0}, {0, 0, 1});
+  s.finalize();
+  return s;
+}
+
+TEST(RenderShadows, AHardEdgeAcrossAPixelGivesItsLitFraction) {
+  Light point;
+  point.position = {0, 0, 1e3};
+  const Scene s = edge_scene(point);
+  RenderOptions o;
+  const double lit = 0.8 * 0.9;  // albedo x kd x N.L (1 to within 1e-5 under a light this far)
+  const FloorError cones = floor_error(s, o, 1024, 1, lit);
+  o.shadow_method = ShadowMethod::ray;
+  const FloorError rays = floor_error(s, o, 1024, 1, lit);
+  std::printf("hard edge: shadow cones max %.4f (mean %.5f), one shadow ray per hit max %.4f\n", cones.max,
+              cones.mean, rays.max);
+  EXPECT_LE(cones.max, 0.05);
+  EXPECT_GT(rays.max, 0.3);  // binary per pixel: what the cones' footprint removes
+}
+
+TEST(RenderShadows, PenumbraOfASphereLightAgainstManyShadowRays) {
+  Light ball;
+  ball.type = LightType::sphere;
+  ball.position = {0, 0, 1e3};
+  ball.radius = 60;
+  ball.color = Vec3{1, 1, 1} / (M_PI * 0.06 * 0.06);  // facing it: an irradiance of ~1
+  const Scene s = edge_scene(ball);
+  const double lit = 0.8 * 0.9 * (M_PI * ball.color.x * std::pow(ball.radius / 1e3, 2));
+  const FloorError e = floor_error(s, RenderOptions{}, 256, 16, lit);
+  std::printf("penumbra: shadow cones against 256 x 16 rays: mean %.5f, max %.4f\n", e.mean, e.max);
+  EXPECT_LE(e.mean, 0.01);
+  EXPECT_LE(e.max, 0.05);
+}
+
+TEST(RenderShadows, PixelValuesMatchClosedForms) {
+  // A floor seen head-on under a directional light at 60 degrees and a sphere light off to
+  // the side: albedo kd (E_dir cos 60 + L pi sin^2(a) cos(beta)).
+  Scene s = test::empty_scene(9, 10, 30);
+  Light sun;
+  sun.type = LightType::directional;
+  sun.direction = normalize(Vec3{0, -std::sin(M_PI / 3), -std::cos(M_PI / 3)});
+  sun.color = {0.7, 0.7, 0.7};
+  Light ball;
+  ball.type = LightType::sphere;
+  ball.position = {300 * std::sin(0.4), 0, 300 * std::cos(0.4)};
+  ball.radius = 20;
+  ball.color = {10, 10, 10};
+  s.lights = {sun, ball};
+  test::add_plane(s, {0, 0, 0}, {0, 0, 1});
+  s.finalize();
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
+  const double sin_a = 20.0 / 300;
+  const double expected = 0.8 * 0.9 * (0.7 * 0.5 + 10 * M_PI * sin_a * sin_a * std::cos(0.4));
+  for (RenderMode mode : {RenderMode::cone, RenderMode::ray}) {
+    RenderOptions o;
+    o.mode = mode;
+    const RenderResult r = render_pixels({s, *accel, o}, nullptr);
+    EXPECT_NEAR(r.film.pixel(4, 4)[kR], expected, 1e-5) << name_of(mode);
+  }
+}
+
+}  // namespace
+}  // namespace ct
