@@ -1,10 +1,12 @@
 // Render tests of shadows: cone mode's footprint-widened shadow cones against ray mode at
 // high spp over the same footprint, where a hard shadow edge crosses pixels (each pixel's
-// value is its lit fraction) and in a penumbra; and pixel values against closed forms.
+// value is its lit fraction) and in a penumbra, and on the paper's figure 2; and pixel
+// values against closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "accel/accel.h"
 #include "shading/integrator.h"
@@ -113,6 +115,44 @@ TEST(RenderShadows, PixelValuesMatchClosedForms) {
     const RenderResult r = render_pixels({s, *accel, o}, nullptr);
     EXPECT_NEAR(r.film.pixel(4, 4)[kR], expected, 1e-5) << name_of(mode);
   }
+}
+
+// Mean |a - b| over the pixels and R, G, B.
+double mean_rgb_error(const Film& a, const Film& b) {
+  double sum = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      for (int c : {kR, kG, kB}) sum += std::fabs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
+  return sum / (3.0 * a.width() * a.height());
+}
+
+TEST(RenderShadows, Figure2AgainstRayModeAt1024ShadowRays) {
+  // One plain colour on both squares: the board's point-sampled checks would alias where
+  // ray mode's 64 rays average them, and the difference left is the shadow term.
+  SceneLoadOptions plain;
+  plain.defines = {{"light_squares", "[0.7, 0.7, 0.7]"}, {"dark_squares", "[0.7, 0.7, 0.7]"}};
+  const Scene scene = load_scene(std::string(CT_SOURCE_DIR) + "/scenes/figure2.json", plain);
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(scene);
+  RenderOptions o;
+  o.width = o.height = 128;
+  RenderOptions ray = o;
+  ray.mode = RenderMode::ray;
+  ray.spp = 64;
+  ray.shadow_method = ShadowMethod::ray;
+  ray.shadow_rays = 16;  // 64 x 16 = 1024 shadow rays over each pixel's footprint and the light
+  RenderOptions one_ray = o;
+  one_ray.shadow_method = ShadowMethod::ray;
+  const RenderResult reference = render_pixels({scene, *accel, ray}, nullptr);
+  const double cones = mean_rgb_error(render_pixels({scene, *accel, o}, nullptr).film, reference.film);
+  const double rays = mean_rgb_error(render_pixels({scene, *accel, one_ray}, nullptr).film, reference.film);
+  std::printf(
+      "figure2 128x128 against ray mode 64 spp x 16 shadow rays: mean |RGB error| shadow cones %.5f, "
+      "one shadow ray per hit %.5f\n",
+      cones, rays);
+  // About twice what shadow cones measure (0.00087); one shadow ray per hit gives 0.0031.
+  const double bound = 0.002;
+  EXPECT_LE(cones, bound);
+  EXPECT_GT(rays, bound);  // a bound that hard shadows from the representative point miss
 }
 
 }  // namespace
