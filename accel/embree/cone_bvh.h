@@ -7,10 +7,12 @@
 // serves every cone kind (primary, shadow, Warnock block).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
 #include "accel/cone_box.h"
+#include "accel/cone_box_node.h"
 #include "core/scene.h"
 
 namespace ct {
@@ -63,16 +65,17 @@ void ConeBVH::traverse(const ConeFrame& cone, F&& visit) const {
     visit_leaf(~root_);
     return;
   }
+  const ConeBoxQuery query = ConeBoxQuery::from(cone);
+  const ConeChildTest children_touched = cone_child_test();
   int32_t stack[256];
   int top = 0;
   stack[top++] = root_;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
-    for (int i = 0; i < 4; ++i) {
-      const int32_t c = n.child[i];
+    // The children in index order, as the scalar test child by child would take them.
+    for (unsigned touched = children_touched(query, n.lo, n.hi); touched != 0; touched &= touched - 1) {
+      const int32_t c = n.child[std::countr_zero(touched)];
       if (c == kEmpty) continue;
-      const Vec3 lo{n.lo[0][i], n.lo[1][i], n.lo[2][i]}, hi{n.hi[0][i], n.hi[1][i], n.hi[2][i]};
-      if (!cone_may_touch_box(cone, lo, hi)) continue;
       if (c < 0) visit_leaf(~c);
       else
         stack[top++] = c;
