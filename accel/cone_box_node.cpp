@@ -31,6 +31,13 @@ unsigned cone_children_scalar(const ConeBoxQuery& q, const float (&lo)[3][4], co
   return touched;
 }
 
+unsigned cone_prims_scalar(const ConeBoxQuery& q, const Vec3* lo, const Vec3* hi, const uint32_t* prims, int count) {
+  unsigned touched = 0;
+  for (int i = 0; i < count; ++i)
+    if (cone_may_touch_box(*q.cone, lo[prims[i]], hi[prims[i]])) touched |= 1u << i;
+  return touched;
+}
+
 namespace {
 
 int widest_lanes() {
@@ -41,25 +48,27 @@ int widest_lanes() {
   return 1;
 }
 
-std::atomic<ConeChildTest>& test_switch() {
-  static std::atomic<ConeChildTest> test{widest_cone_child_lanes() == 4 ? &cone_children_avx2
-                                                                        : &cone_children_scalar};
-  return test;
+std::atomic<int>& lanes_switch() {
+  static std::atomic<int> lanes{widest_cone_box_lanes()};
+  return lanes;
 }
 
 }  // namespace
 
-int widest_cone_child_lanes() {
+int widest_cone_box_lanes() {
   static const int widest = widest_lanes();
   return widest;
 }
 
-bool use_cone_child_lanes(int lanes) {
-  if (lanes != 1 && !(lanes == 4 && widest_cone_child_lanes() == 4)) return false;
-  test_switch().store(lanes == 4 ? &cone_children_avx2 : &cone_children_scalar);
+bool use_cone_box_lanes(int lanes) {
+  if (lanes != 1 && !(lanes == 4 && widest_cone_box_lanes() == 4)) return false;
+  lanes_switch().store(lanes);
   return true;
 }
 
-ConeChildTest cone_child_test() { return test_switch().load(std::memory_order_relaxed); }
+ConeBoxTests cone_box_tests() {
+  if (lanes_switch().load(std::memory_order_relaxed) == 4) return {&cone_children_avx2, &cone_prims_avx2};
+  return {&cone_children_scalar, &cone_prims_scalar};
+}
 
 }  // namespace ct

@@ -1,7 +1,8 @@
-// The cone BVH's node test: cone_may_touch_box (cone_box.h) against the four child boxes
-// of a node at once. Four lanes of double (AVX2, cone_box_node_avx2.cpp) where the CPU has
-// them, else the scalar test child by child; both give the same bits, because each lane
-// does the scalar test's IEEE operations in its order (no FMA, cone_box_node_avx2.cpp).
+// The cone BVH's box tests four boxes at a time: cone_may_touch_box (cone_box.h) against
+// the four child boxes of a node, and against four primitives' boxes from the leaves the
+// traversal reaches. Four lanes of double (AVX2, cone_box_node_avx2.cpp) where the CPU has
+// them, else the scalar test box by box; both give the same bits, because each lane does
+// the scalar test's IEEE operations in its order (no FMA, cone_box_node_avx2.cpp).
 #pragma once
 
 #include <cstdint>
@@ -23,15 +24,25 @@ struct ConeBoxQuery {
 // Bit i set iff cone_may_touch_box(cone, child i's box); lo[axis][i], hi[axis][i] as the
 // BVH node stores them (an empty child's bit means nothing: the caller skips it).
 using ConeChildTest = unsigned (*)(const ConeBoxQuery& q, const float (&lo)[3][4], const float (&hi)[3][4]);
+// Bit i set iff cone_may_touch_box(cone, lo[prims[i]], hi[prims[i]]), for i < count (1 to 4).
+using ConePrimTest = unsigned (*)(const ConeBoxQuery& q, const Vec3* lo, const Vec3* hi, const uint32_t* prims,
+                                  int count);
 
-// The test in use (four lanes where the CPU has AVX2); read it once per traversal.
-ConeChildTest cone_child_test();
+struct ConeBoxTests {
+  ConeChildTest children;
+  ConePrimTest prims;
+};
 
-// Lanes of the widest test this build and CPU have: 4 (AVX2) or 1 (scalar).
-int widest_cone_child_lanes();
-// Selects the 1- or 4-lane test (tests compare them); false if the CPU lacks it.
-bool use_cone_child_lanes(int lanes);
+// The tests in use (four lanes where the CPU has AVX2); read them once per traversal.
+ConeBoxTests cone_box_tests();
 
+// Lanes of the widest tests this build and CPU have: 4 (AVX2) or 1 (scalar).
+int widest_cone_box_lanes();
+// Selects the 1- or 4-lane tests (tests compare them); false if the CPU lacks them.
+bool use_cone_box_lanes(int lanes);
+
+// The scalar tests, box by box (the one-lane path).
 unsigned cone_children_scalar(const ConeBoxQuery& q, const float (&lo)[3][4], const float (&hi)[3][4]);
+unsigned cone_prims_scalar(const ConeBoxQuery& q, const Vec3* lo, const Vec3* hi, const uint32_t* prims, int count);
 
 }  // namespace ct

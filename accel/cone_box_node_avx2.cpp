@@ -1,14 +1,14 @@
-// cone_may_touch_box (cone_box.h) for the four children of a node, one child per lane of
-// double. Each line is the scalar test's expression with the same operands in the same
-// order, one IEEE operation per intrinsic (sqrt and division correctly rounded as sqrtsd and
-// divsd are; no FMA: this file is built with -mavx2 -ffp-contract=off), and the min/max
+// cone_may_touch_box (cone_box.h) for four boxes, one per lane of double: a node's four
+// children (float boxes, widened exactly) or four primitives' (double) boxes. Each line is the scalar test's
+// expression with the same operands in the same order, one IEEE operation per intrinsic (sqrt and division correctly
+// rounded as sqrtsd and divsd are; no FMA: this file is built with -mavx2 -ffp-contract=off), and the min/max
 // intrinsics are the scalar test's `a > b ? a : b` operand for operand, so each lane's answer
 // is the scalar test's. The scalar test returns at its first failed condition; here every
 // condition is evaluated and the failures or-ed, the same answer: the slab interval only
 // narrows, so t0 > t1 at some axis holds at the last.
 //
 // Uses no inline function of another header (the linker could keep this file's copy,
-// built for AVX2, for the whole program).
+// built for AVX2, for the whole program): Vec3 only as data.
 #include "accel/cone_box_node_avx2.h"
 
 #if defined(CT_AVX2_CONE_BOX)
@@ -35,13 +35,10 @@ __m256d greater(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); 
 __m256d either(__m256d a, __m256d b) { return _mm256_or_pd(a, b); }
 unsigned bits(__m256d m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
 
-}  // namespace
-
-unsigned cone_children_avx2(const ConeBoxQuery& q, const float (&lo)[3][4], const float (&hi)[3][4]) {
-  __m256d l[3], h[3], oc[3], half[3];
+// Bit i set iff the cone may touch the box lo[.][i], hi[.][i] (lane i of each axis).
+[[gnu::always_inline]] inline unsigned touched(const ConeBoxQuery& q, const __m256d (&l)[3], const __m256d (&h)[3]) {
+  __m256d oc[3], half[3];
   for (int i = 0; i < 3; ++i) {
-    l[i] = widen(lo[i]);
-    h[i] = widen(hi[i]);
     oc[i] = sub(mul(add(l[i], h[i]), all(0.5)), all(q.apex[i]));  // centre - apex
     half[i] = mul(sub(h[i], l[i]), all(0.5));
   }
@@ -85,9 +82,31 @@ unsigned cone_children_avx2(const ConeBoxQuery& q, const float (&lo)[3][4], cons
   return ~bits(miss) & 0xFu;
 }
 
-#else  // not an x86-64 build: never called (widest_cone_child_lanes() is 1)
+}  // namespace
+
+unsigned cone_children_avx2(const ConeBoxQuery& q, const float (&lo)[3][4], const float (&hi)[3][4]) {
+  const __m256d l[3] = {widen(lo[0]), widen(lo[1]), widen(lo[2])};
+  const __m256d h[3] = {widen(hi[0]), widen(hi[1]), widen(hi[2])};
+  return touched(q, l, h);
+}
+
+unsigned cone_prims_avx2(const ConeBoxQuery& q, const Vec3* lo, const Vec3* hi, const uint32_t* prims, int count) {
+  // Lanes past `count` repeat the first box; their bits are dropped.
+  const uint32_t p0 = prims[0], p1 = prims[count > 1 ? 1 : 0], p2 = prims[count > 2 ? 2 : 0],
+                 p3 = prims[count > 3 ? 3 : 0];
+  const __m256d l[3] = {_mm256_set_pd(lo[p3].x, lo[p2].x, lo[p1].x, lo[p0].x),
+                        _mm256_set_pd(lo[p3].y, lo[p2].y, lo[p1].y, lo[p0].y),
+                        _mm256_set_pd(lo[p3].z, lo[p2].z, lo[p1].z, lo[p0].z)};
+  const __m256d h[3] = {_mm256_set_pd(hi[p3].x, hi[p2].x, hi[p1].x, hi[p0].x),
+                        _mm256_set_pd(hi[p3].y, hi[p2].y, hi[p1].y, hi[p0].y),
+                        _mm256_set_pd(hi[p3].z, hi[p2].z, hi[p1].z, hi[p0].z)};
+  return touched(q, l, h) & ((1u << count) - 1);
+}
+
+#else  // not an x86-64 build: never called (widest_cone_box_lanes() is 1)
 
 unsigned cone_children_avx2(const ConeBoxQuery&, const float (&)[3][4], const float (&)[3][4]) { return 0; }
+unsigned cone_prims_avx2(const ConeBoxQuery&, const Vec3*, const Vec3*, const uint32_t*, int) { return 0; }
 
 #endif
 

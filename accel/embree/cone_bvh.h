@@ -54,33 +54,44 @@ class ConeBVH {
 template <class F>
 void ConeBVH::traverse(const ConeFrame& cone, F&& visit) const {
   if (root_ == kEmpty) return;
-  auto visit_leaf = [&](int32_t leaf_index) {
+  const ConeBoxQuery query = ConeBoxQuery::from(cone);
+  const ConeBoxTests tests = cone_box_tests();
+  // The primitives of the leaves reached, tested four at a time (leaves hold one or two on
+  // average) and visited in the order the leaves were reached.
+  uint32_t batch[4];
+  int pending = 0;
+  auto test_batch = [&] {
+    const unsigned touched = tests.prims(query, prim_lo_.data(), prim_hi_.data(), batch, pending);
+    for (int i = 0; i < pending; ++i)
+      if (touched >> i & 1) visit(batch[i]);
+    pending = 0;
+  };
+  auto reach_leaf = [&](int32_t leaf_index) {
     const Leaf& leaf = leaves_[leaf_index];
     for (uint32_t k = 0; k < leaf.count; ++k) {
-      const uint32_t prim = leaf_prims_[leaf.first + k];
-      if (cone_may_touch_box(cone, prim_lo_[prim], prim_hi_[prim])) visit(prim);
+      batch[pending++] = leaf_prims_[leaf.first + k];
+      if (pending == 4) test_batch();
     }
   };
   if (root_ < 0) {
-    visit_leaf(~root_);
-    return;
-  }
-  const ConeBoxQuery query = ConeBoxQuery::from(cone);
-  const ConeChildTest children_touched = cone_child_test();
-  int32_t stack[256];
-  int top = 0;
-  stack[top++] = root_;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    // The children in index order, as the scalar test child by child would take them.
-    for (unsigned touched = children_touched(query, n.lo, n.hi); touched != 0; touched &= touched - 1) {
-      const int32_t c = n.child[std::countr_zero(touched)];
-      if (c == kEmpty) continue;
-      if (c < 0) visit_leaf(~c);
-      else
-        stack[top++] = c;
+    reach_leaf(~root_);
+  } else {
+    int32_t stack[256];
+    int top = 0;
+    stack[top++] = root_;
+    while (top > 0) {
+      const Node& n = nodes_[stack[--top]];
+      // The children in index order, as the scalar test child by child would take them.
+      for (unsigned touched = tests.children(query, n.lo, n.hi); touched != 0; touched &= touched - 1) {
+        const int32_t c = n.child[std::countr_zero(touched)];
+        if (c == kEmpty) continue;
+        if (c < 0) reach_leaf(~c);
+        else
+          stack[top++] = c;
+      }
     }
   }
+  if (pending > 0) test_batch();
 }
 
 }  // namespace ct

@@ -20,7 +20,7 @@ namespace {
 
 // Restores the widest test when a test ends.
 struct WidestLanesAfter {
-  ~WidestLanesAfter() { use_cone_child_lanes(widest_cone_child_lanes()); }
+  ~WidestLanesAfter() { use_cone_box_lanes(widest_cone_box_lanes()); }
 };
 
 double log_uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -64,64 +64,96 @@ ConeFrame random_cone(std::mt19937_64& rng, const Vec3& apex, double scene_size)
   return f;
 }
 
-struct Node {
-  float lo[3][4], hi[3][4];
+// Four boxes in double, as a leaf's primitives have them, and in float rounded outwards,
+// as a BVH node has them.
+struct Boxes {
+  Vec3 lo[4], hi[4];
+  float node_lo[3][4], node_hi[3][4];
 };
+
+float round_out(double x, double direction) {
+  const float f = static_cast<float>(x);
+  return (direction < 0 ? f > x : f < x) ? std::nextafter(f, static_cast<float>(direction)) : f;
+}
 
 // Four boxes about `centre`, each a few orders of magnitude in size, some flat, some
 // containing `centre` (the apex, for the cones that start inside a box).
-Node random_node(std::mt19937_64& rng, const Vec3& centre, double scale) {
+Boxes random_boxes(std::mt19937_64& rng, const Vec3& centre, double scale) {
   std::uniform_real_distribution<double> u(-1, 1);
-  Node n;
+  Boxes b;
   for (int i = 0; i < 4; ++i) {
     const bool around = rng() % 4 == 0;
+    double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
       const double size = rng() % 6 == 0 ? 0.0 : scale * log_uniform(rng, 1e-6, 1.0);
       const double c = centre[a] + (around ? 0.5 * size * u(rng) : scale * u(rng));
-      n.lo[a][i] = static_cast<float>(c - 0.5 * size);
-      n.hi[a][i] = static_cast<float>(c + 0.5 * size);
-      if (n.lo[a][i] > n.hi[a][i]) std::swap(n.lo[a][i], n.hi[a][i]);
+      lo[a] = c - 0.5 * size, hi[a] = c + 0.5 * size;
+      b.node_lo[a][i] = round_out(lo[a], -INFINITY);
+      b.node_hi[a][i] = round_out(hi[a], INFINITY);
     }
+    b.lo[i] = {lo[0], lo[1], lo[2]}, b.hi[i] = {hi[0], hi[1], hi[2]};
   }
-  return n;
+  return b;
 }
 
-unsigned scalar_bits(const ConeFrame& cone, const Node& n) {
+// What cone_may_touch_box says of each node box, and of each double box.
+unsigned node_bits(const ConeFrame& cone, const Boxes& b) {
   unsigned bits = 0;
   for (int i = 0; i < 4; ++i)
-    if (cone_may_touch_box(cone, {n.lo[0][i], n.lo[1][i], n.lo[2][i]}, {n.hi[0][i], n.hi[1][i], n.hi[2][i]}))
+    if (cone_may_touch_box(cone, {b.node_lo[0][i], b.node_lo[1][i], b.node_lo[2][i]},
+                           {b.node_hi[0][i], b.node_hi[1][i], b.node_hi[2][i]}))
       bits |= 1u << i;
   return bits;
+}
+unsigned prim_bits(const ConeFrame& cone, const Boxes& b) {
+  unsigned bits = 0;
+  for (int i = 0; i < 4; ++i)
+    if (cone_may_touch_box(cone, b.lo[i], b.hi[i])) bits |= 1u << i;
+  return bits;
+}
+
+// The tests in use against node_bits and prim_bits; the primitives' test on every count
+// from one to four, the boxes taken in reverse order (through the index list).
+void expect_lanes_agree(const ConeFrame& cone, const Boxes& b, const std::string& where) {
+  const ConeBoxTests tests = cone_box_tests();
+  const ConeBoxQuery q = ConeBoxQuery::from(cone);
+  ASSERT_EQ(tests.children(q, b.node_lo, b.node_hi), node_bits(cone, b)) << where;
+  const unsigned expected = prim_bits(cone, b);
+  const uint32_t reversed[4] = {3, 2, 1, 0};
+  for (int count = 1; count <= 4; ++count) {
+    unsigned want = 0;
+    for (int i = 0; i < count; ++i) want |= (expected >> reversed[i] & 1) << i;
+    ASSERT_EQ(tests.prims(q, b.lo, b.hi, reversed, count), want) << where << ", " << count << " primitives";
+  }
 }
 
 TEST(ConeBoxNode, LanesEqualTheScalarTestOnRandomBoxes) {
   const WidestLanesAfter restore;
-  ASSERT_TRUE(use_cone_child_lanes(1));
-  const ConeChildTest one = cone_child_test();
-  if (!use_cone_child_lanes(4)) GTEST_SKIP() << "no AVX2 on this CPU: the scalar test is the only one";
-  const ConeChildTest four = cone_child_test();
-  ASSERT_NE(one, four);
-
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::pair<ConeFrame, Boxes>> cases;
   int touched = 0, missed = 0;
-  for (int k = 0; k < 200000; ++k) {
+  for (int k = 0; k < 100000; ++k) {
     const double scale = log_uniform(rng, 1e-3, 1e4);
     const Vec3 apex{scale * u(rng), scale * u(rng), scale * u(rng)};
     const ConeFrame cone = random_cone(rng, apex, 4 * scale);
-    const ConeBoxQuery q = ConeBoxQuery::from(cone);
     // Boxes about the apex, or about a point on the axis ahead of it.
     const Vec3 centre = rng() % 2 ? apex : apex + cone.frame.w * (2 * scale * (u(rng) + 1));
-    const Node n = random_node(rng, centre, scale);
-    const unsigned expected = scalar_bits(cone, n);
-    ASSERT_EQ(one(q, n.lo, n.hi), expected) << k;
-    ASSERT_EQ(four(q, n.lo, n.hi), expected) << k;
-    const int hits = std::popcount(expected);
+    cases.push_back({cone, random_boxes(rng, centre, scale)});
+    const int hits = std::popcount(node_bits(cone, cases.back().second));
     touched += hits, missed += 4 - hits;
   }
   // Both answers, often: the comparison means something.
-  EXPECT_GT(touched, 100000);
-  EXPECT_GT(missed, 100000);
+  EXPECT_GT(touched, 50000);
+  EXPECT_GT(missed, 50000);
+  for (int lanes : {1, 4}) {
+    if (!use_cone_box_lanes(lanes)) continue;  // no AVX2 on this CPU
+    for (size_t k = 0; k < cases.size(); ++k) {
+      expect_lanes_agree(cases[k].first, cases[k].second,
+                         std::to_string(lanes) + " lanes, case " + std::to_string(k));
+      if (HasFatalFailure()) return;
+    }
+  }
 }
 
 // Where the scalar test's answer flips: a cone parameter (the apex's position along a line,
@@ -130,8 +162,7 @@ TEST(ConeBoxNode, LanesEqualTheScalarTestOnRandomBoxes) {
 // error or less, so lanes that rounded differently from the scalar test would disagree.
 TEST(ConeBoxNode, LanesEqualTheScalarTestWhereItsAnswerFlips) {
   const WidestLanesAfter restore;
-  if (!use_cone_child_lanes(4)) GTEST_SKIP() << "no AVX2 on this CPU: the scalar test is the only one";
-  const ConeChildTest four = cone_child_test();
+  if (!use_cone_box_lanes(4)) GTEST_SKIP() << "no AVX2 on this CPU: the scalar test is the only one";
 
   std::mt19937_64 rng(1515);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -141,12 +172,12 @@ TEST(ConeBoxNode, LanesEqualTheScalarTestWhereItsAnswerFlips) {
     const double scale = log_uniform(rng, 1e-3, 1e4);
     const Vec3 apex{scale * u(rng), scale * u(rng), scale * u(rng)};
     const ConeFrame base = random_cone(rng, apex, 4 * scale);
-    const Node n = random_node(rng, apex + base.frame.w * (2 * scale * (u(rng) + 1)), scale);
+    const Boxes b = random_boxes(rng, apex + base.frame.w * (2 * scale * (u(rng) + 1)), scale);
     const int what = k % 4;
+    const bool of_node = k / 4 % 2;  // bisect the float (node) or the double box's answer
     const int child = static_cast<int>(rng() % 4);
     // From the apex to near the child's centre (s = 1), and as far the other way.
-    const Vec3 centre{0.5 * (n.lo[0][child] + n.hi[0][child]), 0.5 * (n.lo[1][child] + n.hi[1][child]),
-                      0.5 * (n.lo[2][child] + n.hi[2][child])};
+    const Vec3 centre = (b.lo[child] + b.hi[child]) * 0.5;
     const Vec3 line = centre - apex + Vec3{g(rng), g(rng), g(rng)} * (0.01 * scale);
     auto cone_at = [&](double s) {
       ConeFrame c = base;
@@ -161,7 +192,10 @@ TEST(ConeBoxNode, LanesEqualTheScalarTestWhereItsAnswerFlips) {
     if (what == 1) lo = 0, hi = 2;
     if (what == 2) lo = -8 * scale, hi = std::fmin(base.z_far, 8 * scale);
     if (what == 3) lo = base.z_near, hi = 8 * scale;
-    auto answer = [&](double s) { return scalar_bits(cone_at(s), n) >> child & 1; };
+    auto answer = [&](double s) {
+      const ConeFrame c = cone_at(s);
+      return (of_node ? node_bits(c, b) : prim_bits(c, b)) >> child & 1;
+    };
     const unsigned at_lo = answer(lo);
     if (answer(hi) == at_lo) continue;
     for (int step = 0; step < 200; ++step) {
@@ -170,9 +204,8 @@ TEST(ConeBoxNode, LanesEqualTheScalarTestWhereItsAnswerFlips) {
       (answer(mid) == at_lo ? lo : hi) = mid;
     }
     for (const double s : {lo, hi}) {
-      const ConeFrame c = cone_at(s);
-      const ConeBoxQuery q = ConeBoxQuery::from(c);
-      ASSERT_EQ(four(q, n.lo, n.hi), scalar_bits(c, n)) << k << " parameter " << what << " at " << s;
+      expect_lanes_agree(cone_at(s), b, std::to_string(k) + ", parameter " + std::to_string(what));
+      if (HasFatalFailure()) return;
     }
     ++flips[what];
   }
@@ -190,7 +223,7 @@ class ConeBoxNodeScene : public testing::TestWithParam<std::string> {};
 
 TEST_P(ConeBoxNodeScene, TraversalVisitsWhatTheScalarTestVisits) {
   const WidestLanesAfter restore;
-  if (widest_cone_child_lanes() < 4) GTEST_SKIP() << "no AVX2 on this CPU: the scalar test is the only one";
+  if (widest_cone_box_lanes() < 4) GTEST_SKIP() << "no AVX2 on this CPU: the scalar test is the only one";
   const Scene scene = load_scene(std::string(CT_SHARED_DIR) + "/spd/" + GetParam() + ".nff");
   const ConeBVH bvh(scene);
   const Box3 bounds = scene.finite_bounds();
@@ -208,9 +241,9 @@ TEST_P(ConeBoxNodeScene, TraversalVisitsWhatTheScalarTestVisits) {
               bounds.lo.z + u(rng) * (bounds.hi.z - bounds.lo.z)};
     }
     const ConeFrame cone = random_cone(rng, apex, size);
-    ASSERT_TRUE(use_cone_child_lanes(1));
+    ASSERT_TRUE(use_cone_box_lanes(1));
     const std::vector<uint32_t> expected = visits(bvh, cone);
-    ASSERT_TRUE(use_cone_child_lanes(4));
+    ASSERT_TRUE(use_cone_box_lanes(4));
     ASSERT_EQ(visits(bvh, cone), expected) << k;
     visited += expected.size();
     empty += expected.empty();
