@@ -109,4 +109,25 @@ Box3 Scene::finite_bounds() const {
   return b;
 }
 
+void Scene::add_light_emitters() {
+  for (size_t i = 0; i < lights.size(); ++i) {
+    Light& l = lights[i];
+    if (l.type != LightType::sphere || !l.visible || l.emitter != UINT32_MAX) continue;
+    Material m;
+    m.name = "<light " + std::to_string(i) + ">";
+    m.color = {0, 0, 0};
+    m.kd = 0;
+    m.emission = l.color;
+    m.loc = l.loc;
+    materials.push_back(m);
+    Sphere s;
+    s.center = l.position;
+    s.radius = l.radius;
+    s.material = static_cast<uint32_t>(materials.size() - 1);
+    l.emitter = static_cast<uint32_t>(spheres.size());
+    spheres.push_back(s);
+    sphere_locs.push_back(l.loc);
+  }
+}
+
 }  // namespace ct

@@ -69,7 +69,11 @@ struct Light {
   Vec3 color{1, 1, 1};  // see above, already scaled by the intensity, radiance or power
   bool falloff = false;
   bool casts_shadows = true;
+  // A spherical light's emitter: the sphere primitive that shows it to cones and rays
+  // (Scene::add_light_emitters), which its own shadows do not see.
+  uint32_t emitter = UINT32_MAX;
   SourceLoc loc;
+  bool visible = true;  // a spherical light gets an emitter
 };
 
 struct Sphere {
@@ -189,6 +193,10 @@ struct Scene {
   // Computes polygon normals, bounding spheres, plane groups and surface bounds. Loaders
   // call it once at the end.
   void finalize();
+  // Gives every visible spherical light its emitter: a sphere of its radius with a material
+  // that only emits its radiance (named "<light N>"). Loaders call it before finalize(),
+  // after every other sphere: the emitters are the last spheres.
+  void add_light_emitters();
   // Bounds of one primitive (a plane's are all of space).
   Box3 prim_bounds(uint32_t prim) const;
   // Bounds of everything finite (planes excluded).

@@ -74,7 +74,8 @@ void ConeTracer::gather(const ConeFrame& pass, ConeKind kind, const CandidateSou
   }
   auto collect = [&](uint32_t prim) { arrived.push_back(prim); };
   accel_.cone_candidates(pass, kind, CandidateSink(collect), cc);
-  if (source.skip != CandidateSource::kNone) cc.candidates -= std::erase(arrived, source.skip);
+  if (source.skip != CandidateSource::kNone || source.skip_too != CandidateSource::kNone)
+    cc.candidates -= std::erase_if(arrived, [&](uint32_t p) { return p == source.skip || p == source.skip_too; });
 }
 
 // A candidate beyond the cutoff is hidden, unless it is a piece of a visible polygon hit

@@ -81,9 +81,10 @@ struct CandidateSource {
     inherited,  // `list` for the only pass: a Warnock block's, which knows no depth
   } kind = culled;
   std::span<const uint32_t> list;
-  // A primitive the cone must not see: the sphere a shadow cone leaves (shadow_cones.h).
+  // Primitives the cone must not see: the surface a shadow cone leaves and its light's
+  // emitter (shadow_cones.h).
   static constexpr uint32_t kNone = UINT32_MAX;
-  uint32_t skip = kNone;
+  uint32_t skip = kNone, skip_too = kNone;
 };
 
 // The outcome beside the scratch's hit list.

@@ -14,6 +14,9 @@ double clamp_phong_exponent(double shine, double normal_spread) {
 Vec3 shade_phong(const Scene& scene, const Material& m, const Vec3& albedo, const Vec3& point, const Vec3& normal,
                  const Vec3& view, double shine, const LightVisibility& vis) {
   Vec3 c;
+  // A surface that reflects nothing (an emitter, black) needs no shadows.
+  const bool diffuse = m.kd > 0 && (albedo.x > 0 || albedo.y > 0 || albedo.z > 0);
+  if (!diffuse && !(m.ks > 0)) return c;
   for (const Light& light : scene.lights) {
     const LightSample ls = sample_light(light, point);
     if (!(ls.distance > 0)) continue;

@@ -123,8 +123,9 @@ double ShadowCones::visibility(const Light& light, const LightSample& s) const {
     case ShadowShape::cone: break;
   }
   ConeScratch& cs = scratch_.cone;
-  TracedCone traced = setup_.tracer.trace(cone.frame, ConeKind::shadow, {CandidateSource::culled, {}, hit_.prim},
-                                          INFINITY, cs, counters_);
+  TracedCone traced = setup_.tracer.trace(cone.frame, ConeKind::shadow,
+                                          {CandidateSource::culled, {}, hit_.prim, light.emitter}, INFINITY, cs,
+                                          counters_);
   if (traced.work.candidates == 0) ++counters_.shadow_empty_culls;
   if (traced.hits_found == 0) {
     ++counters_.shadow_cones_clear;
@@ -144,8 +145,8 @@ double ShadowCones::visibility(const Light& light, const LightSample& s) const {
       scratch_.candidates.assign(cs.arrived.begin(), cs.arrived.end());
       ++counters_.shadow_cones_matched;
       traced = setup_.tracer.trace(matched.frame, ConeKind::shadow,
-                                   {CandidateSource::inherited, scratch_.candidates, hit_.prim}, INFINITY, cs,
-                                   counters_);
+                                   {CandidateSource::inherited, scratch_.candidates, hit_.prim, light.emitter},
+                                   INFINITY, cs, counters_);
       if (traced.hits_found == 0) return 1.0;
     }
   }

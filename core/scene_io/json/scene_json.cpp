@@ -437,7 +437,7 @@ void Reader::read_lights(const Value& v) {
         keys.insert(keys.end(), {"direction", "intensity"});
       } else if (t == "sphere") {
         l.type = LightType::sphere;
-        keys.insert(keys.end(), {"position", "radius", "radiance", "power"});
+        keys.insert(keys.end(), {"position", "radius", "radiance", "power", "visible"});
       } else {
         fail(type.loc,
              "unknown light type " + describe(type) + " in " + what + "; valid types: point, directional, sphere");
@@ -481,6 +481,7 @@ void Reader::read_lights(const Value& v) {
         if (!(l.color[c] <= kMaxColorValue))
           fail_value(o, "the " + what + " color times its " + s + " is out of range: " + kColorRangeReason);
       l.casts_shadows = boolean_key(o, "shadows", what, true);
+      if (l.type == LightType::sphere) l.visible = boolean_key(o, "visible", what, true);
       scene_.lights.push_back(l);
     } catch (const FieldError& e) {
       sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
@@ -540,6 +541,7 @@ Scene Reader::read() {
   section([&] { read_shapes(require_key(root, "shapes", "the scene")); });
   sink_.throw_if_any();
   report_unused();
+  scene_.add_light_emitters();
   if (scene_.lights.empty()) scene_.warnings.push_back(*file_.path + ": the scene has no lights");
   if (scene_.prim_count() == 0) scene_.warnings.push_back(*file_.path + ": the scene has no shapes");
   scene_.finalize();

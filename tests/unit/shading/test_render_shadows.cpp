@@ -155,5 +155,35 @@ TEST(RenderShadows, Figure2AgainstRayModeAt1024ShadowRays) {
   EXPECT_GT(rays, bound);  // a bound that hard shadows from the representative point miss
 }
 
+TEST(RenderShadows, ASphereLightIsSeenAsItsEmitter) {
+  // The light straight ahead fills the centre pixel: its radiance, in both modes; its own
+  // emitter does not shadow the floor it lights.
+  Scene s = test::empty_scene(9, 10, 30);
+  Light ball;
+  ball.type = LightType::sphere;
+  ball.position = {0, 0, 0};
+  ball.radius = 2;
+  ball.color = {5, 4, 3};
+  s.lights = {ball};
+  test::add_plane(s, {0, 0, -3}, {0, 0, 1});
+  s.add_light_emitters();
+  s.finalize();
+  ASSERT_EQ(s.spheres.size(), 1u);
+  EXPECT_EQ(s.lights[0].emitter, 0u);
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
+  for (RenderMode mode : {RenderMode::cone, RenderMode::ray}) {
+    RenderOptions o;
+    o.mode = mode;
+    const RenderResult r = render_pixels({s, *accel, o}, nullptr);
+    EXPECT_NEAR(r.film.pixel(4, 4)[kR], 5, 1e-9) << name_of(mode);
+    EXPECT_NEAR(r.film.pixel(4, 4)[kB], 3, 1e-9) << name_of(mode);
+    EXPECT_GT(r.film.pixel(0, 0)[kR], 0) << name_of(mode);  // the floor, lit
+    if (mode == RenderMode::cone) {
+      EXPECT_GT(r.counters.of(ConeKind::shadow).cones, 0u);
+      EXPECT_EQ(r.counters.shadow_cones_clear, r.counters.of(ConeKind::shadow).cones);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ct
