@@ -176,7 +176,8 @@ void add_scene_and_output_options(CLI::App* r, RenderArgs& a) {
               "each EXR output, deep beside a deep one, or beside the first output)");
   add_max_memory_option(r, a.max_memory);
   r->add_option("--max-rays", a.max_rays,
-                "Most primary rays a ray-mode render may trace (pixels x --spp; default 2^" +
+                "Most rays a ray-mode render may trace (pixels x --spp x (1 + --shadow-rays per spherical light); "
+                "default 2^" +
                     std::to_string(kDefaultMaxRaysLog2) + ", about ten minutes on two cores)")
       ->check(CLI::Range(1LL, kMaxMaxRays));
 }
@@ -353,13 +354,24 @@ Camera checked_camera(const Scene& scene, const RenderOptions& o) {
   return camera;
 }
 
-void check_ray_budget(const RenderOptions& o, const Camera& camera, long long max_rays) {
+// Ray mode's rays: each primary ray's hit traces --shadow-rays rays toward each spherical
+// light that casts shadows (one toward the others, not counted: they cannot multiply).
+void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& camera, long long max_rays) {
   if (o.mode != RenderMode::ray) return;
-  const double rays = static_cast<double>(camera.width()) * camera.height() * o.spp;
-  if (rays > static_cast<double>(max_rays))
+  int spheres = 0;
+  for (const Light& l : scene.lights) spheres += l.type == LightType::sphere && l.casts_shadows && o.shadows;
+  const double primary = static_cast<double>(camera.width()) * camera.height() * o.spp;
+  const double rays = primary * (1.0 + static_cast<double>(spheres) * o.shadow_rays);
+  if (rays > static_cast<double>(max_rays)) {
+    std::string what = std::to_string(static_cast<long long>(primary)) + " primary rays";
+    if (spheres > 0)
+      what = std::to_string(static_cast<long long>(rays)) + " rays (" + what + ", each with " +
+             std::to_string(o.shadow_rays) + " shadow rays toward each of " + std::to_string(spheres) +
+             " spherical lights)";
     throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +
-                     std::to_string(camera.height()) + " asks for " + std::to_string(static_cast<long long>(rays)) +
-                     " primary rays, over the limit of " + std::to_string(max_rays) + " (--max-rays raises it)");
+                     std::to_string(camera.height()) + " asks for " + what + ", over the limit of " +
+                     std::to_string(max_rays) + " (--max-rays raises it)");
+  }
 }
 
 bool any_png(const std::vector<std::string>& images) {
@@ -439,7 +451,7 @@ int run_render(const RenderArgs& a, const char* argv0) {
   report.ray_precision = a.ray_precision;
   const Scene scene = load_checked_scene(a.scene, lo, plan, report);
   const Camera camera = checked_camera(scene, o);
-  check_ray_budget(o, camera, a.max_rays);
+  check_ray_budget(o, scene, camera, a.max_rays);
   CullingHints hints{camera.eye(), camera.tan_spread(), a.ray_precision == RayPrecision::float_triangles};
   const AccelKind kind = a.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : a.accel;
   check_render_memory(scene, kind, camera, a.pixel.empty(), a.warnock, any_png(plan.images), o.deep ? o.hitlist : 0,
