@@ -2,6 +2,7 @@
 targets of issues 2 to 4 computed from the run's tables, and the figures measured once
 that the README and the code cite. report.py supplies the run's record and results."""
 from benchlib import Table, machine_facts
+import shadows as shadow_bench
 
 
 def fmt_load(load):
@@ -435,6 +436,39 @@ secondary cones waits for shadow cones.
 """
 
 
+def shadows(results):
+    figure2 = table(results, "shadows", "figure2")
+    teapot = table(results, "shadows", "teapot")
+    after = ""
+    if figure2:
+        e = shadow_bench.equal_error(figure2)
+        met_64 = "ray64_err" in e and e["cone_err"] <= e["ray64_err"] and e["cone_s"] <= 0.1 * e["ray64_s"]
+        after += (f"\n**Target** (cone mode reaches the error that ray mode needs 64 spp for, in at most a tenth of "
+                  f"ray mode's time at that spp): {met(met_64)}. "
+                  f"{shadow_bench.equal_error_line(e)}\n")
+    if teapot:
+        ok, line = shadow_bench.teapot_target(teapot)
+        after += f"\n**Target** (relative RMSE ≤ 0.012 at ≤ 1.5x the `--shadow ray` time): {met(ok)}. {line}\n"
+    counts_intro = {"shadow_counts": """
+Per scene: shadow cones per primary cone (by_kind.shadow.cones, matched re-traces included),
+candidates culling hands each shadow cone, the fractions of shadow cones that were clear (no
+occluder: empty culls included) and empty culls, the cones traced again from the matched
+start disk, and the cost of one shadow cone and of one shadow ray: the render time less the
+`--no-shadows` time over the cones traced (cone mode) or the shadow rays traced (`--shadow
+ray`); "-" where nothing was traced or the difference is below the timing noise.
+"""}
+    return f"""## Shadow cones (issue 15)
+
+Cone mode traces one shadow cone per hit and light, from the hit's footprint to the light's
+disk (fuzzy and anti-aliased); `--shadow ray` traces `--shadow-rays` rays from each hit's
+representative point, and ray mode as many from each of its rays' hits, stratified over
+the light. "rel RMSE" is the RMSE over R, G, B (`conetrace compare`) over the reference's
+mean R, G, B; "mean abs err" the mean absolute difference over R, G, B. References are
+cached in `out/bench/shadow_refs/` by a hash of the scene, the binary and the settings.
+
+{tables_md(results, "shadows", ["figure2", "teapot", "shadow_counts"], counts_intro)}{after}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -477,5 +511,5 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), MEASURED_ONCE]
+             warnock(results), shadows(results), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
