@@ -33,6 +33,11 @@ constexpr int kMaxCylinderSegments = 4096;
 // this size, so no cone allocates.
 constexpr int kMaxHitList = 64;
 
+// Ambient cones per hit (--ambient-cones): at least a cap and one cone of the ring; beyond
+// 64 the cones are narrower than a shadow cone's typical spread and rays would do.
+constexpr int kMinAmbientCones = 2;
+constexpr int kMaxAmbientCones = 64;
+
 // Rays per pixel in ray mode (--spp): the noise of a reference falls as 1/sqrt(spp), to
 // 1/256 of a pixel's contrast here; --max-rays bounds the whole render.
 constexpr int kMaxSpp = 1 << 16;

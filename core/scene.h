@@ -136,6 +136,9 @@ struct Scene {
   std::string path;
   CameraSpec camera;
   Vec3 background{0, 0, 0};
+  // The sky's radiance for ambient light (JSON "ambient": {"color"}), the same from every
+  // direction; what reaches a point of it is the renderer's (--ambient, shading/ambient.h).
+  Vec3 ambient{0, 0, 0};
   SourceLoc background_loc;
   std::vector<Material> materials;
   std::vector<Light> lights;

@@ -8,6 +8,8 @@ add_library(ct_shading STATIC
   light_sample.cpp
   shadow_rays.cpp
   shadow_cones.cpp
+  ambient.cpp
+  ambient_cones.cpp
   render_counters.cpp
   cone_tracer.cpp
   tile_loop.cpp

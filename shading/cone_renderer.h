@@ -7,6 +7,7 @@
 
 #include <span>
 
+#include "shading/ambient_cones.h"
 #include "shading/cone_tracer.h"
 #include "shading/pixel_renderer.h"
 #include "shading/shadow_cones.h"
@@ -41,6 +42,9 @@ class ConeRenderer final : public PixelRenderer {
   [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderScratch& s,
                                                RenderCounters& counters, PixelResult& px, PixelTrace* trace) const;
   Vec3 shade(const ConeHit& h, const Cone& cone, RenderScratch& s, RenderCounters& counters) const;
+  // What the hit reflects of the ambient light (shading/ambient.h); `base` its albedo.
+  Vec3 ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,
+               RenderCounters& counters) const;
 
   const Scene& scene_;
   const Accel& accel_;
@@ -48,8 +52,10 @@ class ConeRenderer final : public PixelRenderer {
   const RenderOptions& o_;
   ConeTracer tracer_;
   ShadowConeSetup shadows_;
-  bool packets_;      // neighbouring cones culled as one packet
-  bool depth_first_;  // culled cones stop their first pass where the neighbours settled
+  AmbientConeSetup ambient_;
+  bool ambient_enabled_;  // ambient_enabled()
+  bool packets_;          // neighbouring cones culled as one packet
+  bool depth_first_;      // culled cones stop their first pass where the neighbours settled
 };
 
 }  // namespace ct

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shading/ambient.h"
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
@@ -17,6 +18,7 @@ constexpr double kDepthFirstMargin = 1.1;
 ConeRenderer::ConeRenderer(const RenderSetup& setup)
     : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
       tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
+      ambient_(setup.scene, tracer_, setup.options), ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
       packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
@@ -139,13 +141,21 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderScratch& s, R
     shine = clamp_phong_exponent(m.shine, footprint / sphere.radius);
   }
   const Vec3 base = albedo(scene_, m, h.prim, h.point);
+  const Vec3 own = m.emission + ambient(h, m, base, view, s, counters);
   if (o_.shadow_method == ShadowMethod::ray) {
     const ShadowSamples samples{0, o_.shadow_rays, o_.shadow_rays, point_rotation(h.point)};
     const ShadowRays rays(accel_, h.point, h.prim, o_.shadows, samples, counters);
-    return m.emission + shade_phong(scene_, m, base, h.point, h.normal, view, shine, rays);
+    return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, rays);
   }
   const ShadowCones cones(shadows_, h, view, s.shadow, counters);
-  return m.emission + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
+  return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
+}
+
+Vec3 ConeRenderer::ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,
+                           RenderCounters& counters) const {
+  if (!ambient_enabled_ || !(m.kd > 0)) return {};
+  if (o_.ambient == AmbientMethod::constant) return ambient_reflected(m, base, scene_.ambient);
+  return ambient_reflected(m, base, ambient_by_cones(ambient_, h, view, s.ambient, counters));
 }
 
 std::unique_ptr<PixelRenderer> make_pixel_renderer(const RenderSetup& setup) {

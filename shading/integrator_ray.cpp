@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "shading/ambient.h"
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
 #include "shading/shadow_rays.h"
@@ -27,7 +28,9 @@ double pixel_rotation(int x, int y) {
 class RayRenderer final : public PixelRenderer {
  public:
   explicit RayRenderer(const RenderSetup& setup)
-      : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options) {}
+      : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
+        ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
+        ambient_distance_(ambient_distance(setup.scene, setup.options)) {}
 
   // Every ray is culled on its own: nothing passes from pixel to pixel, and Warnock lists
   // (cone mode only) do not apply.
@@ -69,8 +72,10 @@ class RayRenderer final : public PixelRenderer {
       const int per_hit = std::max(1, o_.shadow_rays);
       const ShadowSamples samples{k * per_hit, per_hit, n * per_hit, rot};
       const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, samples, counters);
-      px.rgb += m.emission + shade_phong(scene_, m, albedo(scene_, m, hit.prim, hit.point), hit.point, hit.normal,
-                                         -dir, m.shine, shadows);
+      const Vec3 base = albedo(scene_, m, hit.prim, hit.point);
+      px.rgb += m.emission +
+                ambient(m, base, hit, {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, counters) +
+                shade_phong(scene_, m, base, hit.point, hit.normal, -dir, m.shine, shadows);
     }
     px.alpha = static_cast<double>(hits) / n;
     px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);
@@ -79,10 +84,23 @@ class RayRenderer final : public PixelRenderer {
     return px;
   }
 
+  // What the hit reflects of the ambient light (shading/ambient.h): the k-th primary ray of
+  // N takes ambient rays [k n, (k + 1) n) of N n, so the pixel's rays cover the hemisphere
+  // stratified.
+  Vec3 ambient(const Material& m, const Vec3& base, const RayHit& hit, const AmbientSamples& samples,
+               RenderCounters& counters) const {
+    if (!ambient_enabled_ || !(m.kd > 0)) return {};
+    if (o_.ambient == AmbientMethod::constant) return ambient_reflected(m, base, scene_.ambient);
+    return ambient_reflected(
+        m, base, ambient_by_rays(scene_, accel_, hit.point, hit.normal, ambient_distance_, samples, counters));
+  }
+
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;
   const RenderOptions& o_;
+  bool ambient_enabled_;     // ambient_enabled()
+  double ambient_distance_;  // ambient_distance()
 };
 
 }  // namespace

@@ -7,6 +7,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   add_counters(*this, o, kRayCounters);
   add_counters(*this, o, kHitListCounters);
   add_counters(*this, o, kShadowCounters);
+  add_counters(*this, o, kAmbientCounters);
   return *this;
 }
 

@@ -15,6 +15,7 @@ struct RenderCounters {
   uint64_t hidden_back_facets = 0, depth_first_repeats = 0;
   uint64_t shadows_facing_away = 0, shadow_empty_culls = 0, shadow_cones_clear = 0;
   uint64_t shadow_cones_matched = 0;
+  uint64_t ambient_rays = 0, ambient_empty_culls = 0, ambient_cones_clear = 0;
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;
   ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
@@ -25,7 +26,9 @@ struct RenderCounters {
 inline constexpr Counter<RenderCounters> kRayCounters[] = {
     {"primary", "primary rays", &RenderCounters::primary_rays, "primary rays traced (ray mode)"},
     {"shadow", "shadow rays", &RenderCounters::shadow_rays, "shadow rays traced"},
-    {"tests", "ray tests", &RenderCounters::ray_tests, "ray-primitive intersection tests, primary and shadow"},
+    {"ambient", "ambient rays", &RenderCounters::ambient_rays, "ambient rays traced (ray mode, --ambient cones)"},
+    {"tests", "ray tests", &RenderCounters::ray_tests,
+     "ray-primitive intersection tests, primary, shadow and ambient"},
     {"hits", "hit", &RenderCounters::ray_hits, "primary rays that hit a primitive"}};
 
 // What the hit lists merged and skipped (the stats JSON's counters, beside the cones').
@@ -54,5 +57,14 @@ inline constexpr Counter<RenderCounters> kShadowCounters[] = {
     {"matched", "re-traced shadow cones", &RenderCounters::shadow_cones_matched,
      "shadow cones toward spherical lights traced again from the start disk matched at their nearest occluder "
      "(counted in by_kind.shadow too)"}};
+
+// What ambient cones found (the stats JSON's counters.ambient); the cones traced are
+// counters.by_kind.ambient, the rays counters.rays.ambient. None where --ambient is off or
+// the scene's ambient colour is black.
+inline constexpr Counter<RenderCounters> kAmbientCounters[] = {
+    {"empty_culls", "empty ambient culls", &RenderCounters::ambient_empty_culls,
+     "ambient cones whose culling found no candidate"},
+    {"clear", "clear ambient cones", &RenderCounters::ambient_cones_clear,
+     "ambient cones with no occluder within the ambient distance (empty culls included)"}};
 
 }  // namespace ct

@@ -24,6 +24,17 @@ inline constexpr EnumName<ShadowMethod> kShadowMethodNames[] = {
     {ShadowMethod::ray, "ray", "--shadow-rays rays per hit and light from the representative point"}};
 constexpr std::span<const EnumName<ShadowMethod>> enum_names(ShadowMethod) { return kShadowMethodNames; }
 
+// Ambient light (shading/ambient.h): the scene's "ambient" colour, reaching each point
+// unoccluded or through a few broad cones (ray mode: cosine-weighted rays).
+enum class AmbientMethod { off, constant, cones };
+inline constexpr EnumName<AmbientMethod> kAmbientMethodNames[] = {
+    {AmbientMethod::off, "off", "no ambient light"},
+    {AmbientMethod::constant, "constant", "kd x albedo x the ambient colour, nothing occludes it"},
+    {AmbientMethod::cones, "cones",
+     "--ambient-cones broad cones per hit over the hemisphere (ray mode: --ambient-rays cosine-weighted rays), "
+     "occluded within --ambient-distance"}};
+constexpr std::span<const EnumName<AmbientMethod>> enum_names(AmbientMethod) { return kAmbientMethodNames; }
+
 struct RenderOptions {
   RenderMode mode = RenderMode::cone;
   CoverageMethod coverage = CoverageMethod::exact;
@@ -41,6 +52,10 @@ struct RenderOptions {
   bool shadows = true;
   ShadowMethod shadow_method = ShadowMethod::cone;
   int shadow_rays = 1;  // per hit and spherical light (points and directions: 1)
+  AmbientMethod ambient = AmbientMethod::off;
+  int ambient_cones = 6;        // per hit, cone mode (shading/ambient_cones.h)
+  int ambient_rays = 16;        // per hit, ray mode
+  double ambient_distance = 0;  // occluders farther do not count; 0: ambient_distance()'s default
   // Tessellated cylinders as objects: the facets of one that face the apex the same way are
   // one hit, and back facets that only its own front could show are skipped.
   bool surface_merge = true;

@@ -45,6 +45,7 @@ struct SettledDepths {
 struct RenderScratch {
   ConeScratch primary;
   ShadowScratch shadow;  // a shadow cone's, traced while the primary cone's list is shaded
+  ConeScratch ambient;   // an ambient cone's, likewise
   PrimaryPacket packet;
   SettledDepths settled;
 };

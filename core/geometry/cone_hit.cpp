@@ -11,6 +11,7 @@ const char* cone_kind_name(ConeKind k) {
   switch (k) {
     case ConeKind::primary: return "primary";
     case ConeKind::shadow: return "shadow";
+    case ConeKind::ambient: return "ambient";
     case ConeKind::reflection: return "reflection";
     case ConeKind::refraction: return "refraction";
     case ConeKind::block: return "block";

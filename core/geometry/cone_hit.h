@@ -28,7 +28,7 @@ struct ConeHit {
   double footprint = 0;    // cone radius at the representative point
 };
 
-enum class ConeKind : uint8_t { primary, shadow, reflection, refraction, block, count };
+enum class ConeKind : uint8_t { primary, shadow, ambient, reflection, refraction, block, count };
 const char* cone_kind_name(ConeKind k);
 
 // Depth bounds of a primitive seen from `apex`: a lower bound of the distance to any of

@@ -38,6 +38,10 @@ struct RenderArgs {
   bool no_shadows = false;
   ShadowMethod shadow = ShadowMethod::cone;
   int shadow_rays = 1;
+  AmbientMethod ambient = AmbientMethod::off;
+  int ambient_cones = 6;
+  int ambient_rays = 16;
+  double ambient_distance = 0;
   bool no_phong_clamp = false;
   RayPrecision ray_precision = RayPrecision::exact;
   bool warnock = false;

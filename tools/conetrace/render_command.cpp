@@ -206,6 +206,19 @@ void add_quality_options(CLI::App* r, RenderArgs& a) {
                 "Shadow rays per hit toward each spherical light, stratified over it (--mode ray, or "
                 "--shadow ray); point and directional lights take one")
       ->check(CLI::Range(1, kMaxSpp));
+  add_choice(r, "--ambient", a.ambient,
+             "Ambient light from the scene's \"ambient\" colour (a scene without one, or black, has none)");
+  r->add_option("--ambient-cones", a.ambient_cones,
+                "Ambient cones per hit (cone mode, --ambient cones): one around the normal and a ring, each 1/N "
+                "of the cosine-weighted hemisphere")
+      ->check(CLI::Range(kMinAmbientCones, kMaxAmbientCones));
+  r->add_option("--ambient-rays", a.ambient_rays,
+                "Ambient rays per hit (ray mode, --ambient cones), cosine-weighted over the hemisphere, stratified")
+      ->check(CLI::Range(1, kMaxSpp));
+  r->add_option("--ambient-distance", a.ambient_distance,
+                "Occluders farther than this do not hide the ambient light (0: half the diagonal of the finite "
+                "shapes' bounds)")
+      ->check(CLI::Range(0.0, 1e30));
   r->add_flag("--no-phong-clamp", a.no_phong_clamp,
               "Keep Phong exponents as given (default: clamp by the normal spread in the footprint)");
 }
@@ -254,6 +267,10 @@ RenderOptions render_options(const RenderArgs& a) {
   o.shadows = !a.no_shadows;
   o.shadow_method = a.mode == RenderMode::ray ? ShadowMethod::ray : a.shadow;
   o.shadow_rays = a.shadow_rays;
+  o.ambient = a.ambient;
+  o.ambient_cones = a.ambient_cones;
+  o.ambient_rays = a.ambient_rays;
+  o.ambient_distance = a.ambient_distance;
   o.phong_clamp = !a.no_phong_clamp;
   o.occlusion_cull = !a.no_occlusion_cull;
   o.depth_first = !a.no_depth_first;

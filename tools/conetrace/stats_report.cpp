@@ -8,6 +8,7 @@
 #include <tbb/info.h>
 
 #include "core/util/atomic_file.h"
+#include "shading/ambient.h"
 #include "tools/conetrace/commands.h"
 
 namespace ct::cli {
@@ -49,6 +50,9 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"shadows", o.shadows},
                       {"shadow", name_of(o.shadow_method)},
                       {"shadow_rays", o.shadow_rays},
+                      {"ambient", name_of(o.ambient)},
+                      {"ambient_cones", o.ambient_cones},
+                      {"ambient_rays", o.ambient_rays},
                       {"phong_clamp", o.phong_clamp},
                       {"occlusion_cull", o.occlusion_cull},
                       {"depth_first", o.depth_first},
@@ -75,6 +79,7 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   c["rays"] = counters_json(rc, kRayCounters);
   c.update(counters_json(rc, kHitListCounters));
   c["shadows"] = counters_json(rc, kShadowCounters);
+  c["ambient"] = counters_json(rc, kAmbientCounters);
   const ConeCounters& p = rc.of(ConeKind::primary);
   nlohmann::json per_cone = nlohmann::json::object();
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);
@@ -110,6 +115,9 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   j["conetrace_version"] = CONETRACE_VERSION;
   j["scene"] = scene_json(r.scene_path, scene);
   j["settings"] = settings_json(r);
+  // Resolved against the scene (0 asks for the default): the distance the render used.
+  j["settings"]["ambient_distance"] = ambient_distance(scene, r.options);
+  j["settings"]["ambient_traced"] = ambient_enabled(scene, r.options);
   j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
   if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
   j["counters"] = all_counters_json(rc);
@@ -131,7 +139,8 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
     j["deep"] = {{"samples", result.deep.sample_count()}, {"memory_bytes", result.deep.memory_bytes()}};
   const double cones = static_cast<double>(rc.total().cones);
   j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
-                     {"rays_per_s", r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays) / r.render_s : 0.0}};
+                     {"rays_per_s",
+                      r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays + rc.ambient_rays) / r.render_s : 0.0}};
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
@@ -176,6 +185,12 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
   out << "shadows  " << sc.cones << " shadow cones (" << rc.shadow_cones_clear << " clear, "
       << (sc.cones ? static_cast<double>(sc.candidates) / sc.cones : 0.0) << " candidates each), " << rc.shadow_rays
       << " shadow rays\n";
+  if (ambient_enabled(scene, o) && o.ambient == AmbientMethod::cones) {
+    const ConeCounters& ac = rc.of(ConeKind::ambient);
+    out << "ambient  " << ac.cones << " ambient cones (" << rc.ambient_cones_clear << " clear, "
+        << (ac.cones ? static_cast<double>(ac.candidates) / ac.cones : 0.0) << " candidates each), "
+        << rc.ambient_rays << " ambient rays\n";
+  }
   out << std::setprecision(1) << "memory   peak " << r.peak_rss_mib << " MiB\n";
   if (!result.deep.empty())
     out << "deep     " << result.deep.sample_count() << " samples, " << result.deep.memory_bytes() / 1048576.0

@@ -511,7 +511,9 @@ Scene Reader::read() {
       sink_.error(e.diag.loc, e.diag.message, e.diag.source_line);
     }
   };
-  check_keys(root, {"$schema", "conetrace_scene", "params", "camera", "background", "materials", "lights", "shapes"},
+  check_keys(root,
+             {"$schema", "conetrace_scene", "params", "camera", "background", "ambient", "materials", "lights",
+              "shapes"},
              "the scene");
   section([&] {
     const Value& version = require_key(root, "conetrace_scene", "the scene (format version 1)");
@@ -531,6 +533,13 @@ Scene Reader::read() {
     const Vec3 b = root.find("background") ? color_key(root, "background", "scene") : Vec3{0, 0, 0};
     scene_.background = b;
     scene_.background_loc = root.find("background") ? root.find("background")->loc : root.loc;
+  });
+  section([&] {
+    const Value* a = root.find("ambient");
+    if (!a) return;
+    require_object(*a, "ambient");
+    check_keys(*a, {"color"}, "ambient");
+    scene_.ambient = color(require_key(*a, "color", "ambient"), "ambient color");
   });
   section([&] {
     if (const Value* m = root.find("materials")) read_materials(*m);

@@ -17,4 +17,5 @@ ct_test(test_render
   test_render_numeric.cpp
   test_render_materials.cpp
   test_render_deep.cpp
-  test_render_shadows.cpp)
+  test_render_shadows.cpp
+  test_render_ambient.cpp)
