@@ -109,8 +109,12 @@ TEST(ShadowCones, DiskPenumbraMatchesTheLensArea) {
     const double e = expected_visibility(x);
     worst = std::max(worst, std::fabs(v - e));
     EXPECT_NEAR(v, e, 0.003) << "x " << x;
-    if (x < umbra * 0.97) EXPECT_LT(v, 1e-6) << "in the umbra, x " << x;
-    if (x > penumbra * 1.03) EXPECT_EQ(v, 1.0) << "beyond the penumbra, x " << x;
+    if (x < umbra * 0.97) {
+      EXPECT_LT(v, 1e-6) << "in the umbra, x " << x;
+    }
+    if (x > penumbra * 1.03) {
+      EXPECT_EQ(v, 1.0) << "beyond the penumbra, x " << x;
+    }
   }
   std::printf("shadow cone against the lens area: worst |error| %.5f\n", worst);
   EXPECT_GT(w.counters.of(ConeKind::shadow).cones, 0u);
