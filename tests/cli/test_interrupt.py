@@ -35,13 +35,14 @@ def startup_cpu(conetrace, tmp_path_factory):
     return (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
 
 
-def start_render(conetrace, startup_cpu, *args):
+def start_render(conetrace, startup_cpu, *args, extra_cpu=0.5):
     """Starts a render and returns once it is rendering: once it has used more CPU time
-    than a whole tiny render does (and the slow renders here take a minute of it)."""
+    than a whole tiny render does, plus `extra_cpu` seconds (and the slow renders here take
+    a minute of it)."""
     proc = subprocess.Popen([str(conetrace), "render", str(SCENE), *map(str, args)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 120
-    while cpu_seconds(proc.pid) < 2 * startup_cpu + 0.5:
+    while cpu_seconds(proc.pid) < 2 * startup_cpu + extra_cpu:
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "the render did not start"
         time.sleep(0.02)
@@ -93,10 +94,12 @@ def test_partial_beside_the_png_when_there_is_no_exr(conetrace, startup_cpu, tmp
 
 
 def test_deep_output_gets_a_deep_partial(conetrace, startup_cpu, tmp_path):
-    # Cone mode (deep output needs it), slow enough on one thread; K = 2 keeps the deep
-    # samples' memory bound small.
+    # Cone mode (deep output needs it), slow enough on one thread (about 5 CPU seconds of
+    # rendering); K = 2 keeps the deep samples' memory bound small. The 4097x4097 film and
+    # the deep arena take a fraction of a second to set up before the first tile is done:
+    # the signal comes 2 CPU seconds in, when tiles are done and most are not.
     proc = start_render(conetrace, startup_cpu, "--res", "4097x4097", "--threads", "1", "--hitlist", "2", "-q",
-                        "-o", tmp_path / "out.deep.exr")
+                        "-o", tmp_path / "out.deep.exr", extra_cpu=2.0)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err

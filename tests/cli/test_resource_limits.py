@@ -106,3 +106,17 @@ def test_shadow_rays_count_against_the_limit(run, tmp_path):
     assert_clean_failure(r, tmp_path, "9216 rays (1024 primary rays, each with 8 shadow rays", "--max-rays")
     r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "9216")
     assert r.code == 0, r
+
+
+def test_ambient_rays_count_against_the_limit(run, tmp_path):
+    # 16 x 16 pixels x 4 rays, each with 8 ambient rays under a grey sky (a point light: one
+    # shadow ray, not counted).
+    scene = json.dumps({"conetrace_scene": 1, "camera": {"from": [0, -5, 1], "at": [0, 0, 0], "resolution": [16, 16]},
+                        "ambient": {"color": [0.2, 0.2, 0.2]},
+                        "lights": [{"type": "point", "position": [0, -5, 5]}],
+                        "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}]})
+    args = ["--mode", "ray", "--spp", "4", "--ambient", "cones", "--ambient-rays", "8"]
+    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "9215")
+    assert_clean_failure(r, tmp_path, "9216 rays (1024 primary rays, each with 8 ambient rays)", "--max-rays")
+    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "9216")
+    assert r.code == 0, r

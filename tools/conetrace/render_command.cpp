@@ -176,7 +176,8 @@ void add_scene_and_output_options(CLI::App* r, RenderArgs& a) {
               "each EXR output, deep beside a deep one, or beside the first output)");
   add_max_memory_option(r, a.max_memory);
   r->add_option("--max-rays", a.max_rays,
-                "Most rays a ray-mode render may trace (pixels x --spp x (1 + --shadow-rays per spherical light); "
+                "Most rays a ray-mode render may trace (pixels x --spp x (1 + --shadow-rays per spherical light "
+                "+ --ambient-rays with --ambient cones); "
                 "default 2^" +
                     std::to_string(kDefaultMaxRaysLog2) + ", about ten minutes on two cores)")
       ->check(CLI::Range(1LL, kMaxMaxRays));
@@ -372,19 +373,26 @@ Camera checked_camera(const Scene& scene, const RenderOptions& o) {
 }
 
 // Ray mode's rays: each primary ray's hit traces --shadow-rays rays toward each spherical
-// light that casts shadows (one toward the others, not counted: they cannot multiply).
+// light that casts shadows (one toward the others, not counted: they cannot multiply) and,
+// with --ambient cones under a sky that is not black, --ambient-rays ambient rays.
 void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& camera, long long max_rays) {
   if (o.mode != RenderMode::ray) return;
   int spheres = 0;
   for (const Light& l : scene.lights) spheres += l.type == LightType::sphere && l.casts_shadows && o.shadows;
+  const bool sky = o.ambient == AmbientMethod::cones &&
+                   (scene.ambient.x > 0 || scene.ambient.y > 0 || scene.ambient.z > 0);
+  const double per_hit = static_cast<double>(spheres) * o.shadow_rays + (sky ? o.ambient_rays : 0);
   const double primary = static_cast<double>(camera.width()) * camera.height() * o.spp;
-  const double rays = primary * (1.0 + static_cast<double>(spheres) * o.shadow_rays);
+  const double rays = primary * (1.0 + per_hit);
   if (rays > static_cast<double>(max_rays)) {
     std::string what = std::to_string(static_cast<long long>(primary)) + " primary rays";
+    std::string each;
     if (spheres > 0)
-      what = std::to_string(static_cast<long long>(rays)) + " rays (" + what + ", each with " +
-             std::to_string(o.shadow_rays) + " shadow rays toward each of " + std::to_string(spheres) +
-             " spherical lights)";
+      each = std::to_string(o.shadow_rays) + " shadow rays toward each of " + std::to_string(spheres) +
+             " spherical lights";
+    if (sky) each += (each.empty() ? "" : " and ") + std::to_string(o.ambient_rays) + " ambient rays";
+    if (!each.empty())
+      what = std::to_string(static_cast<long long>(rays)) + " rays (" + what + ", each with " + each + ")";
     throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +
                      std::to_string(camera.height()) + " asks for " + what + ", over the limit of " +
                      std::to_string(max_rays) + " (--max-rays raises it)");
