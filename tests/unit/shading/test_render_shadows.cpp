@@ -10,6 +10,7 @@
 
 #include "accel/accel.h"
 #include "shading/integrator.h"
+#include "tests/unit/film_compare.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -117,15 +118,6 @@ TEST(RenderShadows, PixelValuesMatchClosedForms) {
   }
 }
 
-// Mean |a - b| over the pixels and R, G, B.
-double mean_rgb_error(const Film& a, const Film& b) {
-  double sum = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      for (int c : {kR, kG, kB}) sum += std::fabs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
-  return sum / (3.0 * a.width() * a.height());
-}
-
 TEST(RenderShadows, Figure2AgainstRayModeAt1024ShadowRays) {
   // One plain colour on both squares: the board's point-sampled checks would alias where
   // ray mode's 64 rays average them, and the difference left is the shadow term.
@@ -143,8 +135,8 @@ TEST(RenderShadows, Figure2AgainstRayModeAt1024ShadowRays) {
   RenderOptions one_ray = o;
   one_ray.shadow_method = ShadowMethod::ray;
   const RenderResult reference = render_pixels({scene, *accel, ray}, nullptr);
-  const double cones = mean_rgb_error(render_pixels({scene, *accel, o}, nullptr).film, reference.film);
-  const double rays = mean_rgb_error(render_pixels({scene, *accel, one_ray}, nullptr).film, reference.film);
+  const double cones = test::mean_rgb_error(render_pixels({scene, *accel, o}, nullptr).film, reference.film);
+  const double rays = test::mean_rgb_error(render_pixels({scene, *accel, one_ray}, nullptr).film, reference.film);
   std::printf(
       "figure2 128x128 against ray mode 64 spp x 16 shadow rays: mean |RGB error| shadow cones %.5f, "
       "one shadow ray per hit %.5f\n",

@@ -13,18 +13,11 @@
 #include "accel/accel.h"
 #include "core/scene_io/tessellate.h"
 #include "shading/integrator.h"
+#include "tests/unit/film_compare.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
-
-double mean_rgb_error(const Film& a, const Film& b) {
-  double sum = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      for (int c : {kR, kG, kB}) sum += std::fabs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
-  return sum / (3.0 * a.width() * a.height());
-}
 
 double mean_rgb(const Film& f) {
   double sum = 0;
@@ -64,7 +57,7 @@ TEST(RenderSurfaceMerge, CylindersAsCloseToTheReferenceAsTheirFacets) {
   const RenderResult m = render_pixels({s, *accel, merged}, nullptr);
   const RenderResult f = render_pixels({s, *accel, facets}, nullptr);
   const RenderResult r = render_pixels({s, *accel, ref}, nullptr);
-  const double em = mean_rgb_error(m.film, r.film), ef = mean_rgb_error(f.film, r.film);
+  const double em = test::mean_rgb_error(m.film, r.film), ef = test::mean_rgb_error(f.film, r.film);
   std::printf("mean |rgb error| against 256 rays per pixel: merged %.5f, facets %.5f; mean rgb %.4f %.4f %.4f\n", em,
               ef, mean_rgb(m.film), mean_rgb(f.film), mean_rgb(r.film));
   EXPECT_GT(m.counters.surface_merged_hits, 1000u);
