@@ -82,7 +82,8 @@ TEST(RenderMaterials, EmissiveSphereWithoutLightsShowsItsEmission) {
   s.finalize();
   for (const RenderOptions& o : {options(RenderMode::cone, 1), options(RenderMode::ray, 16)}) {
     SCOPED_TRACE(o.mode == RenderMode::cone ? "cone" : "ray");
-    const float* px = render(s, o).film.pixel(kRes / 2, kRes / 2);
+    const RenderResult r = render(s, o);  // kept alive: px points into its film
+    const float* px = r.film.pixel(kRes / 2, kRes / 2);
     EXPECT_EQ(px[kR], 0.25f);
     EXPECT_EQ(px[kG], 0.5f);
     EXPECT_EQ(px[kB], 3.0f);
