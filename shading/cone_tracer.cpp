@@ -145,8 +145,8 @@ void ConeTracer::test_front_to_back(const ConeFrame& frame, ConeScratch& s, Cone
   }
 }
 
-void ConeTracer::build_list(ConeScratch& s, RenderCounters& counters) const {
-  s.hits.reset(o_.hitlist);
+void ConeTracer::build_list(ConeScratch& s, int k, RenderCounters& counters) const {
+  s.hits.reset(k);
   // Nothing touched the cone (most of a frame, often): nothing to build. Nothing was
   // skipped either: that takes K hits.
   if (s.all.empty()) return;
@@ -164,7 +164,8 @@ TracedCone ConeTracer::trace(const ConeFrame& frame, ConeKind kind, const Candid
   cc.cones = 1;
   s.all.clear();
   s.cutoff.reset(o_.composite);
-  s.list_end.reset(o_.hitlist, o_.surface_merge);
+  const int k = list_size(kind);
+  s.list_end.reset(k, o_.surface_merge);
   s.merges.reset(o_.surface_merge);
   s.behind_list = 0;
   const bool depth_first = source.kind != CandidateSource::inherited && o_.depth_first && o_.occlusion_cull;
@@ -200,7 +201,7 @@ TracedCone ConeTracer::trace(const ConeFrame& frame, ConeKind kind, const Candid
   }
   counters.of(kind) += cc;
   const uint64_t found = s.all.size();
-  build_list(s, counters);
+  build_list(s, k, counters);
   return {cc, settled, found};
 }
 

@@ -122,7 +122,12 @@ class ConeTracer {
   bool merges_into_visible(ConeScratch& s, uint32_t prim) const;
   double settled_depth(const std::vector<ConeHit>& all, double end, const ConeFrame& cone) const;
   // Builds the list of K from every hit into s.hits.
-  [[gnu::always_inline]] inline void build_list(ConeScratch& s, RenderCounters& counters) const;
+  [[gnu::always_inline]] inline void build_list(ConeScratch& s, int k, RenderCounters& counters) const;
+  // K for cones of `kind`: RenderOptions::hitlist for those whose hits are shaded,
+  // shadow_hitlist for those that only composite a transmittance.
+  int list_size(ConeKind kind) const {
+    return kind == ConeKind::shadow || kind == ConeKind::ambient ? o_.shadow_hitlist : o_.hitlist;
+  }
   static double merge_slack(const Scene& scene);
 
   const Scene& scene_;

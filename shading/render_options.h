@@ -41,6 +41,9 @@ struct RenderOptions {
   CompositeMethod composite = CompositeMethod::mask;
   Footprint footprint = Footprint::paper;
   int hitlist = 8;  // K closest hits kept per cone
+  // K for shadow and ambient cones, which shade none of their hits: only their transmittance
+  // counts, and occluders dropped past K would let light through.
+  int shadow_hitlist = 32;
   int spp = 1;      // rays per pixel in ray mode (1: the centre ray)
   int threads = 0;  // 0: every core
   int width = 0;    // 0: the scene's resolution

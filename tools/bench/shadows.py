@@ -146,7 +146,7 @@ def teapot_table(a, d):
     today = render_s(best["teapot_ray_None"])
     t = Table("teapot", f"SPD teapot made diffuse (Ks 0, black background) at {a.res}x{a.res} against ray mode at "
               f"{a.teapot_ref_spp} spp, best of {a.repeat}",
-              [("shadows", ""), ("hitlist", ""), ("render s", "{:.3f}"), ("time / --shadow ray", "{:.2f}"),
+              [("shadows", ""), ("--hitlist", ""), ("render s", "{:.3f}"), ("time / --shadow ray", "{:.2f}"),
                ("rel RMSE", "{:.4f}"), ("mean abs err", "{:.5f}")])
     for s, k in rows:
         name = f"teapot_{s}_{k}"

@@ -33,6 +33,7 @@ struct RenderArgs {
   std::vector<std::string> defines;
   int threads = 0;
   int hitlist = 8;
+  int shadow_hitlist = RenderOptions{}.shadow_hitlist;
   int spp = 1;
   int cylinder_segments = 16;
   bool no_shadows = false;

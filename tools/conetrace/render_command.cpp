@@ -191,6 +191,11 @@ void add_quality_options(CLI::App* r, RenderArgs& a) {
                      ->check(CLI::Range(1, kMaxSpp));
   add_choice(r, "--coverage", a.coverage, "Coverage kernels");
   r->add_option("--hitlist", a.hitlist, "K closest hits kept per cone")->check(CLI::Range(1, kMaxHitList));
+  r->add_option("--shadow-hitlist", a.shadow_hitlist,
+                "K closest occluders kept per shadow or ambient cone (these shade no hit; occluders past K let "
+                "light through)")
+      ->check(CLI::Range(1, kMaxHitList))
+      ->capture_default_str();
   add_choice(r, "--footprint", a.footprint, "Primary cone radius at the screen");
   add_choice(r, "--composite", a.composite, "Hit-list compositing");
   add_choice(r, "--ray-precision", a.ray_precision, "Embree rays");
@@ -263,6 +268,7 @@ RenderOptions render_options(const RenderArgs& a) {
   o.composite = a.composite;
   o.footprint = a.footprint;
   o.hitlist = a.hitlist;
+  o.shadow_hitlist = a.shadow_hitlist;
   o.spp = a.spp;
   o.threads = a.threads;
   o.shadows = !a.no_shadows;

@@ -43,6 +43,7 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"composite", name_of(o.composite)},
                       {"footprint", name_of(o.footprint)},
                       {"hitlist", o.hitlist},
+                      {"shadow_hitlist", o.shadow_hitlist},
                       {"spp", o.spp},
                       {"threads", threads_used(o)},
                       {"accel", r.accel ? name_of(r.accel->kind()) : "?"},

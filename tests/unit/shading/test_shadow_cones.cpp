@@ -203,5 +203,34 @@ TEST(ShadowCones, AWideFootprintAveragesThePenumbra) {
   EXPECT_GT(w.counters.shadow_cones_matched, 0u);
 }
 
+TEST(ShadowCones, OccludersPastTheListSizeStillOcclude) {
+  // Twelve strips across the light, each at its own height (no two merge), side by side:
+  // from the floor's centre each hides its own part of the light, and all together most of
+  // it. A shadow cone keeps shadow_hitlist of them; the ones it drops would let light
+  // through.
+  auto strips_world = [](int shadow_hitlist) {
+    auto w = std::make_unique<World>();
+    w->scene.polygons.clear();
+    w->scene.vertices.clear();
+    for (int i = 0; i < 12; ++i) {
+      const double h = kDiskHeight + 0.01 * i, x0 = -0.6 + 0.1 * i, x1 = x0 + 0.1;
+      const double s = h / kDiskHeight;  // the same part of the light from the origin at every height
+      test::add_polygon(w->scene, {{x0 * s, -s, h}, {x1 * s, -s, h}, {x1 * s, s, h}, {x0 * s, s, h}});
+    }
+    w->options.shadow_hitlist = shadow_hitlist;
+    w->build();
+    return w;
+  };
+  const double rays = strips_world(8)->ray_visibility(0, 4096);
+  EXPECT_GT(rays, 0.02);
+  EXPECT_LT(rays, 0.2);
+  auto eight = strips_world(8);
+  auto all = strips_world(16);
+  const double cone8 = eight->cone_visibility(0), cone16 = all->cone_visibility(0);
+  std::printf("12 strips over the light: rays %.4f, cone with K=8 %.4f, with K=16 %.4f\n", rays, cone8, cone16);
+  EXPECT_NEAR(cone16, rays, 0.03);
+  EXPECT_GT(cone8, rays + 0.1);  // four strips dropped
+}
+
 }  // namespace
 }  // namespace ct
