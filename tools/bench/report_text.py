@@ -309,7 +309,8 @@ def spd(results):
 
 Cone mode with each culling strategy beside Embree ray mode (1 spp, the centre ray) of the
 same scene in the same run, all threads; ray mode and each strategy take turns run by run.
-Both modes shade with hard shadow rays through Embree.
+Both modes shade with one hard shadow ray per hit and light through Embree (cone mode with
+`--shadow ray`; its default shadow cones are measured in their own section below).
 
 - **cand/cone**: primitives culling hands to the quick in/out test per primary cone;
   **cov/cone**: exact coverage evaluations per cone in the default run;
@@ -431,8 +432,8 @@ Times are single runs; the counts are exact.
 SPD scenes at 513x513 (brute force per pixel takes minutes here):
 
 {tables_md(results, "warnock_513", ["spd_513"])}
-Shadows are hard shadow rays, traced per hit with and without `--warnock`; coherence for
-secondary cones waits for shadow cones.
+The SPD tables run with shadows off, and six_spheres' lights cast none: Warnock's
+coherence covers primary cones only; for secondary cones it is still to come.
 """
 
 

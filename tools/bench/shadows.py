@@ -228,7 +228,7 @@ def teapot_target(t):
     cones = [r for r in rs if r["shadows"] == "cone"]
     met = any(r["rel RMSE"] <= 0.012 and r["time / --shadow ray"] <= 1.5 for r in cones)
     return met, ("Shadow cones on the diffuse teapot: " +
-                 "; ".join(f"K={r['hitlist']} relative RMSE {r['rel RMSE']:.4f} at {r['time / --shadow ray']:.2f}x "
+                 "; ".join(f"--hitlist {r['--hitlist']}: relative RMSE {r['rel RMSE']:.4f} at {r['time / --shadow ray']:.2f}x "
                            "the --shadow ray time" for r in cones) + ".")
 
 

@@ -67,7 +67,9 @@ def main():
     for scene in a.scenes.split(","):
         path = SHARED / "spd" / f"{scene}.nff"
         configs = {"ray": ["--mode", "ray", "--accel", "embree-box"]}
-        configs.update({acc: ["--accel", acc] for acc in accels})
+        # Both modes shade alike, with one hard shadow ray per hit and light: the issue's
+        # measure is primary visibility (shadow cones have their own section, shadows.py).
+        configs.update({acc: ["--accel", acc, "--shadow", "ray"] for acc in accels})
         timed = best_of(a.repeat, {name: (lambda args=args: render(path, "--res", f"{a.res}x{a.res}",
                                                                   "--threads", a.threads, *args))
                                    for name, args in configs.items()})
