@@ -42,6 +42,15 @@ constexpr int kMaxAmbientCones = 64;
 // 1/256 of a pixel's contrast here; --max-rays bounds the whole render.
 constexpr int kMaxSpp = 1 << 16;
 
+// Reflected cones followed per path (--bounces): past a few, what is left weighs
+// reflect^depth; 16 reaches 1e-5 of the first at reflect 0.5.
+constexpr int kMaxBounces = 16;
+
+// A material's reflect_spread (radians): a dull reflection's extra half angle. Reflected
+// cones are held to 80 degrees (core/geometry/cone_optics.h) whatever it is; past 1.5
+// (86 degrees) a value is more likely degrees typed as radians.
+constexpr double kMaxReflectSpread = 1.5;
+
 // Primary rays of a ray-mode render (pixels x --spp): the default of --max-rays (about ten
 // minutes on two cores), and the most it may be raised to (a count that fits int64).
 constexpr int kDefaultMaxRaysLog2 = 32;

@@ -48,6 +48,10 @@ struct Material {
   Vec3 emission{0, 0, 0};                 // added to what the lights give, whatever they are
   std::optional<CheckerTexture> checker;  // when set, replaces `color` as the diffuse albedo
   double kd = 1, ks = 0, shine = 1;
+  // Mirror reflection (followed to RenderOptions::bounces): the reflected cone's weight
+  // (NFF's Ks, which weighs the highlight too), and the half angle a dull reflection adds
+  // to that cone, radians (the paper's figure 3: 0, 0.2 and 0.4).
+  double reflect = 0, reflect_spread = 0;
   double transmittance = 0, ior = 1;  // read and kept; transmission is a later issue
   SourceLoc loc;
   // Nothing is seen through it: what it covers of a cone hides what lies behind.

@@ -1,6 +1,8 @@
 // Cone mode for runs of pixels: each pixel's primary cone goes through ConeTracer's stages
 // (gather, test front to back, cut off, build the hit list), then its hits are shaded at
-// their representative points and composited front to back over the background.
+// their representative points and composited front to back over the background. A hit
+// on a mirror traces its reflected cone (core/geometry/cone_optics.h) through the same
+// stages and composites what that sees, to RenderOptions::bounces deep.
 // Depth-first culling and fat-ray packets reuse what the pixels before settled, as the
 // tile loop hands it on (PixelRun, RenderScratch).
 #pragma once
@@ -41,7 +43,15 @@ class ConeRenderer final : public PixelRenderer {
   // Shades each visible hit of the list and composites them over the background.
   [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderScratch& s,
                                                RenderCounters& counters, PixelResult& px, PixelTrace* trace) const;
-  Vec3 shade(const ConeHit& h, const Cone& cone, RenderScratch& s, RenderCounters& counters) const;
+  // The colour a hit sends back along `toward` (unit, from the hit to where the cone came
+  // from), reached by a cone whose signed rate (tan of its half angle) is `rate` there;
+  // `depth` reflections down a path whose reflectances multiply to `weight`.
+  Vec3 shade(const ConeHit& h, const Vec3& toward, double rate, int depth, double weight, RenderScratch& s,
+             RenderCounters& counters) const;
+  // What the hit's mirror reflection adds (nothing where the material does not reflect,
+  // past --bounces or below --min-contribution: counted).
+  Vec3 reflected(const ConeHit& h, const Material& m, const Vec3& toward, double rate, int depth, double weight,
+                 RenderScratch& s, RenderCounters& counters) const;
   // What the hit reflects of the ambient light (shading/ambient.h); `base` its albedo.
   Vec3 ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,
                RenderCounters& counters) const;
@@ -56,6 +66,7 @@ class ConeRenderer final : public PixelRenderer {
   bool ambient_enabled_;  // ambient_enabled()
   bool packets_;          // neighbouring cones culled as one packet
   bool depth_first_;      // culled cones stop their first pass where the neighbours settled
+  double max_apex_;       // how far behind its surface a parallel reflected beam's apex may lie
 };
 
 }  // namespace ct

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/cone_optics.h"
 #include "shading/ambient.h"
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
@@ -19,7 +20,10 @@ ConeRenderer::ConeRenderer(const RenderSetup& setup)
     : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
       tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
       ambient_(setup.scene, tracer_, setup.options), ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
-      packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull) {}
+      packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull) {
+  const Box3 b = scene_.finite_bounds();
+  max_apex_ = 1e4 * std::max(1.0, b.empty() ? 1.0 : length(b.extent()));
+}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
 // the run, when the tile loop says it was the last one), so that the counts do not depend
@@ -117,7 +121,8 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratc
   px.alpha = composite_weights(hits, o_.composite, weights);
   if (hits.size() > 0) px.depth = hits[0].depth;
   for (int i = 0; i < hits.size(); ++i) {
-    const Vec3 c = weights[i] > 0 ? shade(hits[i], cone, s, counters) : Vec3{};
+    const Vec3 toward = normalize(cone.apex() - hits[i].point);
+    const Vec3 c = weights[i] > 0 ? shade(hits[i], toward, cone.tan_spread, 0, 1.0, s, counters) : Vec3{};
     px.rgb += c * weights[i];
     if (trace) {
       trace->hits.push_back(hits[i]);
@@ -128,9 +133,10 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratc
   px.rgb += scene_.background * (1.0 - px.alpha);
 }
 
-Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderScratch& s, RenderCounters& counters) const {
+Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, int depth, double weight,
+                         RenderScratch& s, RenderCounters& counters) const {
   const Material& m = scene_.materials[scene_.material_of(h.prim)];
-  const Vec3 view = normalize(cone.apex() - h.point);
+  const Vec3& view = toward;
   double shine = m.shine;
   if (o_.phong_clamp && scene_.kind(h.prim) == PrimKind::sphere) {
     // The normal turns by footprint / R radians across the footprint on a sphere;
@@ -141,7 +147,8 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderScratch& s, R
     shine = clamp_phong_exponent(m.shine, footprint / sphere.radius);
   }
   const Vec3 base = albedo(scene_, m, h.prim, h.point);
-  const Vec3 own = m.emission + ambient(h, m, base, view, s, counters);
+  const Vec3 own = m.emission + ambient(h, m, base, view, s, counters) +
+                   reflected(h, m, view, rate, depth, weight, s, counters);
   if (o_.shadow_method == ShadowMethod::ray) {
     const ShadowSamples samples{0, o_.shadow_rays, o_.shadow_rays, point_rotation(h.point)};
     const ShadowRays rays(accel_, h.point, h.prim, o_.shadows, samples, counters);
@@ -149,6 +156,60 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Cone& cone, RenderScratch& s, R
   }
   const ShadowCones cones(shadows_, h, view, s.shadow, counters);
   return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
+}
+
+Vec3 ConeRenderer::reflected(const ConeHit& h, const Material& m, const Vec3& toward, double rate, int depth,
+                             double weight, RenderScratch& s, RenderCounters& counters) const {
+  if (!(m.reflect > 0) || o_.bounces == 0) return {};
+  if (depth >= o_.bounces) {
+    ++counters.reflections_at_depth_limit;
+    return {};
+  }
+  const double path = weight * m.reflect;
+  if (path < o_.min_contribution) {
+    ++counters.reflections_below_contribution;
+    return {};
+  }
+  // A sphere's curvature bends the cone (convex seen from outside, concave from inside,
+  // where the reflected cone may meet the sphere again); planes and polygons are flat.
+  double curvature = 0;
+  uint32_t skip = h.prim;
+  if (scene_.kind(h.prim) == PrimKind::sphere) {
+    const Sphere& sphere = scene_.spheres[scene_.local_index(h.prim)];
+    curvature = (sphere.inside_visible ? -1.0 : 1.0) / sphere.radius;
+    if (sphere.inside_visible) skip = CandidateSource::kNone;
+  }
+  Beam out = reflect_beam({h.point, -toward, h.footprint, rate}, h.normal, curvature, m.reflect_spread);
+  if (out.rate < 0) {
+    // Up to its focus, a converging cone's hits would come farthest from its apex first,
+    // which the tracer does not order yet: for now a parallel beam of the same width.
+    ++counters.reflections_converging;
+    out.rate = 0;
+  }
+  Cone c = beam_cones(out, INFINITY, max_apex_).part[0].cone;
+  // From the surface on (the shadow rays' offset): the mirror itself is skipped, what
+  // else lies within the footprint hides part of the beam. Starting where the start disk
+  // clears the tangent plane instead (width tan r along the axis) loses whole hits at
+  // grazing angles: a plane's representative point may lie nearer than that start while
+  // most of its part of the cone lies beyond.
+  c.t_min = shadow_ray_offset(h.point);
+  if (s.bounce.size() < static_cast<size_t>(o_.bounces)) s.bounce.resize(static_cast<size_t>(o_.bounces));
+  ConeScratch& cs = s.bounce[static_cast<size_t>(depth)];
+  const TracedCone traced = tracer_.trace(ConeFrame::from(c), ConeKind::reflection,
+                                          {CandidateSource::culled, {}, skip}, INFINITY, cs, counters);
+  Vec3 seen = scene_.background;
+  if (traced.hits_found > 0) {
+    double weights[kMaxHitList];
+    const double alpha = composite_weights(cs.hits, o_.composite, weights);
+    seen = scene_.background * (1.0 - alpha);
+    const Vec3 apex = c.apex();
+    for (int i = 0; i < cs.hits.size(); ++i) {
+      if (!(weights[i] > 0)) continue;
+      const ConeHit& hit = cs.hits[i];
+      seen += shade(hit, normalize(apex - hit.point), c.tan_spread, depth + 1, path, s, counters) * weights[i];
+    }
+  }
+  return seen * m.reflect;
 }
 
 Vec3 ConeRenderer::ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,

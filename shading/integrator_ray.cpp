@@ -1,10 +1,14 @@
 // Ray mode: N rays spread over each primary cone's cap (N = 1: the centre ray), each
 // shaded at its exact hit point and averaged. The baseline for speed and, at high N, the
 // reference for what cones compute: sample directions are uniform in solid angle over the
-// same cap the coverage kernels measure.
+// same cap the coverage kernels measure. A hit on a mirror follows the mirror ray, or
+// --bounce-rays rays spread over the half angle a dull reflection adds: cone mode's
+// reflected cone sampled.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
+#include "core/geometry/cone_optics.h"
 #include "shading/ambient.h"
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
@@ -68,20 +72,65 @@ class RayRenderer final : public PixelRenderer {
       ++counters.ray_hits;
       ++hits;
       depth_sum += hit.t;
-      const Material& m = scene_.materials[scene_.material_of(hit.prim)];
       const int per_hit = std::max(1, o_.shadow_rays);
-      const ShadowSamples samples{k * per_hit, per_hit, n * per_hit, rot};
-      const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, samples, counters);
-      const Vec3 base = albedo(scene_, m, hit.prim, hit.point);
-      px.rgb += m.emission +
-                ambient(m, base, hit, {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, counters) +
-                shade_phong(scene_, m, base, hit.point, hit.normal, -dir, m.shine, shadows);
+      px.rgb += shade(hit, dir, {k * per_hit, per_hit, n * per_hit, rot},
+                      {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, 0, 1.0, counters);
     }
     px.alpha = static_cast<double>(hits) / n;
     px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);
     px.depth = hits ? depth_sum / hits : 0;
     if (trace) trace->cone = cone;
     return px;
+  }
+
+  // The colour a ray along `dir` brings back from its hit, `depth` reflections down a path
+  // of weight `weight`; `shadow` and `ambient` the hit's share of the pixel's samples.
+  Vec3 shade(const RayHit& hit, const Vec3& dir, const ShadowSamples& shadow, const AmbientSamples& ambient_samples,
+             int depth, double weight, RenderCounters& counters) const {
+    const Material& m = scene_.materials[scene_.material_of(hit.prim)];
+    const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, shadow, counters);
+    const Vec3 base = albedo(scene_, m, hit.prim, hit.point);
+    return m.emission + ambient(m, base, hit, ambient_samples, counters) +
+           reflected(hit, m, dir, depth, weight, counters) +
+           shade_phong(scene_, m, base, hit.point, hit.normal, -dir, m.shine, shadows);
+  }
+
+  // What the hit's mirror reflection adds, as cone mode's reflected() decides whether to
+  // follow it: the mirror ray, or bounce_rays rays uniform over the cap of reflect_spread
+  // around it. Each of their hits takes the shadow and ambient rays of a whole hit.
+  Vec3 reflected(const RayHit& hit, const Material& m, const Vec3& dir, int depth, double weight,
+                 RenderCounters& counters) const {
+    if (!(m.reflect > 0) || o_.bounces == 0) return {};
+    if (depth >= o_.bounces) {
+      ++counters.reflections_at_depth_limit;
+      return {};
+    }
+    const double path = weight * m.reflect;
+    if (path < o_.min_contribution) {
+      ++counters.reflections_below_contribution;
+      return {};
+    }
+    const Vec3 n = dot(hit.normal, dir) < 0 ? hit.normal : -hit.normal;
+    const Vec3 mirror = normalize(reflect_dir(dir, n));
+    const int count = m.reflect_spread > 0 ? std::max(1, o_.bounce_rays) : 1;
+    const double sin_a = std::sin(std::min(m.reflect_spread, std::atan(kMaxBeamRate)));
+    const double rotation = point_rotation(hit.point);
+    const int per_hit = std::max(1, o_.shadow_rays);
+    Vec3 sum;
+    for (int i = 0; i < count; ++i) {
+      const Vec3 d = count > 1 ? cap_sample(mirror, sin_a, i, count, rotation) : mirror;
+      const Ray ray{hit.point, d, shadow_ray_offset(hit.point), INFINITY};
+      ++counters.bounce_rays;
+      RayHit next;
+      if (!accel_.ray_closest(ray, &next, &counters.ray_tests)) {
+        sum += scene_.background;
+        continue;
+      }
+      const double at = point_rotation(next.point);
+      sum += shade(next, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at}, depth + 1, path,
+                   counters);
+    }
+    return sum * (m.reflect / count);
   }
 
   // What the hit reflects of the ambient light (shading/ambient.h): the k-th primary ray of

@@ -8,6 +8,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   add_counters(*this, o, kHitListCounters);
   add_counters(*this, o, kShadowCounters);
   add_counters(*this, o, kAmbientCounters);
+  add_counters(*this, o, kReflectionCounters);
   return *this;
 }
 

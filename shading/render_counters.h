@@ -16,6 +16,8 @@ struct RenderCounters {
   uint64_t shadows_facing_away = 0, shadow_empty_culls = 0, shadow_cones_clear = 0;
   uint64_t shadow_cones_matched = 0;
   uint64_t ambient_rays = 0, ambient_empty_culls = 0, ambient_cones_clear = 0;
+  uint64_t bounce_rays = 0, reflections_below_contribution = 0, reflections_at_depth_limit = 0;
+  uint64_t reflections_converging = 0;
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;
   ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
@@ -27,6 +29,7 @@ inline constexpr Counter<RenderCounters> kRayCounters[] = {
     {"primary", "primary rays", &RenderCounters::primary_rays, "primary rays traced (ray mode)"},
     {"shadow", "shadow rays", &RenderCounters::shadow_rays, "shadow rays traced"},
     {"ambient", "ambient rays", &RenderCounters::ambient_rays, "ambient rays traced (ray mode, --ambient cones)"},
+    {"bounce", "bounce rays", &RenderCounters::bounce_rays, "reflected rays traced (ray mode, --bounces)"},
     {"tests", "ray tests", &RenderCounters::ray_tests,
      "ray-primitive intersection tests, primary, shadow and ambient"},
     {"hits", "hit", &RenderCounters::ray_hits, "primary rays that hit a primitive"}};
@@ -66,5 +69,16 @@ inline constexpr Counter<RenderCounters> kAmbientCounters[] = {
      "ambient cones whose culling found no candidate"},
     {"clear", "clear ambient cones", &RenderCounters::ambient_cones_clear,
      "ambient cones with no occluder within the ambient distance (empty culls included)"}};
+
+// What mirror reflections skipped (the stats JSON's counters.reflections); the cones
+// traced are counters.by_kind.reflection, the rays counters.rays.bounce.
+inline constexpr Counter<RenderCounters> kReflectionCounters[] = {
+    {"below_contribution", "reflections below --min-contribution", &RenderCounters::reflections_below_contribution,
+     "reflective hits where the product of the reflectances along the path falls below --min-contribution: not "
+     "followed"},
+    {"at_depth_limit", "reflections past --bounces", &RenderCounters::reflections_at_depth_limit,
+     "reflective hits already --bounces reflections deep: not followed"},
+    {"converging", "converging reflected cones", &RenderCounters::reflections_converging,
+     "reflected cones that converge (concave mirrors), traced as parallel beams of their width for now"}};
 
 }  // namespace ct

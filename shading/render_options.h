@@ -55,6 +55,13 @@ struct RenderOptions {
   bool shadows = true;
   ShadowMethod shadow_method = ShadowMethod::cone;
   int shadow_rays = 1;  // per hit and spherical light (points and directions: 1)
+  // Mirror reflections followed per path: 0, none (the default until refraction lands
+  // beside them); otherwise up to this many reflected cones (ray mode: bounce_rays rays
+  // over each reflected cone's widening), no deeper where the product of the reflectances
+  // along the path falls below min_contribution (the same paths in both modes).
+  int bounces = 0;
+  int bounce_rays = 1;
+  double min_contribution = 0.01;
   AmbientMethod ambient = AmbientMethod::off;
   int ambient_cones = 6;        // per hit, cone mode (shading/ambient_cones.h)
   int ambient_rays = 16;        // per hit, ray mode

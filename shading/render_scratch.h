@@ -44,8 +44,9 @@ struct SettledDepths {
 
 struct RenderScratch {
   ConeScratch primary;
-  ShadowScratch shadow;  // a shadow cone's, traced while the primary cone's list is shaded
-  ConeScratch ambient;   // an ambient cone's, likewise
+  ShadowScratch shadow;             // a shadow cone's, traced while the primary cone's list is shaded
+  ConeScratch ambient;              // an ambient cone's, likewise
+  std::vector<ConeScratch> bounce;  // the reflected cones', one per depth (grown to --bounces)
   PrimaryPacket packet;
   SettledDepths settled;
 };

@@ -39,6 +39,9 @@ struct RenderArgs {
   bool no_shadows = false;
   ShadowMethod shadow = ShadowMethod::cone;
   int shadow_rays = 1;
+  int bounces = RenderOptions{}.bounces;
+  int bounce_rays = RenderOptions{}.bounce_rays;
+  double min_contribution = RenderOptions{}.min_contribution;
   AmbientMethod ambient = AmbientMethod::off;
   int ambient_cones = 6;
   int ambient_rays = 16;

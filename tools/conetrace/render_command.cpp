@@ -212,6 +212,21 @@ void add_quality_options(CLI::App* r, RenderArgs& a) {
                 "Shadow rays per hit toward each spherical light, stratified over it (--mode ray, or "
                 "--shadow ray); point and directional lights take one")
       ->check(CLI::Range(1, kMaxSpp));
+  r->add_option("--bounces", a.bounces,
+                "Mirror reflections followed per path (materials with reflect > 0; NFF: Ks): each a reflected cone "
+                "whose spread follows the surface's curvature and the material's reflect_spread (0: none)")
+      ->check(CLI::Range(0, kMaxBounces))
+      ->capture_default_str();
+  r->add_option("--bounce-rays", a.bounce_rays,
+                "Ray mode: rays per reflection, spread over the reflect_spread a dull reflection adds (one where it "
+                "adds none)")
+      ->check(CLI::Range(1, kMaxSpp))
+      ->capture_default_str();
+  r->add_option("--min-contribution", a.min_contribution,
+                "Reflections are not followed where the product of the reflectances along their path falls below "
+                "this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   add_choice(r, "--ambient", a.ambient,
              "Ambient light from the scene's \"ambient\" colour (a scene without one, or black, has none)");
   r->add_option("--ambient-cones", a.ambient_cones,
@@ -274,6 +289,9 @@ RenderOptions render_options(const RenderArgs& a) {
   o.shadows = !a.no_shadows;
   o.shadow_method = a.mode == RenderMode::ray ? ShadowMethod::ray : a.shadow;
   o.shadow_rays = a.shadow_rays;
+  o.bounces = a.bounces;
+  o.bounce_rays = a.bounce_rays;
+  o.min_contribution = a.min_contribution;
   o.ambient = a.ambient;
   o.ambient_cones = a.ambient_cones;
   o.ambient_rays = a.ambient_rays;
@@ -380,7 +398,10 @@ Camera checked_camera(const Scene& scene, const RenderOptions& o) {
 
 // Ray mode's rays: each primary ray's hit traces --shadow-rays rays toward each spherical
 // light that casts shadows (one toward the others, not counted: they cannot multiply) and,
-// with --ambient cones under a sky that is not black, --ambient-rays ambient rays.
+// with --ambient cones under a sky that is not black, --ambient-rays ambient rays; where
+// a material reflects and --bounces allows, every hit may be a mirror's, each level of
+// reflection tracing --bounce-rays rays (one where no material widens its reflection) that
+// hit as primary rays do.
 void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& camera, long long max_rays) {
   if (o.mode != RenderMode::ray) return;
   int spheres = 0;
@@ -389,7 +410,17 @@ void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& 
                    (scene.ambient.x > 0 || scene.ambient.y > 0 || scene.ambient.z > 0);
   const double per_hit = static_cast<double>(spheres) * o.shadow_rays + (sky ? o.ambient_rays : 0);
   const double primary = static_cast<double>(camera.width()) * camera.height() * o.spp;
-  const double rays = primary * (1.0 + per_hit);
+  bool reflects = false, widens = false;
+  for (const Material& m : scene.materials) {
+    reflects = reflects || m.reflect > 0;
+    widens = widens || (m.reflect > 0 && m.reflect_spread > 0);
+  }
+  double paths = 1;  // rays along reflections per primary ray, at most (itself included)
+  if (reflects) {
+    double level = 1;
+    for (int d = 0; d < o.bounces; ++d) paths += level *= widens ? o.bounce_rays : 1;
+  }
+  const double rays = primary * paths * (1.0 + per_hit);
   if (rays > static_cast<double>(max_rays)) {
     std::string what = std::to_string(static_cast<long long>(primary)) + " primary rays";
     std::string each;
@@ -397,6 +428,9 @@ void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& 
       each = std::to_string(o.shadow_rays) + " shadow rays toward each of " + std::to_string(spheres) +
              " spherical lights";
     if (sky) each += (each.empty() ? "" : " and ") + std::to_string(o.ambient_rays) + " ambient rays";
+    if (paths > 1)
+      each += (each.empty() ? "" : " and ") + std::string("up to ") +
+              std::to_string(static_cast<long long>(paths - 1)) + " reflected rays";
     if (!each.empty())
       what = std::to_string(static_cast<long long>(rays)) + " rays (" + what + ", each with " + each + ")";
     throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +

@@ -51,6 +51,9 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"shadows", o.shadows},
                       {"shadow", name_of(o.shadow_method)},
                       {"shadow_rays", o.shadow_rays},
+                      {"bounces", o.bounces},
+                      {"bounce_rays", o.bounce_rays},
+                      {"min_contribution", o.min_contribution},
                       {"ambient", name_of(o.ambient)},
                       {"ambient_cones", o.ambient_cones},
                       {"ambient_rays", o.ambient_rays},
@@ -81,6 +84,7 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   c.update(counters_json(rc, kHitListCounters));
   c["shadows"] = counters_json(rc, kShadowCounters);
   c["ambient"] = counters_json(rc, kAmbientCounters);
+  c["reflections"] = counters_json(rc, kReflectionCounters);
   const ConeCounters& p = rc.of(ConeKind::primary);
   nlohmann::json per_cone = nlohmann::json::object();
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);

@@ -359,7 +359,10 @@ void Reader::read_materials(const Value& v) {
     const std::string what = "material '" + m.key + "'";
     try {
       const Value& o = require_object(m.value, what);
-      check_keys(o, {"color", "kd", "ks", "shine", "transmittance", "ior", "emission", "texture"}, what);
+      check_keys(o,
+                 {"color", "kd", "ks", "shine", "reflect", "reflect_spread", "transmittance", "ior", "emission",
+                  "texture"},
+                 what);
       Material mat;
       mat.name = m.key;
       mat.loc = m.key_loc;
@@ -372,6 +375,11 @@ void Reader::read_materials(const Value& v) {
       require_coefficient(*this, o, "ks", mat.ks, what);
       mat.shine = number_key(o, "shine", what, 1.0);
       require_nonnegative(*this, o, "shine", mat.shine, what);
+      mat.reflect = number_key(o, "reflect", what, 0.0);
+      require_coefficient(*this, o, "reflect", mat.reflect, what);
+      mat.reflect_spread = number_key(o, "reflect_spread", what, 0.0);
+      if (!(mat.reflect_spread >= 0 && mat.reflect_spread <= kMaxReflectSpread))
+        fail_value(*o.find("reflect_spread"), "the " + what + " reflect_spread must be in [0, 1.5] (radians)");
       mat.transmittance = number_key(o, "transmittance", what, 0.0);
       if (mat.transmittance < 0 || mat.transmittance > 1)
         fail_value(*o.find("transmittance"), "the " + what + " transmittance must be in [0, 1]");

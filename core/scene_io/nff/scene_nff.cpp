@@ -227,6 +227,7 @@ void NffReader::read_material(const Token& start) {
   m.color = vec3(e, "material red", "material green", "material blue");
   m.kd = number(e, {"diffuse coefficient Kd"});
   m.ks = number(e, {"specular coefficient Ks"});
+  m.reflect = m.ks;  // as the SPD's own tracers weigh the reflected ray
   m.shine = number(e, {"Phong exponent Shine"});
   m.transmittance = number(e, {"transmittance T"});
   m.ior = number(e, {"index of refraction"});

@@ -1,7 +1,8 @@
 # shading/: hit lists, compositing, the list's end, textures, lights and shadow cones
 # against closed forms (test_shading), and whole
 # renders (test_render: alpha, determinism, surface merges, the list's end, numeric
-# extremes, materials and shadows against closed forms and ray mode, deep output).
+# extremes, materials, shadows and reflections against closed forms and ray mode, deep
+# output).
 ct_test(test_shading
   test_composite.cpp
   test_surface_merge.cpp
@@ -18,4 +19,5 @@ ct_test(test_render
   test_render_materials.cpp
   test_render_deep.cpp
   test_render_shadows.cpp
-  test_render_ambient.cpp)
+  test_render_ambient.cpp
+  test_render_reflections.cpp)
