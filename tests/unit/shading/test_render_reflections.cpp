@@ -98,8 +98,9 @@ TEST(RenderReflections, ADullMirrorMatchesRayModeOverItsSpread) {
   const RenderResult sharp = render(ball_over_mirror(0), options(RenderMode::cone, 1));
   const double err = test::mean_rgb_error(cone.film, rays.film);
   const double sharp_err = test::mean_rgb_error(sharp.film, rays.film);
-  std::printf("dull mirror (0.2 rad), 48x48: cone against ray mode at 16 spp x 64 bounce rays %.5f (sharp mirror: %.5f)\n",
-              err, sharp_err);
+  std::printf(
+      "dull mirror (0.2 rad), 48x48: cone against ray mode at 16 spp x 64 bounce rays %.5f (sharp mirror: %.5f)\n",
+      err, sharp_err);
   EXPECT_LT(err, 0.01);
   EXPECT_LT(err, sharp_err);
 }
