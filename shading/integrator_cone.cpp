@@ -5,6 +5,7 @@
 #include "shading/ambient.h"
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
+#include "shading/reflection_path.h"
 #include "shading/shadow_rays.h"
 #include "shading/texture.h"
 
@@ -20,10 +21,8 @@ ConeRenderer::ConeRenderer(const RenderSetup& setup)
     : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
       tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
       ambient_(setup.scene, tracer_, setup.options), ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
-      packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull) {
-  const Box3 b = scene_.finite_bounds();
-  max_apex_ = 1e4 * std::max(1.0, b.empty() ? 1.0 : length(b.extent()));
-}
+      packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull),
+      max_apex_(1e4 * shadows_.extent) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
 // the run, when the tile loop says it was the last one), so that the counts do not depend
@@ -160,16 +159,8 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, int 
 
 Vec3 ConeRenderer::reflected(const ConeHit& h, const Material& m, const Vec3& toward, double rate, int depth,
                              double weight, RenderScratch& s, RenderCounters& counters) const {
-  if (!(m.reflect > 0) || o_.bounces == 0) return {};
-  if (depth >= o_.bounces) {
-    ++counters.reflections_at_depth_limit;
-    return {};
-  }
-  const double path = weight * m.reflect;
-  if (path < o_.min_contribution) {
-    ++counters.reflections_below_contribution;
-    return {};
-  }
+  const double path = reflection_path(m, o_, depth, weight, counters);
+  if (!(path > 0)) return {};
   // A sphere's curvature bends the cone (convex seen from outside, concave from inside,
   // where the reflected cone may meet the sphere again); planes and polygons are flat.
   double curvature = 0;

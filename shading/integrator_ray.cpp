@@ -12,6 +12,7 @@
 #include "shading/ambient.h"
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
+#include "shading/reflection_path.h"
 #include "shading/shadow_rays.h"
 #include "shading/texture.h"
 
@@ -100,16 +101,8 @@ class RayRenderer final : public PixelRenderer {
   // around it. Each of their hits takes the shadow and ambient rays of a whole hit.
   Vec3 reflected(const RayHit& hit, const Material& m, const Vec3& dir, int depth, double weight,
                  RenderCounters& counters) const {
-    if (!(m.reflect > 0) || o_.bounces == 0) return {};
-    if (depth >= o_.bounces) {
-      ++counters.reflections_at_depth_limit;
-      return {};
-    }
-    const double path = weight * m.reflect;
-    if (path < o_.min_contribution) {
-      ++counters.reflections_below_contribution;
-      return {};
-    }
+    const double path = reflection_path(m, o_, depth, weight, counters);
+    if (!(path > 0)) return {};
     const Vec3 n = dot(hit.normal, dir) < 0 ? hit.normal : -hit.normal;
     const Vec3 mirror = normalize(reflect_dir(dir, n));
     const int count = m.reflect_spread > 0 ? std::max(1, o_.bounce_rays) : 1;

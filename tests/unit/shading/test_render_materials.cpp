@@ -7,17 +7,13 @@
 
 #include "accel/accel.h"
 #include "shading/integrator.h"
+#include "tests/unit/render_scene.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
 namespace {
 
-RenderResult render(const Scene& scene, const RenderOptions& o) {
-  const Camera camera = make_camera(scene, o);
-  const CullingHints hints{camera.eye(), camera.tan_spread(), false};
-  const std::unique_ptr<Accel> accel = make_accel(AccelKind::automatic, scene, hints);
-  return render_pixels({scene, *accel, o}, nullptr);
-}
+RenderResult render(const Scene& scene, const RenderOptions& o) { return test::render_scene(scene, o); }
 
 RenderOptions options(RenderMode mode, int spp) {
   RenderOptions o;

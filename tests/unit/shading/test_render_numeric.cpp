@@ -11,6 +11,7 @@
 #include "accel/accel.h"
 #include "core/scene_io/scene_ranges.h"
 #include "shading/integrator.h"
+#include "tests/unit/render_scene.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -25,10 +26,7 @@ Scene twenty_spheres(int res) {
 }
 
 RenderResult render_with(const Scene& scene, AccelKind kind, RenderOptions o) {
-  const Camera camera = make_camera(scene, o);
-  const CullingHints hints{camera.eye(), camera.tan_spread(), false};
-  const std::unique_ptr<Accel> accel = make_accel(kind, scene, hints);
-  return render_pixels({scene, *accel, o}, nullptr);
+  return test::render_scene(scene, o, kind);
 }
 
 // What an accelerator must not change: RGB, alpha and depth (the counters it may).
