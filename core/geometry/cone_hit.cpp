@@ -161,9 +161,17 @@ bool cone_coverage(const Scene& scene, const ConeFrame& cone, uint32_t prim, Cov
   // outside the cone sums its sectors to ~1e-17, not to 0) and invisible in a float image.
   if (!(c.fraction > kMinHitCoverage)) return false;
   if (!representative_point(scene, cone, prim, centroid_direction(cone, c), hit)) return false;
-  // Depth range: measured along the axis from the apex, as z_near / z_far are.
+  // Depth range: measured along the axis from the apex, as z_near / z_far are. The polygon
+  // kernel clips at z_near, so a polygon's covered part lies beyond it; the sphere and plane
+  // kernels do not clip, and a sphere that reaches past z_near occludes there even where
+  // the point it is represented by lies nearer (a ball resting on the floor, seen by the
+  // shadow cones of the floor around its contact, which start a clearance above the floor):
+  // it is kept, with its point where it is (a point of the sphere just short of z_near).
   const double z = dot(hit->point - cone.apex, cone.frame.w);
-  if (z < cone.z_near || z > cone.z_far) return false;
+  if (z > cone.z_far) return false;
+  if (z < cone.z_near &&
+      (scene.kind(prim) != PrimKind::sphere || !(far_visible_depth(scene, prim, cone.apex) > cone.z_near)))
+    return false;
   hit->prim = prim;
   hit->coverage = std::min(c.fraction, 1.0);
   hit->mask = c.fraction >= 1.0 ? kFullMask : c.mask;

@@ -77,6 +77,53 @@ TEST(RenderShadows, AHardEdgeAcrossAPixelGivesItsLitFraction) {
   EXPECT_GT(rays.max, 0.3);  // binary per pixel: what the cones' footprint removes
 }
 
+TEST(RenderShadows, ABallOnTheFloorShadowsItsContact) {
+  // A ball resting on the floor, lit from behind by a sphere light 45 degrees up and seen
+  // low from its shadow side, so that the floor around the contact lies in the umbra. The
+  // shadow cones from there start a clearance above the floor, where the ball's nearest
+  // point lies short of their start; they must still find the ball.
+  auto scene = [](bool ball) {
+    Scene s = test::empty_scene(32);
+    s.camera.from = {0, -5, 0.8};
+    s.camera.at = {0, 0, 0.4};
+    s.background = {0, 0, 0};
+    s.lights[0].type = LightType::sphere;
+    s.lights[0].position = {0, 300, 300};
+    s.lights[0].radius = 40;
+    if (ball) test::add_sphere(s, {0, 0, 1}, 1);
+    test::add_plane(s, {0, 0, 0}, {0, 0, 1});
+    s.finalize();
+    return s;
+  };
+  const Scene s = scene(true), floor_only = scene(false);
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
+  const std::unique_ptr<Accel> floor_accel = make_brute_force_accel(floor_only);
+  RenderOptions ray_opts;
+  ray_opts.mode = RenderMode::ray;
+  ray_opts.spp = 64;
+  ray_opts.shadow_rays = 16;
+  RenderOptions unshadowed;
+  unshadowed.shadows = false;
+  const RenderResult cone = render_pixels({s, *accel, RenderOptions{}}, nullptr);
+  const RenderResult ray = render_pixels({s, *accel, ray_opts}, nullptr);
+  const RenderResult lit_ball = render_pixels({s, *accel, unshadowed}, nullptr);
+  const RenderResult lit = render_pixels({floor_only, *floor_accel, unshadowed}, nullptr);
+  // The pixels that only the floor covers (alike with and without the ball, unshadowed) and
+  // that no ray of ray mode finds lit: the umbra.
+  int umbra = 0;
+  double worst = 0;
+  for (int y = 0; y < cone.film.height(); ++y)
+    for (int x = 0; x < cone.film.width(); ++x) {
+      const float floor_lit = lit.film.pixel(x, y)[kR];
+      if (!(lit_ball.film.pixel(x, y)[kR] == floor_lit && ray.film.pixel(x, y)[kR] == 0)) continue;
+      ++umbra;
+      worst = std::max(worst, double{cone.film.pixel(x, y)[kR] / floor_lit});
+    }
+  std::printf("ball on the floor: %d umbra pixels, the brightest %.4f of the lit floor in cone mode\n", umbra, worst);
+  EXPECT_GT(umbra, 10);
+  EXPECT_LE(worst, 0.05);
+}
+
 TEST(RenderShadows, PenumbraOfASphereLightAgainstManyShadowRays) {
   Light ball;
   ball.type = LightType::sphere;
