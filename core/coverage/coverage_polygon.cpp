@@ -188,7 +188,14 @@ bool polygon_holds_cone(const ConeFrame& cone, const Vec3* v, int n) {
   size = std::sqrt(size);
   for (int i = 1; i < n; ++i)
     if (std::fabs(dot(normal, v[i] - o)) > 1e-9 * size) return false;
-  const ConePlaneSpan span = cone_plane_span(cone, normal, o);
+  // The plane's offset from the apex through the vertex nearest to it: the normal's
+  // rounding (about 1e-16 of the polygon's size over its thinnest part) times the distance
+  // to the vertex used is the offset's error, and through a vertex 1e8 away it may flip
+  // the apex's side (a spike of a polygon, fuzz_coverage's regressions).
+  Vec3 nearest = o;
+  for (int i = 1; i < n; ++i)
+    if (length_squared(v[i] - cone.apex) < length_squared(nearest - cone.apex)) nearest = v[i];
+  const ConePlaneSpan span = cone_plane_span(cone, normal, nearest);
   if (!span.bounded) return false;
   const double t_c = span.axis, t_min = span.near, t_max = span.far;
   if (cone.z_near > 0 && !(t_min > cone.z_near * (1 + 1e-9))) return false;
