@@ -46,10 +46,19 @@ constexpr int kMaxSpp = 1 << 16;
 // reflect^depth; 16 reaches 1e-5 of the first at reflect 0.5.
 constexpr int kMaxBounces = 16;
 
+// Secondary cones (reflected and refracted) traced for one primary cone at most. Each hit
+// of a secondary cone's list may branch again, twice on glass: --min-contribution bounds
+// the paths where the weights along them stay below 1 (at most bounces / min_contribution),
+// this bounds them where they do not (a reflect of 5, --min-contribution 0). Counted.
+constexpr int kMaxSecondaryCones = 512;
+
 // A material's reflect_spread (radians): a dull reflection's extra half angle. Reflected
 // cones are held to 80 degrees (core/geometry/cone_optics.h) whatever it is; past 1.5
 // (86 degrees) a value is more likely degrees typed as radians.
 constexpr double kMaxReflectSpread = 1.5;
+// The largest index of refraction a material may have (diamond's is 2.4; past 100 nothing
+// is transmitted at all but a hair around the normal).
+constexpr double kMaxIor = 100;
 
 // Primary rays of a ray-mode render (pixels x --spp): the default of --max-rays (about ten
 // minutes on two cores), and the most it may be raised to (a count that fits int64).

@@ -52,7 +52,11 @@ struct Material {
   // (NFF's Ks, which weighs the highlight too), and the half angle a dull reflection adds
   // to that cone, radians (the paper's figure 3: 0, 0.2 and 0.4).
   double reflect = 0, reflect_spread = 0;
-  double transmittance = 0, ior = 1;  // read and kept; transmission is a later issue
+  // Transmission (followed to RenderOptions::bounces as well): the share of the light that
+  // passes the surface, split by Fresnel between the reflected and the refracted cone
+  // (NFF's T), the index of refraction inside (NFF's, 1 where the SPD writes 0), and the
+  // half angle translucency adds to the refracted cone, radians.
+  double transmittance = 0, ior = 1, transmit_spread = 0;
   SourceLoc loc;
   // Nothing is seen through it: what it covers of a cone hides what lies behind.
   bool opaque() const { return transmittance <= 0; }
@@ -192,6 +196,12 @@ struct Scene {
     return visit(prim, [](const auto& p) { return p.material; });
   }
   bool opaque(uint32_t prim) const { return materials[material_of(prim)].opaque(); }  // its material
+  // Whether any material lets light through (a loop over the materials: ask once).
+  bool any_transmissive() const {
+    for (const Material& m : materials)
+      if (!m.opaque()) return true;
+    return false;
+  }
   const SourceLoc& loc_of(uint32_t prim) const;
   const Vec3* polygon_vertices(const Polygon& p) const { return vertices.data() + p.first; }
 

@@ -1,8 +1,9 @@
 // Cone mode for runs of pixels: each pixel's primary cone goes through ConeTracer's stages
 // (gather, test front to back, cut off, build the hit list), then its hits are shaded at
 // their representative points and composited front to back over the background. A hit
-// on a mirror traces its reflected cone (core/geometry/cone_optics.h) through the same
-// stages and composites what that sees, to RenderOptions::bounces deep.
+// on a mirror traces its reflected cone, a hit on glass its reflected and refracted cones
+// (core/geometry/cone_optics.h), through the same stages, and composites what they see,
+// to RenderOptions::bounces deep.
 // Depth-first culling and fat-ray packets reuse what the pixels before settled, as the
 // tile loop hands it on (PixelRun, RenderScratch).
 #pragma once
@@ -12,6 +13,7 @@
 #include "shading/ambient_cones.h"
 #include "shading/cone_tracer.h"
 #include "shading/pixel_renderer.h"
+#include "shading/secondary_paths.h"
 #include "shading/shadow_cones.h"
 
 namespace ct {
@@ -44,14 +46,22 @@ class ConeRenderer final : public PixelRenderer {
   [[gnu::always_inline]] inline void composite(const HitList& hits, const Cone& cone, RenderScratch& s,
                                                RenderCounters& counters, PixelResult& px, PixelTrace* trace) const;
   // The colour a hit sends back along `toward` (unit, from the hit to where the cone came
-  // from), reached by a cone whose signed rate (tan of its half angle) is `rate` there;
-  // `depth` reflections down a path whose reflectances multiply to `weight`.
-  Vec3 shade(const ConeHit& h, const Vec3& toward, double rate, int depth, double weight, RenderScratch& s,
+  // from), reached by a cone whose signed rate (tan of its half angle) is `rate` there, at
+  // `path` along its path.
+  Vec3 shade(const ConeHit& h, const Vec3& toward, double rate, const PathState& path, RenderScratch& s,
              RenderCounters& counters) const;
-  // What the hit's mirror reflection adds (nothing where the material does not reflect,
-  // past --bounces or below --min-contribution: counted).
-  Vec3 reflected(const ConeHit& h, const Material& m, const Vec3& toward, double rate, int depth, double weight,
+  // What the hit's mirror reflection and, for a transmissive material, its refraction add
+  // (shading/secondary_paths.h decides which are followed, and counts the rest).
+  Vec3 secondary(const ConeHit& h, const Material& m, const Vec3& toward, double rate, const PathState& path,
                  RenderScratch& s, RenderCounters& counters) const;
+  // What the beam leaving hit `h` sees (the background where it meets nothing), traced as a
+  // cone of `kind` at `next` along the path.
+  Vec3 follow_beam(Beam beam, ConeKind kind, const ConeHit& h, const PathState& next, RenderScratch& s,
+                   RenderCounters& counters) const;
+  // The hits of a secondary cone's list shaded and weighted (their sum; `alpha` their
+  // weights'), reached by a cone of `rate` from `apex`.
+  Vec3 shade_list(const HitList& hits, const Vec3& apex, double rate, const PathState& next, double* alpha,
+                  RenderScratch& s, RenderCounters& counters) const;
   // What the hit reflects of the ambient light (shading/ambient.h); `base` its albedo.
   Vec3 ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,
                RenderCounters& counters) const;
@@ -63,10 +73,11 @@ class ConeRenderer final : public PixelRenderer {
   ConeTracer tracer_;
   ShadowConeSetup shadows_;
   AmbientConeSetup ambient_;
-  bool ambient_enabled_;  // ambient_enabled()
-  bool packets_;          // neighbouring cones culled as one packet
-  bool depth_first_;      // culled cones stop their first pass where the neighbours settled
-  double max_apex_;       // how far behind its surface a parallel reflected beam's apex may lie
+  bool ambient_enabled_;      // ambient_enabled()
+  bool packets_;              // neighbouring cones culled as one packet
+  bool depth_first_;          // culled cones stop their first pass where the neighbours settled
+  double max_apex_;           // how far behind its surface a parallel reflected beam's apex may lie
+  const Scene* see_through_;  // the scene when shadow rays must attenuate (ShadowRays)
 };
 
 }  // namespace ct

@@ -77,7 +77,17 @@ void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {
   }
   out << "  result: rgb (" << px.rgb.x << ", " << px.rgb.y << ", " << px.rgb.z << ") alpha " << px.alpha << " depth "
       << px.depth << "\n";
-  out << "  shadow rays " << counters.shadow_rays << ", ray tests " << counters.ray_tests << "\n";
+  // The cones its hits sent on, by kind (shadow, ambient, reflection, refraction).
+  for (int k = 0; k < static_cast<int>(ConeKind::count); ++k) {
+    const ConeKind kind = static_cast<ConeKind>(k);
+    const ConeCounters& kc = counters.of(kind);
+    if (kind == ConeKind::primary || kc.cones == 0) continue;
+    out << "  " << cone_kind_name(kind) << " cones " << kc.cones;
+    for (const Counter<ConeCounters>& f : kConeWorkCounters) out << ", " << f.label << " " << kc.*f.member;
+    out << "\n";
+  }
+  out << "  shadow rays " << counters.shadow_rays << ", bounce rays " << counters.bounce_rays << ", ray tests "
+      << counters.ray_tests << "\n";
 }
 
 }  // namespace ct

@@ -2,10 +2,10 @@
 #include <cmath>
 
 #include "core/geometry/cone_optics.h"
+#include "core/limits.h"
 #include "shading/ambient.h"
 #include "shading/cone_renderer.h"
 #include "shading/phong.h"
-#include "shading/reflection_path.h"
 #include "shading/shadow_rays.h"
 #include "shading/texture.h"
 
@@ -22,7 +22,7 @@ ConeRenderer::ConeRenderer(const RenderSetup& setup)
       tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
       ambient_(setup.scene, tracer_, setup.options), ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
       packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull),
-      max_apex_(1e4 * shadows_.extent) {}
+      max_apex_(1e4 * shadows_.extent), see_through_(setup.scene.any_transmissive() ? &setup.scene : nullptr) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
 // the run, when the tile loop says it was the last one), so that the counts do not depend
@@ -99,6 +99,7 @@ PixelResult ConeRenderer::render_cone(int x, const Cone& cone, const ConeFrame& 
                                       double first_depth, RenderScratch& s, RenderCounters& counters,
                                       PixelTrace* trace) const {
   const TracedCone traced = tracer_.trace(frame, ConeKind::primary, source, first_depth, s.primary, counters);
+  s.secondary_left = kMaxSecondaryCones;
   if (depth_first_ && source.kind != CandidateSource::inherited) s.settled.settle(x, traced.settled);
   if (trace) {
     trace->cone = cone;
@@ -121,7 +122,7 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratc
   if (hits.size() > 0) px.depth = hits[0].depth;
   for (int i = 0; i < hits.size(); ++i) {
     const Vec3 toward = normalize(cone.apex() - hits[i].point);
-    const Vec3 c = weights[i] > 0 ? shade(hits[i], toward, cone.tan_spread, 0, 1.0, s, counters) : Vec3{};
+    const Vec3 c = weights[i] > 0 ? shade(hits[i], toward, cone.tan_spread, PathState{}, s, counters) : Vec3{};
     px.rgb += c * weights[i];
     if (trace) {
       trace->hits.push_back(hits[i]);
@@ -132,8 +133,8 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratc
   px.rgb += scene_.background * (1.0 - px.alpha);
 }
 
-Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, int depth, double weight,
-                         RenderScratch& s, RenderCounters& counters) const {
+Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, const PathState& path, RenderScratch& s,
+                         RenderCounters& counters) const {
   const Material& m = scene_.materials[scene_.material_of(h.prim)];
   const Vec3& view = toward;
   double shine = m.shine;
@@ -147,60 +148,143 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, int 
   }
   const Vec3 base = albedo(scene_, m, h.prim, h.point);
   const Vec3 own = m.emission + ambient(h, m, base, view, s, counters) +
-                   reflected(h, m, view, rate, depth, weight, s, counters);
+                   secondary(h, m, view, rate, path, s, counters);
   if (o_.shadow_method == ShadowMethod::ray) {
     const ShadowSamples samples{0, o_.shadow_rays, o_.shadow_rays, point_rotation(h.point)};
-    const ShadowRays rays(accel_, h.point, h.prim, o_.shadows, samples, counters);
+    const ShadowRays rays(accel_, h.point, h.prim, o_.shadows, samples, counters, see_through_);
     return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, rays);
   }
   const ShadowCones cones(shadows_, h, view, s.shadow, counters);
   return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
 }
 
-Vec3 ConeRenderer::reflected(const ConeHit& h, const Material& m, const Vec3& toward, double rate, int depth,
-                             double weight, RenderScratch& s, RenderCounters& counters) const {
-  const double path = reflection_path(m, o_, depth, weight, counters);
-  if (!(path > 0)) return {};
-  // A sphere's curvature bends the cone (convex seen from outside, concave from inside,
-  // where the reflected cone may meet the sphere again); planes and polygons are flat.
-  double curvature = 0;
+Vec3 ConeRenderer::secondary(const ConeHit& h, const Material& m, const Vec3& toward, double rate,
+                             const PathState& path, RenderScratch& s, RenderCounters& counters) const {
+  if (!(m.reflect > 0) && m.opaque()) return {};
+  const uint32_t material = scene_.material_of(h.prim);
+  const SurfaceSplit split = split_at_surface(m, material, std::fabs(dot(h.normal, toward)), path.medium);
+  const double reflected = secondary_path(split.reflect, o_, path.depth, path.weight, kReflectionLimits, counters);
+  const double refracted = secondary_path(split.transmit, o_, path.depth, path.weight, kRefractionLimits, counters);
+  if (!(reflected > 0) && !(refracted > 0)) return {};
+  if (split.total_internal) ++counters.total_internal_reflections;
+  if (s.secondary_left < (reflected > 0) + (refracted > 0)) {
+    ++counters.secondary_over_budget;
+    return {};
+  }
+  s.secondary_left -= (reflected > 0) + (refracted > 0);
+  // A sphere's curvature bends the cone (convex seen from outside, concave from inside);
+  // planes and polygons are flat.
+  const Vec3 dir = -toward;
+  const double curvature = scene_.kind(h.prim) == PrimKind::sphere
+                               ? sphere_curvature(scene_.spheres[scene_.local_index(h.prim)], h.point, dir)
+                               : 0.0;
+  const Beam in{h.point, dir, h.footprint, rate};
+  Vec3 out;
+  if (reflected > 0) {
+    const Beam b = reflect_beam(in, h.normal, curvature, m.reflect_spread);
+    out += follow_beam(b, ConeKind::reflection, h, {path.depth + 1, reflected, path.medium}, s, counters) *
+           split.reflect;
+  }
+  if (refracted > 0) {
+    if (const std::optional<Beam> b = refract_beam(in, h.normal, curvature, split.n_in, split.n_out,
+                                                   m.transmit_spread))
+      out += follow_beam(*b, ConeKind::refraction, h, {path.depth + 1, refracted, split.beyond}, s, counters) *
+             split.transmit;
+  }
+  return out;
+}
+
+Vec3 ConeRenderer::follow_beam(Beam beam, ConeKind kind, const ConeHit& h, const PathState& next, RenderScratch& s,
+                               RenderCounters& counters) const {
+  // A beam that heads into the sphere it leaves (refracted into a ball, or reflected inside
+  // one) crosses to the sphere's far side, where the axis leaves it; the ball's own
+  // coverage from the apex would be that of its near side. A sphere seen only from inside
+  // may show itself to its reflection; any other surface cannot.
   uint32_t skip = h.prim;
+  const Sphere* crossing = nullptr;
   if (scene_.kind(h.prim) == PrimKind::sphere) {
     const Sphere& sphere = scene_.spheres[scene_.local_index(h.prim)];
-    curvature = (sphere.inside_visible ? -1.0 : 1.0) / sphere.radius;
     if (sphere.inside_visible) skip = CandidateSource::kNone;
+    else if (dot(beam.dir, h.point - sphere.center) < 0)
+      crossing = &sphere;
   }
-  Beam out = reflect_beam({h.point, -toward, h.footprint, rate}, h.normal, curvature, m.reflect_spread);
-  if (out.rate < 0) {
-    // Up to its focus, a converging cone's hits would come farthest from its apex first,
-    // which the tracer does not order yet: for now a parallel beam of the same width.
-    ++counters.reflections_converging;
-    out.rate = 0;
-  }
-  Cone c = beam_cones(out, INFINITY, max_apex_).part[0].cone;
-  // From the surface on (the shadow rays' offset): the mirror itself is skipped, what
+  // One scratch per level, all made at the first (a deeper level must not move the
+  // vector while a shallower one's list is being shaded).
+  if (s.bounce.size() < static_cast<size_t>(o_.bounces)) s.bounce.resize(static_cast<size_t>(o_.bounces));
+  ConeScratch& cs = s.bounce[static_cast<size_t>(next.depth - 1)];
+  const BeamCones parts = beam_cones(beam, INFINITY, max_apex_);
+  const bool converging = parts.part[0].reversed;
+  if (converging)
+    ++(kind == ConeKind::reflection ? counters.reflections_converging : counters.refractions_converging);
+  // Up to the focus the cone narrows, its hits coming farthest from its apex first, which
+  // the tracer does not order: that stretch is traced as a parallel beam of the width the
+  // beam has at the surface (its widest), and past the focus the diverging cone from it.
+  // From the surface on (the shadow rays' offset): the surface itself is skipped, what
   // else lies within the footprint hides part of the beam. Starting where the start disk
   // clears the tangent plane instead (width tan r along the axis) loses whole hits at
   // grazing angles: a plane's representative point may lie nearer than that start while
   // most of its part of the cone lies beyond.
-  c.t_min = shadow_ray_offset(h.point);
-  if (s.bounce.size() < static_cast<size_t>(o_.bounces)) s.bounce.resize(static_cast<size_t>(o_.bounces));
-  ConeScratch& cs = s.bounce[static_cast<size_t>(depth)];
-  const TracedCone traced = tracer_.trace(ConeFrame::from(c), ConeKind::reflection,
-                                          {CandidateSource::culled, {}, skip}, INFINITY, cs, counters);
-  Vec3 seen = scene_.background;
-  if (traced.hits_found > 0) {
+  Cone near = converging ? beam_cones({beam.point, beam.dir, beam.width, 0}, INFINITY, max_apex_).part[0].cone
+                         : parts.part[0].cone;
+  const double focus = converging ? beam.width / -beam.rate : INFINITY;
+  near.t_min = shadow_ray_offset(h.point);
+  near.t_max = focus;
+  if (!(near.t_max > near.t_min)) near.t_max = near.t_min;  // the focus on the surface: nothing before it
+  tracer_.trace(ConeFrame::from(near), kind, {CandidateSource::culled, {}, skip}, INFINITY, cs, counters);
+  const Vec3 apex = near.apex();
+  if (crossing) {
+    // What lies inside the ball in front of the exit, then the exit over the rest of the
+    // beam (`all` is free once the list is built), reached with the beam's own width and
+    // rate there (past a focus inside the ball, diverging again).
+    const Vec3 oc = h.point - crossing->center;
+    const double chord = std::max(0.0, -2 * dot(beam.dir, oc));
+    ConeHit exit;
+    exit.prim = h.prim;
+    exit.point = h.point + beam.dir * chord;
+    exit.normal = normalize(crossing->center - exit.point);
+    exit.depth = length(exit.point - apex);
+    exit.coverage = 1;
+    exit.mask = kFullMask;
+    const double width_there = beam.width + beam.rate * chord;
+    exit.footprint = std::fabs(width_there);
+    cs.all.clear();
+    for (int i = 0; i < cs.hits.size() && cs.all.size() + 1 < static_cast<size_t>(kMaxHitList); ++i)
+      if (length(cs.hits[i].point - crossing->center) < crossing->radius && cs.hits[i].depth < exit.depth)
+        cs.all.push_back(cs.hits[i]);
     double weights[kMaxHitList];
-    const double alpha = composite_weights(cs.hits, o_.composite, weights);
-    seen = scene_.background * (1.0 - alpha);
-    const Vec3 apex = c.apex();
-    for (int i = 0; i < cs.hits.size(); ++i) {
-      if (!(weights[i] > 0)) continue;
-      const ConeHit& hit = cs.hits[i];
-      seen += shade(hit, normalize(apex - hit.point), c.tan_spread, depth + 1, path, s, counters) * weights[i];
-    }
+    HitList& inside = cs.hits;
+    inside.reset(static_cast<int>(cs.all.size()));
+    inside.assign_sorted(cs.all.data(), cs.all.size());
+    const double alpha = composite_weights(inside, o_.composite, weights);
+    Vec3 seen;
+    for (int i = 0; i < inside.size(); ++i)
+      if (weights[i] > 0)
+        seen += shade(inside[i], -beam.dir, near.tan_spread, share(next, weights[i]), s, counters) * weights[i];
+    const double rate_there = width_there < 0 ? -beam.rate : beam.rate;
+    return seen + shade(exit, -beam.dir, rate_there, share(next, 1.0 - alpha), s, counters) * (1.0 - alpha);
   }
-  return seen * m.reflect;
+  double alpha = 0;
+  const Vec3 seen = shade_list(cs.hits, apex, converging ? beam.rate : near.tan_spread, next, &alpha, s, counters);
+  if (!converging || alpha >= 1) return seen + scene_.background * (1.0 - alpha);
+  // Past the focus (what the beam's sight lines see there comes turned half a turn about
+  // the axis; the two stretches composite by their coverage alone).
+  const Cone& past = parts.part[1].cone;
+  tracer_.trace(ConeFrame::from(past), kind, {CandidateSource::culled, {}, skip}, INFINITY, cs, counters);
+  double beyond = 0;
+  const Vec3 far = shade_list(cs.hits, past.apex(), past.tan_spread, share(next, 1.0 - alpha), &beyond, s, counters);
+  return seen + (far + scene_.background * (1.0 - beyond)) * (1.0 - alpha);
+}
+
+Vec3 ConeRenderer::shade_list(const HitList& hits, const Vec3& apex, double rate, const PathState& next,
+                              double* alpha, RenderScratch& s, RenderCounters& counters) const {
+  double weights[kMaxHitList];
+  *alpha = composite_weights(hits, o_.composite, weights);
+  Vec3 seen;
+  for (int i = 0; i < hits.size(); ++i)
+    if (weights[i] > 0)
+      seen += shade(hits[i], normalize(apex - hits[i].point), rate, share(next, weights[i]), s, counters) *
+              weights[i];
+  return seen;
 }
 
 Vec3 ConeRenderer::ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,

@@ -3,7 +3,8 @@
 // reference for what cones compute: sample directions are uniform in solid angle over the
 // same cap the coverage kernels measure. A hit on a mirror follows the mirror ray, or
 // --bounce-rays rays spread over the half angle a dull reflection adds: cone mode's
-// reflected cone sampled.
+// reflected cone sampled; a hit on glass its reflected and refracted rays likewise, split
+// by the same rule (shading/secondary_paths.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include "shading/ambient.h"
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
-#include "shading/reflection_path.h"
+#include "shading/secondary_paths.h"
 #include "shading/shadow_rays.h"
 #include "shading/texture.h"
 
@@ -35,7 +36,8 @@ class RayRenderer final : public PixelRenderer {
   explicit RayRenderer(const RenderSetup& setup)
       : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
         ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
-        ambient_distance_(ambient_distance(setup.scene, setup.options)) {}
+        ambient_distance_(ambient_distance(setup.scene, setup.options)),
+        see_through_(setup.scene.any_transmissive() ? &setup.scene : nullptr) {}
 
   // Every ray is culled on its own: nothing passes from pixel to pixel, and Warnock lists
   // (cone mode only) do not apply.
@@ -75,7 +77,7 @@ class RayRenderer final : public PixelRenderer {
       depth_sum += hit.t;
       const int per_hit = std::max(1, o_.shadow_rays);
       px.rgb += shade(hit, dir, {k * per_hit, per_hit, n * per_hit, rot},
-                      {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, 0, 1.0, counters);
+                      {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{}, counters);
     }
     px.alpha = static_cast<double>(hits) / n;
     px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);
@@ -84,46 +86,66 @@ class RayRenderer final : public PixelRenderer {
     return px;
   }
 
-  // The colour a ray along `dir` brings back from its hit, `depth` reflections down a path
-  // of weight `weight`; `shadow` and `ambient` the hit's share of the pixel's samples.
+  // The colour a ray along `dir` brings back from its hit, at `path` along its path;
+  // `shadow` and `ambient` the hit's share of the pixel's samples.
   Vec3 shade(const RayHit& hit, const Vec3& dir, const ShadowSamples& shadow, const AmbientSamples& ambient_samples,
-             int depth, double weight, RenderCounters& counters) const {
+             const PathState& path, RenderCounters& counters) const {
     const Material& m = scene_.materials[scene_.material_of(hit.prim)];
-    const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, shadow, counters);
+    const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, shadow, counters, see_through_);
     const Vec3 base = albedo(scene_, m, hit.prim, hit.point);
-    return m.emission + ambient(m, base, hit, ambient_samples, counters) +
-           reflected(hit, m, dir, depth, weight, counters) +
+    return m.emission + ambient(m, base, hit, ambient_samples, counters) + secondary(hit, m, dir, path, counters) +
            shade_phong(scene_, m, base, hit.point, hit.normal, -dir, m.shine, shadows);
   }
 
-  // What the hit's mirror reflection adds, as cone mode's reflected() decides whether to
-  // follow it: the mirror ray, or bounce_rays rays uniform over the cap of reflect_spread
-  // around it. Each of their hits takes the shadow and ambient rays of a whole hit.
-  Vec3 reflected(const RayHit& hit, const Material& m, const Vec3& dir, int depth, double weight,
+  // What the hit's mirror reflection and refraction add, as cone mode's secondary()
+  // decides which to follow: the mirror (refracted) ray, or bounce_rays rays uniform over
+  // the cap of reflect_spread (transmit_spread) around it. Each of their hits takes the
+  // shadow and ambient rays of a whole hit.
+  Vec3 secondary(const RayHit& hit, const Material& m, const Vec3& dir, const PathState& path,
                  RenderCounters& counters) const {
-    const double path = reflection_path(m, o_, depth, weight, counters);
-    if (!(path > 0)) return {};
+    if (!(m.reflect > 0) && m.opaque()) return {};
+    const uint32_t material = scene_.material_of(hit.prim);
+    const SurfaceSplit split = split_at_surface(m, material, std::fabs(dot(hit.normal, dir)), path.medium);
+    const double reflected = secondary_path(split.reflect, o_, path.depth, path.weight, kReflectionLimits, counters);
+    const double refracted = secondary_path(split.transmit, o_, path.depth, path.weight, kRefractionLimits, counters);
+    if (!(reflected > 0) && !(refracted > 0)) return {};
+    if (split.total_internal) ++counters.total_internal_reflections;
     const Vec3 n = dot(hit.normal, dir) < 0 ? hit.normal : -hit.normal;
-    const Vec3 mirror = normalize(reflect_dir(dir, n));
-    const int count = m.reflect_spread > 0 ? std::max(1, o_.bounce_rays) : 1;
-    const double sin_a = std::sin(std::min(m.reflect_spread, std::atan(kMaxBeamRate)));
+    Vec3 out;
+    if (reflected > 0)
+      out += follow(hit, normalize(reflect_dir(dir, n)), m.reflect_spread, {path.depth + 1, reflected, path.medium},
+                    counters) *
+             split.reflect;
+    if (refracted > 0) {
+      if (const std::optional<Beam> b = refract_beam({hit.point, dir, 0, 0}, n, 0, split.n_in, split.n_out))
+        out += follow(hit, b->dir, m.transmit_spread, {path.depth + 1, refracted, split.beyond}, counters) *
+               split.transmit;
+    }
+    return out;
+  }
+
+  // The mean of what rays from the hit along `axis`, spread over the cap of half angle
+  // `spread` around it, bring back.
+  Vec3 follow(const RayHit& hit, const Vec3& axis, double spread, const PathState& next,
+              RenderCounters& counters) const {
+    const int count = spread > 0 ? std::max(1, o_.bounce_rays) : 1;
+    const double sin_a = std::sin(std::min(spread, std::atan(kMaxBeamRate)));
     const double rotation = point_rotation(hit.point);
     const int per_hit = std::max(1, o_.shadow_rays);
     Vec3 sum;
     for (int i = 0; i < count; ++i) {
-      const Vec3 d = count > 1 ? cap_sample(mirror, sin_a, i, count, rotation) : mirror;
+      const Vec3 d = count > 1 ? cap_sample(axis, sin_a, i, count, rotation) : axis;
       const Ray ray{hit.point, d, shadow_ray_offset(hit.point), INFINITY};
       ++counters.bounce_rays;
-      RayHit next;
-      if (!accel_.ray_closest(ray, &next, &counters.ray_tests)) {
+      RayHit seen;
+      if (!accel_.ray_closest(ray, &seen, &counters.ray_tests)) {
         sum += scene_.background;
         continue;
       }
-      const double at = point_rotation(next.point);
-      sum += shade(next, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at}, depth + 1, path,
-                   counters);
+      const double at = point_rotation(seen.point);
+      sum += shade(seen, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at}, next, counters);
     }
-    return sum * (m.reflect / count);
+    return sum / count;
   }
 
   // What the hit reflects of the ambient light (shading/ambient.h): the k-th primary ray of
@@ -141,8 +163,9 @@ class RayRenderer final : public PixelRenderer {
   const Accel& accel_;
   const Camera& camera_;
   const RenderOptions& o_;
-  bool ambient_enabled_;     // ambient_enabled()
-  double ambient_distance_;  // ambient_distance()
+  bool ambient_enabled_;      // ambient_enabled()
+  double ambient_distance_;   // ambient_distance()
+  const Scene* see_through_;  // the scene when shadow rays must attenuate (ShadowRays)
 };
 
 }  // namespace

@@ -9,6 +9,7 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   add_counters(*this, o, kShadowCounters);
   add_counters(*this, o, kAmbientCounters);
   add_counters(*this, o, kReflectionCounters);
+  add_counters(*this, o, kRefractionCounters);
   return *this;
 }
 

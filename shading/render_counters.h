@@ -18,6 +18,8 @@ struct RenderCounters {
   uint64_t ambient_rays = 0, ambient_empty_culls = 0, ambient_cones_clear = 0;
   uint64_t bounce_rays = 0, reflections_below_contribution = 0, reflections_at_depth_limit = 0;
   uint64_t reflections_converging = 0;
+  uint64_t refractions_below_contribution = 0, refractions_at_depth_limit = 0, refractions_converging = 0;
+  uint64_t total_internal_reflections = 0, secondary_over_budget = 0;
   RenderCounters& operator+=(const RenderCounters& o);
   ConeCounters total() const;
   ConeCounters& of(ConeKind k) { return cones[static_cast<int>(k)]; }
@@ -29,7 +31,8 @@ inline constexpr Counter<RenderCounters> kRayCounters[] = {
     {"primary", "primary rays", &RenderCounters::primary_rays, "primary rays traced (ray mode)"},
     {"shadow", "shadow rays", &RenderCounters::shadow_rays, "shadow rays traced"},
     {"ambient", "ambient rays", &RenderCounters::ambient_rays, "ambient rays traced (ray mode, --ambient cones)"},
-    {"bounce", "bounce rays", &RenderCounters::bounce_rays, "reflected rays traced (ray mode, --bounces)"},
+    {"bounce", "bounce rays", &RenderCounters::bounce_rays,
+     "reflected and refracted rays traced (ray mode, --bounces)"},
     {"tests", "ray tests", &RenderCounters::ray_tests,
      "ray-primitive intersection tests, primary, shadow and ambient"},
     {"hits", "hit", &RenderCounters::ray_hits, "primary rays that hit a primitive"}};
@@ -46,7 +49,10 @@ inline constexpr Counter<RenderCounters> kHitListCounters[] = {
     {"hidden_back_facets", "hidden back facets", &RenderCounters::hidden_back_facets,
      "candidates skipped as back facets their own cylinder hides"},
     {"depth_first_repeats", "depth-first repeats", &RenderCounters::depth_first_repeats,
-     "cones whose depth-first culling had to run again over the whole depth"}};
+     "cones whose depth-first culling had to run again over the whole depth"},
+    {"secondary_over_budget", "secondary cones over the budget", &RenderCounters::secondary_over_budget,
+     "hits whose reflected and refracted cones were not traced: their primary cone had traced its 512 "
+     "(core/limits.h) already"}};
 
 // What shadows skipped (the stats JSON's counters.shadows); the cones traced are
 // counters.by_kind.shadow, the rays counters.rays.shadow.
@@ -80,5 +86,17 @@ inline constexpr Counter<RenderCounters> kReflectionCounters[] = {
      "reflective hits already --bounces reflections deep: not followed"},
     {"converging", "converging reflected cones", &RenderCounters::reflections_converging,
      "reflected cones that converge (concave mirrors), traced as parallel beams of their width for now"}};
+
+// What transmission skipped (the stats JSON's counters.refractions); the cones traced are
+// counters.by_kind.refraction, the rays counters.rays.bounce.
+inline constexpr Counter<RenderCounters> kRefractionCounters[] = {
+    {"below_contribution", "refractions below --min-contribution", &RenderCounters::refractions_below_contribution,
+     "transmissive hits where the path's weight through them falls below --min-contribution: not followed"},
+    {"at_depth_limit", "refractions past --bounces", &RenderCounters::refractions_at_depth_limit,
+     "transmissive hits already --bounces deep: not followed"},
+    {"converging", "converging refracted cones", &RenderCounters::refractions_converging,
+     "refracted cones that converge (into a glass ball), traced as parallel beams of their width for now"},
+    {"total_internal", "total internal reflections", &RenderCounters::total_internal_reflections,
+     "transmissive hits past the critical angle: all of the transmittance reflected"}};
 
 }  // namespace ct

@@ -55,10 +55,11 @@ struct RenderOptions {
   bool shadows = true;
   ShadowMethod shadow_method = ShadowMethod::cone;
   int shadow_rays = 1;  // per hit and spherical light (points and directions: 1)
-  // Mirror reflections followed per path: 0, none (the default until refraction lands
-  // beside them); otherwise up to this many reflected cones (ray mode: bounce_rays rays
-  // over each reflected cone's widening), no deeper where the product of the reflectances
-  // along the path falls below min_contribution (the same paths in both modes).
+  // Secondary cones followed per path (shading/secondary_paths.h): 0, none (the default
+  // while a cone reflected off geometry finer than its footprint costs what it does);
+  // otherwise up to this many reflected and refracted cones (ray mode: bounce_rays rays
+  // over each one's widening), no deeper where the product of the weights along the path
+  // (in cone mode times each hit's share of its cone) falls below min_contribution.
   int bounces = 0;
   int bounce_rays = 1;
   double min_contribution = 0.01;

@@ -46,7 +46,8 @@ struct RenderScratch {
   ConeScratch primary;
   ShadowScratch shadow;             // a shadow cone's, traced while the primary cone's list is shaded
   ConeScratch ambient;              // an ambient cone's, likewise
-  std::vector<ConeScratch> bounce;  // the reflected cones', one per depth (grown to --bounces)
+  std::vector<ConeScratch> bounce;  // the secondary cones', one per depth (grown to --bounces)
+  int secondary_left = 0;           // secondary cones the current primary cone may still trace
   PrimaryPacket packet;
   SettledDepths settled;
 };

@@ -81,7 +81,7 @@ double matched_start_radius(const ShadowCone& cone, double depth) {
 }
 
 ShadowConeSetup::ShadowConeSetup(const Scene& scene_, const ConeTracer& tracer_, const RenderOptions& o_)
-    : scene(scene_), tracer(tracer_), o(o_) {
+    : scene(scene_), tracer(tracer_), o(o_), see_through(scene_.any_transmissive() ? &scene_ : nullptr) {
   const Box3 b = scene.finite_bounds();
   if (!b.empty()) {
     center = b.center();
@@ -92,7 +92,7 @@ ShadowConeSetup::ShadowConeSetup(const Scene& scene_, const ConeTracer& tracer_,
 ShadowCones::ShadowCones(const ShadowConeSetup& setup, const ConeHit& hit, const Vec3& view, ShadowScratch& scratch,
                          RenderCounters& counters)
     : setup_(setup), hit_(hit), scratch_(scratch), counters_(counters),
-      ray_(setup.tracer.accel(), hit.point, hit.prim, setup.o.shadows, {}, counters) {
+      ray_(setup.tracer.accel(), hit.point, hit.prim, setup.o.shadows, {}, counters, setup.see_through) {
   start_.point = hit.point;
   start_.normal = geometric_normal(setup.scene, hit, view);
   start_.view = view;

@@ -77,8 +77,9 @@ struct ShadowConeSetup {
   const Scene& scene;
   const ConeTracer& tracer;
   const RenderOptions& o;
-  Vec3 center;        // of the finite primitives' bounds
-  double extent = 1;  // their diagonal (at least 1)
+  Vec3 center;                         // of the finite primitives' bounds
+  double extent = 1;                   // their diagonal (at least 1)
+  const Scene* see_through = nullptr;  // the scene when some material is transmissive (ShadowRays)
 };
 
 class ShadowCones final : public LightVisibility {

@@ -33,7 +33,7 @@ double ShadowRays::visibility(const Light& light, const LightSample& s) const {
   if (s.inside) return 1.0;  // inside the emitter: nothing lies between
   const bool area = s.sin_a > 0;
   const int n = area ? samples_.count : 1;
-  int clear = 0;
+  double through = 0;  // summed over the rays
   for (int j = 0; j < n; ++j) {
     const Vec3 dir = area ? cap_sample(s.dir, s.sin_a, samples_.first + j, samples_.total, samples_.rotation) : s.dir;
     double t_max = s.distance;
@@ -46,9 +46,41 @@ double ShadowRays::visibility(const Light& light, const LightSample& s) const {
     }
     const Ray ray{point_, dir, shadow_ray_offset(point_), t_max};
     ++counters_.shadow_rays;
-    if (!accel_.ray_occluded(ray, self_, &counters_.ray_tests)) ++clear;
+    if (see_through_) {
+      through += ray_transmittance(*see_through_, accel_, ray, self_, &counters_.ray_tests);
+    } else if (!accel_.ray_occluded(ray, self_, &counters_.ray_tests)) {
+      ++through;
+    }
   }
-  return static_cast<double>(clear) / n;
+  return through / n;
+}
+
+double ray_transmittance(const Scene& scene, const Accel& accel, Ray ray, uint32_t self, uint64_t* tests) {
+  // Past this many transmissive occluders what is left is below a float's resolution
+  // unless they all transmit nearly everything; a pathological stack ends the ray there.
+  constexpr int kMaxOccluders = 256;
+  double through = 1;
+  for (int i = 0; i < kMaxOccluders && through > 0; ++i) {
+    RayHit hit;
+    if (!accel.ray_closest(ray, &hit, tests)) return through;
+    double past = hit.t;
+    if (hit.prim != self) {
+      const Material& m = scene.materials[scene.material_of(hit.prim)];
+      if (m.opaque()) return 0;
+      through *= m.transmittance;
+    }
+    if (scene.kind(hit.prim) == PrimKind::sphere) {
+      // On through its far side: the sphere counts once.
+      const Sphere& s = scene.spheres[scene.local_index(hit.prim)];
+      const Vec3 oc = ray.origin - s.center;
+      const double b = dot(ray.dir, oc);
+      const double disc = b * b - (length_squared(oc) - s.radius * s.radius);
+      if (disc > 0) past = std::max(past, -b + std::sqrt(disc));
+    }
+    ray.t_min = past + shadow_ray_offset(ray.origin + ray.dir * past);
+    if (!(ray.t_min < ray.t_max)) return through;
+  }
+  return through;
 }
 
 }  // namespace ct

@@ -39,11 +39,19 @@ double point_rotation(const Vec3& p);
 // `axis` (sin_a = sin a), uniform in solid angle.
 Vec3 cap_sample(const Vec3& axis, double sin_a, int index, int total, double rotation);
 
+// What a shadow ray from `ray.origin` lets through: 0 at the first opaque occluder,
+// otherwise the product of the transmittances it passes (a sphere once, as a shadow cone's
+// coverage counts it once; `self`, the surface the ray leaves, not at all).
+double ray_transmittance(const Scene& scene, const Accel& accel, Ray ray, uint32_t self, uint64_t* tests);
+
+// `see_through`: the scene when some material is transmissive (its occluders attenuate by
+// ray_transmittance), null when all are opaque (one occlusion query per ray).
 class ShadowRays final : public LightVisibility {
  public:
   ShadowRays(const Accel& accel, const Vec3& point, uint32_t self, bool enabled, const ShadowSamples& samples,
-             RenderCounters& counters)
-      : accel_(accel), point_(point), self_(self), enabled_(enabled), samples_(samples), counters_(counters) {}
+             RenderCounters& counters, const Scene* see_through = nullptr)
+      : accel_(accel), point_(point), self_(self), enabled_(enabled), samples_(samples), counters_(counters),
+        see_through_(see_through) {}
 
   double visibility(const Light& light, const LightSample& s) const override;
   void faces_away(const Light& light) const override {
@@ -57,6 +65,7 @@ class ShadowRays final : public LightVisibility {
   bool enabled_;
   ShadowSamples samples_;
   RenderCounters& counters_;
+  const Scene* see_through_;
 };
 
 }  // namespace ct

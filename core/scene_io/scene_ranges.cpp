@@ -49,6 +49,9 @@ class RangeChecker {
     if (!(x >= 0 && x <= kMaxColorValue))
       report(loc, what + " " + number_text(x) + " is out of range: " + kColorRangeReason);
   }
+  void within(const SourceLoc& loc, const std::string& what, double x, double lo, double hi, const char* range) {
+    if (!(x >= lo && x <= hi)) report(loc, what + " " + number_text(x) + " is out of range: it must be in " + range);
+  }
   void throw_if_any() const { sink_.throw_if_any(); }
 
  private:
@@ -120,6 +123,9 @@ void check_scene_ranges(const Scene& scene, const LineText& line_text) {
     }
     check.coefficient(m.loc, what + " kd", m.kd);
     check.coefficient(m.loc, what + " ks", m.ks);
+    check.within(m.loc, what + " the transmittance", m.transmittance, 0, 1, "[0, 1]");
+    if (m.transmittance > 0)
+      check.within(m.loc, what + " the index of refraction", m.ior, 1e-3, kMaxIor, "[0.001, 100]");
   }
   check.throw_if_any();
 }

@@ -47,7 +47,7 @@ def test_bounce_rays_count_against_the_limit(run, tmp_path):
                         "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})
     args = ["--mode", "ray", "--spp", "4", "--bounces", "2", "--bounce-rays", "3"]
     r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "13311")
-    assert_clean_failure(r, tmp_path, "13312 rays (1024 primary rays, each with up to 12 reflected rays)", "--max-rays")
+    assert_clean_failure(r, tmp_path, "13312 rays (1024 primary rays, each with up to 12 reflected and refracted rays)", "--max-rays")
     r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "13312")
     assert r.code == 0, r
 

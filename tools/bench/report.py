@@ -41,6 +41,9 @@ STEPS = [
     # The figure2 reference took 17 minutes beside other builds (cached in out/bench/shadow_refs/
     # per binary); ray mode's rows, best of 3 up to 1,024 spp, take about as long again.
     ("shadows", ["shadows.py", "--res", "512", "--repeat", "3"]),
+    # Its two references (1,024 spp x 16 rays per dull reflection) take most of its time;
+    # cached like the shadows' references.
+    ("secondary", ["secondary.py", "--res", "512", "--repeat", "3"]),
 ]
 
 

@@ -2,6 +2,7 @@
 targets of issues 2 to 4 computed from the run's tables, and the figures measured once
 that the README and the code cite. report.py supplies the run's record and results."""
 from benchlib import Table, machine_facts
+import secondary as secondary_bench
 import shadows as shadow_bench
 
 
@@ -470,6 +471,32 @@ cached in `out/bench/shadow_refs/` by a hash of the scene, the binary and the se
 {tables_md(results, "shadows", ["figure2", "teapot", "shadow_counts"], counts_intro)}{after}"""
 
 
+def secondary(results):
+    doc = results.get("secondary")
+    if not doc:
+        return ""
+    after = ""
+    for key, e in doc["equal_error"].items():
+        ok, line = secondary_bench.target_line(key.removesuffix("_error"), e)
+        after += f"\n**Target** (cone mode reaches the error ray mode needs 64 spp for, in at most a tenth of its time): {met(ok)}. {line}\n"
+    counts_intro = {"secondary_counts": """
+Per scene: reflected and refracted cones per primary cone, candidates culling hands each,
+the converging beams (traced up to their focus as parallel beams, then as the cone past it),
+hits whose secondary cones the budget of 512 per primary cone stopped, and the cost of one
+secondary cone: the render time less the `--bounces 0` time over the secondary cones traced
+(the shadow cones of their hits included).
+"""}
+    return f"""## Reflected and refracted cones (issue 16)
+
+Mirrors and glass with `--bounces` (0 by default): each secondary cone carries the spread
+and virtual origin the surface's curvature gives it (Coddington's equations), widened by a
+dull reflection's spread; ray mode follows one ray per reflection or refraction. The rows
+"bounces 0" are cone mode without secondary cones, what they add. Errors as in the shadow
+section, against ray mode at many rays.
+
+{tables_md(results, "secondary", ["figure3_error", "glass_error", "secondary_counts"], counts_intro)}{after}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -512,5 +539,5 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), shadows(results), MEASURED_ONCE]
+             warnock(results), shadows(results), secondary(results), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)

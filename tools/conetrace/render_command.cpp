@@ -213,18 +213,19 @@ void add_quality_options(CLI::App* r, RenderArgs& a) {
                 "--shadow ray); point and directional lights take one")
       ->check(CLI::Range(1, kMaxSpp));
   r->add_option("--bounces", a.bounces,
-                "Mirror reflections followed per path (materials with reflect > 0; NFF: Ks): each a reflected cone "
-                "whose spread follows the surface's curvature and the material's reflect_spread (0: none)")
+                "Secondary cones followed per path: mirror reflections (materials with reflect > 0; NFF: Ks) and "
+                "refractions (transmittance > 0; NFF: T), each a cone whose spread follows the surface's curvature "
+                "and the material's reflect_spread or transmit_spread (0: none)")
       ->check(CLI::Range(0, kMaxBounces))
       ->capture_default_str();
   r->add_option("--bounce-rays", a.bounce_rays,
-                "Ray mode: rays per reflection, spread over the reflect_spread a dull reflection adds (one where it "
-                "adds none)")
+                "Ray mode: rays per reflection or refraction, spread over the reflect_spread (transmit_spread) a "
+                "dull reflection (translucency) adds (one where it adds none)")
       ->check(CLI::Range(1, kMaxSpp))
       ->capture_default_str();
   r->add_option("--min-contribution", a.min_contribution,
-                "Reflections are not followed where the product of the reflectances along their path falls below "
-                "this")
+                "Reflections and refractions are not followed where the product of the weights along their path "
+                "falls below this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   add_choice(r, "--ambient", a.ambient,
@@ -410,15 +411,17 @@ void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& 
                    (scene.ambient.x > 0 || scene.ambient.y > 0 || scene.ambient.z > 0);
   const double per_hit = static_cast<double>(spheres) * o.shadow_rays + (sky ? o.ambient_rays : 0);
   const double primary = static_cast<double>(camera.width()) * camera.height() * o.spp;
-  bool reflects = false, widens = false;
+  bool reflects = false, transmits = false, widens = false;
   for (const Material& m : scene.materials) {
-    reflects = reflects || m.reflect > 0;
-    widens = widens || (m.reflect > 0 && m.reflect_spread > 0);
+    reflects = reflects || m.reflect > 0 || m.transmittance > 0;
+    transmits = transmits || m.transmittance > 0;
+    widens = widens || (m.reflect > 0 && m.reflect_spread > 0) || (m.transmittance > 0 && m.transmit_spread > 0);
   }
-  double paths = 1;  // rays along reflections per primary ray, at most (itself included)
+  double paths = 1;  // rays along reflections and refractions per primary ray, at most (itself included)
   if (reflects) {
+    const double branches = (transmits ? 2.0 : 1.0) * (widens ? o.bounce_rays : 1);
     double level = 1;
-    for (int d = 0; d < o.bounces; ++d) paths += level *= widens ? o.bounce_rays : 1;
+    for (int d = 0; d < o.bounces; ++d) paths += level *= branches;
   }
   const double rays = primary * paths * (1.0 + per_hit);
   if (rays > static_cast<double>(max_rays)) {
@@ -430,7 +433,7 @@ void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& 
     if (sky) each += (each.empty() ? "" : " and ") + std::to_string(o.ambient_rays) + " ambient rays";
     if (paths > 1)
       each += (each.empty() ? "" : " and ") + std::string("up to ") +
-              std::to_string(static_cast<long long>(paths - 1)) + " reflected rays";
+              std::to_string(static_cast<long long>(paths - 1)) + " reflected and refracted rays";
     if (!each.empty())
       what = std::to_string(static_cast<long long>(rays)) + " rays (" + what + ", each with " + each + ")";
     throw UsageError("--spp " + std::to_string(o.spp) + " at " + std::to_string(camera.width()) + "x" +

@@ -85,6 +85,7 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   c["shadows"] = counters_json(rc, kShadowCounters);
   c["ambient"] = counters_json(rc, kAmbientCounters);
   c["reflections"] = counters_json(rc, kReflectionCounters);
+  c["refractions"] = counters_json(rc, kRefractionCounters);
   const ConeCounters& p = rc.of(ConeKind::primary);
   nlohmann::json per_cone = nlohmann::json::object();
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);

@@ -360,8 +360,8 @@ void Reader::read_materials(const Value& v) {
     try {
       const Value& o = require_object(m.value, what);
       check_keys(o,
-                 {"color", "kd", "ks", "shine", "reflect", "reflect_spread", "transmittance", "ior", "emission",
-                  "texture"},
+                 {"color", "kd", "ks", "shine", "reflect", "reflect_spread", "transmittance", "transmit_spread",
+                  "ior", "emission", "texture"},
                  what);
       Material mat;
       mat.name = m.key;
@@ -383,6 +383,9 @@ void Reader::read_materials(const Value& v) {
       mat.transmittance = number_key(o, "transmittance", what, 0.0);
       if (mat.transmittance < 0 || mat.transmittance > 1)
         fail_value(*o.find("transmittance"), "the " + what + " transmittance must be in [0, 1]");
+      mat.transmit_spread = number_key(o, "transmit_spread", what, 0.0);
+      if (!(mat.transmit_spread >= 0 && mat.transmit_spread <= kMaxReflectSpread))
+        fail_value(*o.find("transmit_spread"), "the " + what + " transmit_spread must be in [0, 1.5] (radians)");
       mat.ior = number_key(o, "ior", what, 1.0);
       if (!(mat.ior > 0)) fail_value(*o.find("ior"), "the " + what + " ior must be > 0");
       materials_[m.key] = static_cast<uint32_t>(scene_.materials.size());

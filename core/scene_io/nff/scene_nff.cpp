@@ -231,6 +231,8 @@ void NffReader::read_material(const Token& start) {
   m.shine = number(e, {"Phong exponent Shine"});
   m.transmittance = number(e, {"transmittance T"});
   m.ior = number(e, {"index of refraction"});
+  // The SPD writes 0 for the index of opaque materials; no bending where it is not positive.
+  if (!(m.ior > 0)) m.ior = 1;
   m.loc = loc(start);
   // Consecutive identical f lines (rings.nff has 841) share one material.
   if (current_material_ >= 0) {
