@@ -74,3 +74,24 @@ def test_the_pixel_trace_counts_secondary_cones_by_kind(run):
     lines = r.out.splitlines()
     assert any(line.startswith("  refraction cones ") and "candidates" in line for line in lines), r.out
     assert any(line.startswith("  reflection cones ") for line in lines), r.out
+
+
+def test_a_reflect_above_one_names_its_place(run, tmp_path):
+    # Above 1, two facing mirrors would make the light grow at every bounce.
+    r, path = render_file(run, tmp_path, "bad.json", bad_material("reflect", 1.5))
+    assert_clean_failure(r, tmp_path, f"{path}:3:", "reflect must be in [0, 1]")
+
+
+def test_facing_mirrors_that_reflect_everything_stay_finite(run, tmp_path):
+    scene = json.dumps({"conetrace_scene": 1,
+                        "camera": {"from": [0, 0, 0], "at": [1, 0.2, 0.1], "up": [0, 0, 1], "resolution": [8, 8]},
+                        "background": [1e9, 1e9, 1e9], "materials": {"m": {"kd": 0, "reflect": 1, "transmittance": 1,
+                                                                           "ior": 1.5}},
+                        "shapes": [{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"},
+                                   {"type": "plane", "point": [0, 1, 0], "normal": [0, -1, 0], "material": "m"}]})
+    for mode in ("cone", "ray"):
+        r, _ = render_file(run, tmp_path, "hot.json", scene, "--bounces", "16", "--min-contribution", "0",
+                           "--mode", mode)
+        assert r.code == 0, r
+        c = run("compare", tmp_path / "out.exr", tmp_path / "out.exr", "--json", tmp_path / "c.json")
+        assert c.code == 0, c  # 3 would mean NaN or inf

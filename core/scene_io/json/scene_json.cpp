@@ -376,7 +376,10 @@ void Reader::read_materials(const Value& v) {
       mat.shine = number_key(o, "shine", what, 1.0);
       require_nonnegative(*this, o, "shine", mat.shine, what);
       mat.reflect = number_key(o, "reflect", what, 0.0);
-      require_coefficient(*this, o, "reflect", mat.reflect, what);
+      // A fraction of the light, as transmittance is: above 1 a path between mirrors would
+      // gain at every bounce, to infinity within --bounces.
+      if (!(mat.reflect >= 0 && mat.reflect <= 1))
+        fail_value(*o.find("reflect"), "the " + what + " reflect must be in [0, 1]");
       mat.reflect_spread = number_key(o, "reflect_spread", what, 0.0);
       if (!(mat.reflect_spread >= 0 && mat.reflect_spread <= kMaxReflectSpread))
         fail_value(*o.find("reflect_spread"), "the " + what + " reflect_spread must be in [0, 1.5] (radians)");

@@ -2,6 +2,7 @@
 // v b l f c s p pp and '#' comments, read token by token (nff_tokenizer.h). Errors name
 // file:line:col; after an error the reader resumes at the next line that starts with an
 // entity name, so one run reports several problems.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -227,7 +228,9 @@ void NffReader::read_material(const Token& start) {
   m.color = vec3(e, "material red", "material green", "material blue");
   m.kd = number(e, {"diffuse coefficient Kd"});
   m.ks = number(e, {"specular coefficient Ks"});
-  m.reflect = m.ks;  // as the SPD's own tracers weigh the reflected ray
+  // As the SPD's own tracers weigh the reflected ray; a fraction of the light (a Ks above 1
+  // brightens the highlight, but would make the reflections between two mirrors grow).
+  m.reflect = std::min(m.ks, 1.0);
   m.shine = number(e, {"Phong exponent Shine"});
   m.transmittance = number(e, {"transmittance T"});
   m.ior = number(e, {"index of refraction"});
