@@ -228,5 +228,8 @@ struct SceneLoadOptions {
 
 // Loads .json, .nff, .obj, .ply or .off by extension. Throws SceneError (file:line:col).
 Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
+// The same from a scene's text (.json or .nff by the extension of `name`, which names it in
+// messages): the Python package's scenes given as dicts.
+Scene load_scene_text(const std::string& text, const std::string& name, const SceneLoadOptions& options = {});
 
 }  // namespace ct

@@ -11,9 +11,14 @@
 
 namespace ct {
 
-Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
-  const std::string ext = io::extension_lower(path);
-  const SourceLoc where{std::make_shared<const std::string>(path), 0, 0};
+namespace {
+
+// The checks every reader relies on, for a scene named `name` (a file, or a text's name).
+std::string checked_extension(const std::string& name, const SceneLoadOptions& options, bool text) {
+  const std::string ext = io::extension_lower(name);
+  const SourceLoc where{std::make_shared<const std::string>(name), 0, 0};
+  if (text && ext != "json" && ext != "nff")
+    io::fail(where, "a scene given as text must be named .json or .nff, got '" + name + "'");
   if (ext != "json" && ext != "nff" && ext != "obj" && ext != "ply" && ext != "off")
     io::fail(where, (ext.empty() ? std::string("the file name has no extension")
                                  : "unknown scene file extension '." + ext + "'") +
@@ -21,16 +26,12 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   if (options.cylinder_segments < kMinCylinderSegments || options.cylinder_segments > kMaxCylinderSegments)
     io::fail(where, "cylinder_segments must be " + std::to_string(kMinCylinderSegments) + ".." +
                         std::to_string(kMaxCylinderSegments) + ", got " + std::to_string(options.cylinder_segments));
-  io::TextFile file;
-  Scene scene;
-  if (ext == "obj" || ext == "ply" || ext == "off") {
-    scene = load_mesh_scene(path, options);
-  } else {
-    file = io::read_text_file(path, options.max_memory);
-    scene = ext == "nff" ? load_nff_scene(file, options) : load_json_scene(file, options);
-  }
-  // One range check for every format (error path only: the lines shown with the errors
-  // come from the scene file's text, or, for mesh files, from reading them again).
+  return ext;
+}
+
+// One range check for every format (error path only: the lines shown with the errors come
+// from the scene's text, or, for mesh files, from reading them again).
+void check_ranges(const Scene& scene, const io::TextFile& file, const SceneLoadOptions& options) {
   std::map<std::string, std::string> reread;
   check_scene_ranges(scene, [&](const SourceLoc& loc) -> SourceLine {
     if (!loc.file) return {};
@@ -49,6 +50,33 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
     }
     return io::line_number_text(it->second, loc.line, loc.col);
   });
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
+  const std::string ext = checked_extension(path, options, false);
+  io::TextFile file;
+  Scene scene;
+  if (ext == "obj" || ext == "ply" || ext == "off") {
+    scene = load_mesh_scene(path, options);
+  } else {
+    file = io::read_text_file(path, options.max_memory);
+    scene = ext == "nff" ? load_nff_scene(file, options) : load_json_scene(file, options);
+  }
+  check_ranges(scene, file, options);
+  return scene;
+}
+
+Scene load_scene_text(const std::string& text, const std::string& name, const SceneLoadOptions& options) {
+  const std::string ext = checked_extension(name, options, true);
+  if (text.size() > options.max_memory)
+    io::fail(SourceLoc{std::make_shared<const std::string>(name), 0, 0},
+             "the scene's text (" + format_bytes(text.size()) + ") exceeds the memory limit (" +
+                 format_bytes(options.max_memory) + ")");
+  io::TextFile file{std::make_shared<const std::string>(name), text};
+  Scene scene = ext == "nff" ? load_nff_scene(file, options) : load_json_scene(file, options);
+  check_ranges(scene, file, options);
   return scene;
 }
 

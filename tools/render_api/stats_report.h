@@ -1,4 +1,5 @@
-// The stats of one run: the JSON written by --stats and the summary printed at the end.
+// The stats of one run: the JSON written by --stats (the Python package's stats dict) and
+// the summary the CLI prints at the end.
 #pragma once
 
 #include <ostream>
@@ -8,7 +9,7 @@
 #include "accel/accel.h"
 #include "shading/integrator.h"
 
-namespace ct::cli {
+namespace ct::api {
 
 struct RunReport {
   std::string scene_path;
@@ -22,7 +23,10 @@ struct RunReport {
   double peak_rss_mib = 0;
 };
 
+// The stats JSON (--stats; the package's stats dict), indented, with a final newline.
+std::string stats_json_text(const RunReport& r, const Scene& scene, const RenderResult& result);
+// Writes stats_json_text() to `path` atomically.
 void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result);
 void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result);
 
-}  // namespace ct::cli
+}  // namespace ct::api

@@ -1,4 +1,4 @@
-#include "tools/conetrace/stats_report.h"
+#include "tools/render_api/stats_report.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -9,9 +9,8 @@
 
 #include "core/util/atomic_file.h"
 #include "shading/ambient.h"
-#include "tools/conetrace/commands.h"
 
-namespace ct::cli {
+namespace ct::api {
 
 namespace {
 
@@ -115,7 +114,7 @@ nlohmann::json warnock_json(const Scene& scene, const RenderResult& result) {
 
 }  // namespace
 
-void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
+std::string stats_json_text(const RunReport& r, const Scene& scene, const RenderResult& result) {
   const RenderCounters& rc = result.counters;
   nlohmann::json j;
   j["conetrace_version"] = CONETRACE_VERSION;
@@ -147,7 +146,11 @@ void write_stats_json(const std::string& path, const RunReport& r, const Scene& 
   j["throughput"] = {{"cones_per_s", r.render_s > 0 ? cones / r.render_s : 0.0},
                      {"rays_per_s",
                       r.render_s > 0 ? (rc.primary_rays + rc.shadow_rays + rc.ambient_rays) / r.render_s : 0.0}};
-  write_file_atomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
+}
+
+void write_stats_json(const std::string& path, const RunReport& r, const Scene& scene, const RenderResult& result) {
+  write_file_atomically(path, stats_json_text(r, scene, result));
 }
 
 void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, const RenderResult& result) {
@@ -205,4 +208,4 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
   out.flags(old_flags);
 }
 
-}  // namespace ct::cli
+}  // namespace ct::api
