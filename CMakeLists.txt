@@ -14,6 +14,9 @@ option(CONETRACE_TESTS "Build the test suite (GoogleTest, CLI tests, fuzz target
 option(CONETRACE_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The libFuzzer targets need clang: tools/test builds them in build-fuzz/ beside the g++ build.
 option(CONETRACE_FUZZ "Build the libFuzzer targets and their short runs (clang only: tests/fuzz)" OFF)
+# The Python package's extension (tools/python): pyproject.toml turns it on, with position-
+# independent code for every library, in its own build directory (build/python).
+option(CONETRACE_PYTHON "Build the Python extension conetrace._conetrace (nanobind)" OFF)
 
 # Kernels rely on IEEE semantics (no -ffast-math): the extremes tests would catch it.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
@@ -64,6 +67,9 @@ add_subdirectory(core)
 add_subdirectory(accel)
 add_subdirectory(shading)
 add_subdirectory(tools)
+if(CONETRACE_PYTHON)
+  add_subdirectory(tools/python)
+endif()
 if(CONETRACE_TESTS)
   enable_testing()
   include(GoogleTest)

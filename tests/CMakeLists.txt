@@ -14,6 +14,10 @@ add_test(NAME cli
   COMMAND python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli --conetrace $<TARGET_FILE:conetrace>)
 set_tests_properties(cli PROPERTIES TIMEOUT 1800)
 
+# The Python package against the binary (tests/python/run: in .venv/, skipped under --sanitize).
+add_test(NAME python COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run --conetrace $<TARGET_FILE:conetrace>)
+set_tests_properties(python PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # The fuzz targets' seeds and regressions, replayed without libFuzzer (tests/fuzz).
 add_subdirectory(fuzz)
 

@@ -14,13 +14,16 @@ BUILD_PACKAGES=(
   libembree-dev libopenimageio-dev libopenexr-dev libopencolorio-dev libcgal-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev
 )
+# What the Python package needs besides (tools/demo and tools/test install it into .venv/):
+# the venv module with pip, and Python's headers for its extension.
+PYTHON_PACKAGES=(python3 python3-venv python3-dev)
 # What the tests and benchmarks add (tools/test only): GoogleTest, Google Benchmark, Python
 # for the CLI tests, clang's libFuzzer for the short fuzzing runs, mount(8) for the output
 # tests that fill a small tmpfs (a minimal Debian root lacks it), clang-format for the
 # format check (tools/format --check), oiiotool (openimageio-tools, with Qt 5) as the deep
 # output tests' independent reader and flattener.
 TEST_PACKAGES=(
-  libgtest-dev libbenchmark-dev python3 python3-pip python3-venv clang libclang-rt-14-dev mount
+  libgtest-dev libbenchmark-dev python3 python3-pip python3-venv python3-dev clang libclang-rt-14-dev mount
   clang-format openimageio-tools
 )
 
@@ -50,6 +53,30 @@ install_python_test_packages() {
     python3 -m pip install -q pytest jsonschema 2>/dev/null ||
       python3 -m pip install -q --break-system-packages pytest jsonschema
   fi
+}
+
+# install_python_package [PIP_PACKAGE...]: the conetrace package (pyproject.toml,
+# tools/python/) into the project's virtual environment .venv/, with the given packages
+# beside it (tools/test: pytest). Its build tools come from PyPI into the venv once; the
+# package builds without pip's build isolation, so that scikit-build-core's build directory
+# (build/python/: the libraries and the extension only) stays valid between installs and a
+# reinstall rebuilds what changed, through ccache where it is installed.
+install_python_package() {
+  local venv="$ROOT/.venv"
+  if [ ! -x "$venv/bin/python" ]; then
+    say "creating the virtual environment $venv"
+    python3 -m venv "$venv"
+  fi
+  local wanted=("scikit-build-core>=0.10" "nanobind>=2.0" numpy "$@")
+  if ! "$venv/bin/python" -c "import scikit_build_core, nanobind, numpy${1:+, $1}" 2>/dev/null; then
+    say "installing scikit-build-core, nanobind, numpy${1:+ and $*} into .venv (pip)"
+    "$venv/bin/pip" install -q "${wanted[@]}"
+  fi
+  say "installing the conetrace package into .venv (build/python)"
+  local launcher="${CMAKE_CXX_COMPILER_LAUNCHER:-}"
+  if [ -z "$launcher" ] && command -v ccache >/dev/null; then launcher=ccache; fi
+  CMAKE_CXX_COMPILER_LAUNCHER="$launcher" CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" \
+    "$venv/bin/pip" install -q --no-build-isolation "$ROOT"
 }
 
 # configure_and_build [TARGET...]: configures $BUILD_DIR and builds the targets (all if none).

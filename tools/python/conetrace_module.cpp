@@ -1,0 +1,319 @@
+// The Python extension conetrace._conetrace: the nanobind gateway (the only file that
+// includes nanobind). It exposes the shared option table, scenes loaded from a file or a
+// text, renders into NumPy arrays with the stats JSON, and the image writers; the package's
+// Python code (tools/python/conetrace/) turns the table into keywords.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/shared_ptr.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/vector.h>
+
+#include <memory>
+#include <mutex>
+
+#include "core/image_io/image_io.h"
+#include "core/scene.h"
+#include "core/source_loc.h"
+#include "core/util/resource_limits.h"
+#include "core/util/stats.h"
+#include "shading/color.h"
+#include "shading/integrator.h"
+#include "tools/render_api/render_job.h"
+#include "tools/render_api/render_settings.h"
+#include "tools/render_api/stats_report.h"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace ct::py {
+
+namespace {
+
+// A loaded scene, with what its loading was told (its name for the stats, its memory limit
+// for the renders) and how long it took.
+struct LoadedScene {
+  LoadedScene() = default;
+  LoadedScene(const LoadedScene&) = delete;
+  LoadedScene& operator=(const LoadedScene&) = delete;
+
+  Scene scene;
+  std::string name;
+  uint64_t max_memory = 0;
+  double load_s = 0;
+};
+
+// One render's film, counters and stats JSON, shared with the arrays that view the film.
+struct Rendered {
+  Rendered(RenderResult r, std::string stats) : result(std::move(r)), stats_json(std::move(stats)) {}
+  Rendered(const Rendered&) = delete;  // the film is large: shared, never copied
+  Rendered& operator=(const Rendered&) = delete;
+
+  RenderResult result;
+  std::string stats_json;
+};
+
+// The load options from the keywords of load(): every table entry whose scope is `load`.
+SceneLoadOptions load_options(const nb::dict& options, const std::map<std::string, std::string>& defines,
+                              uint64_t* max_memory);
+
+api::OptionValue option_value(const api::OptionSpec& spec, nb::handle v) {
+  const bool is_bool = PyBool_Check(v.ptr()), is_int = PyLong_Check(v.ptr()) && !is_bool;
+  switch (spec.type) {
+    case api::OptionType::flag:
+      if (is_bool) return v.ptr() == Py_True;
+      break;
+    case api::OptionType::integer:
+      if (is_int) return nb::cast<long long>(v);
+      break;
+    case api::OptionType::real:
+      if (is_int || PyFloat_Check(v.ptr())) return nb::cast<double>(v);
+      break;
+    case api::OptionType::choice:
+    case api::OptionType::text:
+      if (nb::isinstance<nb::str>(v)) return nb::cast<std::string>(v);
+      break;
+    case api::OptionType::text_list: return nb::cast<std::vector<std::string>>(v);
+  }
+  static const char* kExpected[] = {"a bool", "an int", "a number", "a str", "a str", "a list of str"};
+  throw nb::type_error((spec.name + ": expected " + kExpected[static_cast<int>(spec.type)] + ", got " +
+                        nb::cast<std::string>(nb::str(v.type().attr("__name__"))))
+                           .c_str());
+}
+
+// Sets the settings from keywords, each of which must name a table entry of `scope`.
+void apply_options(api::RenderSettings& s, const nb::dict& options, api::OptionScope scope) {
+  for (auto [key, value] : options) {
+    const std::string name = nb::cast<std::string>(key);
+    const api::OptionSpec* spec = api::find_option(name);
+    if (!spec || spec->scope != scope) throw nb::type_error(("unexpected keyword argument '" + name + "'").c_str());
+    api::set_option(s, *spec, option_value(*spec, value), name);
+  }
+}
+
+SceneLoadOptions load_options(const nb::dict& options, const std::map<std::string, std::string>& defines,
+                              uint64_t* max_memory) {
+  api::RenderSettings s;
+  apply_options(s, options, api::OptionScope::load);
+  *max_memory = api::max_memory_bytes(s.max_memory);
+  SceneLoadOptions lo = api::load_options(s, *max_memory);
+  lo.defines = defines;
+  return lo;
+}
+
+std::unique_ptr<LoadedScene> load_file(const std::string& path, const std::map<std::string, std::string>& defines,
+                                       const nb::dict& options) {
+  auto loaded = std::make_unique<LoadedScene>();
+  const SceneLoadOptions lo = load_options(options, defines, &loaded->max_memory);
+  Stopwatch clock;
+  loaded->scene = load_scene(path, lo);
+  loaded->load_s = clock.seconds();
+  loaded->name = path;
+  return loaded;
+}
+
+std::unique_ptr<LoadedScene> load_text(const std::string& text, const std::string& name,
+                                       const std::map<std::string, std::string>& defines, const nb::dict& options) {
+  auto loaded = std::make_unique<LoadedScene>();
+  const SceneLoadOptions lo = load_options(options, defines, &loaded->max_memory);
+  Stopwatch clock;
+  loaded->scene = load_scene_text(text, name, lo);
+  loaded->load_s = clock.seconds();
+  loaded->name = name;
+  return loaded;
+}
+
+// Renders with the GIL released: other Python threads run meanwhile.
+std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
+  api::RenderSettings s;
+  apply_options(s, options, api::OptionScope::render);
+  api::resolve(s);
+  RenderOptions& o = s.options;
+  if (!s.res.empty()) api::parse_resolution(s.res, &o.width, &o.height);
+  api::check_mode_options(s);
+  std::shared_ptr<Rendered> out;
+  {
+    nb::gil_scoped_release release;
+    const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
+    const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, o);
+    RenderResult result = o.warnock ? render_warnock(setup, nullptr) : render_pixels(setup, nullptr);
+    api::RunReport report;
+    report.scene_path = loaded.name;
+    report.options = o;
+    report.accel_requested = s.accel;
+    report.ray_precision = s.ray_precision;
+    report.accel = prepared.accel.get();
+    report.load_s = loaded.load_s;
+    report.build_s = prepared.build_s;
+    report.render_s = result.render_s;
+    report.peak_rss_mib = peak_rss_mib();
+    std::string stats = api::stats_json_text(report, loaded.scene, result);
+    out = std::make_shared<Rendered>(std::move(result), std::move(stats));
+  }
+  return out;
+}
+
+// The film as a (height, width, channels) float32 array that keeps the render alive.
+nb::ndarray<nb::numpy, const float, nb::ndim<3>> pixels(const std::shared_ptr<Rendered>& r) {
+  const Film& film = r->result.film;
+  auto* keep = new std::shared_ptr<Rendered>(r);
+  nb::capsule owner(keep, [](void* p) noexcept { delete static_cast<std::shared_ptr<Rendered>*>(p); });
+  const size_t shape[3] = {static_cast<size_t>(film.height()), static_cast<size_t>(film.width()),
+                           static_cast<size_t>(film.channels())};
+  return nb::ndarray<nb::numpy, const float, nb::ndim<3>>(film.data().data(), 3, shape, owner);
+}
+
+// PNG: through the OCIO config `config` (or $OCIO), opened once per config.
+void write_png(const Rendered& r, const std::string& path, const std::string& config) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<DisplayEncoder>> encoders;
+  const DisplayEncoder* display;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::unique_ptr<DisplayEncoder>& e = encoders[config];
+    if (!e) e = std::make_unique<DisplayEncoder>(config);
+    display = e.get();
+  }
+  const Film& film = r.result.film;
+  nb::gil_scoped_release release;
+  write_png_rgb8(path, film.width(), film.height(), display->encode(film));
+}
+
+// An image file's channels (EXR or PNG, through core/image_io): their names and a
+// (height, width, channels) float32 array.
+nb::tuple read_image_file(const std::string& path) {
+  ImageData image;
+  {
+    nb::gil_scoped_release release;
+    image = read_image(path, default_memory_limit());
+  }
+  auto* keep = new std::vector<float>(std::move(image.pixels));
+  nb::capsule owner(keep, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
+  const size_t shape[3] = {static_cast<size_t>(image.height), static_cast<size_t>(image.width),
+                           image.channel_names.size()};
+  return nb::make_tuple(image.channel_names,
+                        nb::ndarray<nb::numpy, float, nb::ndim<3>>(keep->data(), 3, shape, owner));
+}
+
+nb::object value_object(const api::OptionValue& v) {
+  return std::visit([](const auto& x) -> nb::object { return nb::cast(x); }, v);
+}
+
+// The table as Python sees it: one dict per entry.
+nb::list option_table() {
+  static const char* kScopes[] = {"render", "load", "cli"};
+  static const char* kTypes[] = {"flag", "int", "float", "choice", "str", "list"};
+  nb::list table;
+  for (const api::OptionSpec& o : api::render_option_table()) {
+    nb::dict d;
+    d["name"] = o.name;
+    d["flag"] = o.long_flag();
+    d["group"] = o.group;
+    d["scope"] = kScopes[static_cast<int>(o.scope)];
+    d["type"] = kTypes[static_cast<int>(o.type)];
+    d["default"] = value_object(o.default_value());
+    d["help"] = o.help;
+    d["choices"] = o.choices;
+    if (o.type == api::OptionType::integer) {
+      d["min"] = static_cast<long long>(o.min);
+      d["max"] = static_cast<long long>(o.max);
+    } else if (o.type == api::OptionType::real) {
+      d["min"] = o.min;
+      d["max"] = o.max;
+    }
+    table.append(d);
+  }
+  return table;
+}
+
+nb::dict camera_dict(const LoadedScene& s) {
+  const CameraSpec& c = s.scene.camera;
+  nb::dict d;
+  d["from"] = std::vector<double>{c.from.x, c.from.y, c.from.z};
+  d["at"] = std::vector<double>{c.at.x, c.at.y, c.at.z};
+  d["up"] = std::vector<double>{c.up.x, c.up.y, c.up.z};
+  d["fov_deg"] = c.fov_deg;
+  d["resolution"] = std::vector<int>{c.width, c.height};
+  return d;
+}
+
+Vec3 vec3(nb::handle v, const char* what) {
+  const std::vector<double> x = nb::cast<std::vector<double>>(v);
+  if (x.size() != 3) throw nb::value_error((std::string("camera ") + what + ": expected 3 numbers").c_str());
+  return {x[0], x[1], x[2]};
+}
+
+// Changes the camera: any of from, at, up, fov_deg, resolution; the rest stays.
+void set_camera(LoadedScene& s, const nb::dict& d) {
+  CameraSpec& c = s.scene.camera;
+  for (auto [key, value] : d) {
+    const std::string k = nb::cast<std::string>(key);
+    if (k == "from") {
+      c.from = vec3(value, "from");
+    } else if (k == "at") {
+      c.at = vec3(value, "at");
+    } else if (k == "up") {
+      c.up = vec3(value, "up");
+    } else if (k == "fov_deg") {
+      const double f = nb::cast<double>(value);
+      if (!(f > 0 && f < 180)) throw nb::value_error("camera fov_deg: expected (0, 180)");
+      c.fov_deg = f;
+    } else if (k == "resolution") {
+      const std::vector<int> r = nb::cast<std::vector<int>>(value);
+      if (r.size() != 2 || r[0] < 1 || r[1] < 1 || r[0] > kMaxImageSide || r[1] > kMaxImageSide)
+        throw nb::value_error(
+            ("camera resolution: expected [width, height], each 1.." + std::to_string(kMaxImageSide)).c_str());
+      c.width = r[0];
+      c.height = r[1];
+    } else {
+      throw nb::key_error(("camera has no '" + k + "' (from, at, up, fov_deg, resolution)").c_str());
+    }
+  }
+}
+
+}  // namespace
+
+}  // namespace ct::py
+
+NB_MODULE(_conetrace, m) {
+  using namespace ct::py;
+  m.doc() = "conetrace's C++ core: scenes, renders, images (use the conetrace package, not this module)";
+  nb::exception<ct::SceneError>(m, "SceneError", PyExc_ValueError);
+  nb::exception<ct::api::UsageError>(m, "UsageError", PyExc_ValueError);
+
+  nb::class_<LoadedScene>(m, "LoadedScene")
+      .def_prop_ro("name", [](const LoadedScene& s) { return s.name; })
+      .def_prop_ro("load_s", [](const LoadedScene& s) { return s.load_s; })
+      .def_prop_ro("warnings", [](const LoadedScene& s) { return s.scene.warnings; })
+      .def_prop_ro(
+          "counts",
+          [](const LoadedScene& s) {
+    return std::map<std::string, size_t>{{"spheres", s.scene.spheres.size()},
+                                         {"polygons", s.scene.polygons.size()},
+                                         {"planes", s.scene.planes.size()},
+                                         {"lights", s.scene.lights.size()}};
+          })
+      .def("camera", &camera_dict)
+      .def("set_camera", &set_camera, "changes"_a);
+
+  nb::class_<Rendered>(m, "Rendered")
+      .def_prop_ro("width", [](const Rendered& r) { return r.result.film.width(); })
+      .def_prop_ro("height", [](const Rendered& r) { return r.result.film.height(); })
+      .def_prop_ro("channels", [](const Rendered& r) { return r.result.film.channel_names(); })
+      .def_prop_ro("stats_json", [](const Rendered& r) { return r.stats_json; })
+      .def(
+          "write_exr",
+          [](const Rendered& r, const std::string& path) {
+    nb::gil_scoped_release release;
+    ct::write_exr(path, r.result.film);
+          })
+      .def("write_png", &write_png, "path"_a, "config"_a);
+
+  m.def("option_table", &option_table);
+  m.def("load_file", &load_file, "path"_a, "defines"_a, "options"_a);
+  m.def("load_text", &load_text, "text"_a, "name"_a, "defines"_a, "options"_a);
+  m.def("render", &render, "scene"_a, "options"_a);
+  m.def("pixels", &pixels, "rendered"_a);
+  m.def("read_image", &read_image_file, "path"_a);
+}
