@@ -44,6 +44,8 @@ STEPS = [
     # Its two references (1,024 spp x 16 rays per dull reflection) take most of its time;
     # cached like the shadows' references.
     ("secondary", ["secondary.py", "--res", "512", "--repeat", "3"]),
+    # Needs the Python package in .venv/ (tools/test installs it); the script runs under it.
+    ("python_overhead", ["python_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
 ]
 
 

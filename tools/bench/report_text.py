@@ -177,8 +177,12 @@ def targets(results):
         out.append(("#4", "Warnock ≥ 10x fewer tests than brute force per pixel on six_spheres, growing with "
                     "resolution", ", ".join(f"{r['brute / warnock']:.1f}x ({r['res']}²)" for r in six),
                     met(min(ratios) >= 10 and growing), None))
+    py = python_overhead_target(results)
+    if py:
+        out.append(("#17", "the package's small jobs ≥ 20x the CLI's rate, overhead < 5 ms per job", py[1], met(py[0]),
+                    "python_overhead"))
     lines = ["## Targets at a glance", "",
-             "Each target of issues 2 to 4, with this run's figure (computed from the tables below). \"Load\" is "
+             "Each target of the issues measured here, with this run's figure (computed from the tables below). \"Load\" is "
              "the 1-minute load average before and after the step of a timed figure.", "",
              "| issue | target | measured | met? | load |", "|---|---|---|---|---|"]
     for issue, target, measured, verdict, step in out:
@@ -497,6 +501,36 @@ section, against ray mode at many rays.
 {tables_md(results, "secondary", ["figure3_error", "glass_error", "secondary_counts"], counts_intro)}{after}"""
 
 
+PYTHON_WAY = "Python: render (scene loaded once)"
+
+
+def python_overhead_target(results):
+    """(met, figure) of issue 17's target, from the package's way of running many small jobs."""
+    r = rows(table(results, "python_overhead", "python_overhead"), way=PYTHON_WAY)
+    if not r:
+        return None
+    r = r[0]
+    return (r["x CLI"] >= 20 and r["overhead ms/job"] < 5,
+            f"{r['x CLI']:.0f}x the CLI's jobs per second, {r['overhead ms/job']:.2f} ms overhead per job")
+
+
+def python_overhead(results):
+    after = ""
+    target = python_overhead_target(results)
+    if target:
+        after = (f"\n**Target** (at least 20 times the CLI's jobs per second, under 5 ms of overhead per job "
+                 f"beyond its render time; \"{PYTHON_WAY}\"): {met(target[0])}. {target[1]}.\n")
+    return f"""## The Python package's overhead per job (issue 17)
+
+Small jobs, six_spheres at 64x64, one after the other: as CLI processes (`conetrace render
+... -o JOB.exr --stats JOB.json -q`, each paying the process start and the libraries' load)
+and in one Python process through the package (`conetrace.load`, `Scene.render`,
+`Image.write`). "render ms/job" is the stats' `time.render_s`; "overhead ms/job" the wall
+time per job less it.
+
+{tables_md(results, "python_overhead", ["python_overhead"])}{after}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -539,5 +573,5 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), shadows(results), secondary(results), MEASURED_ONCE]
+             warnock(results), shadows(results), secondary(results), python_overhead(results), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
