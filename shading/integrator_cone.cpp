@@ -160,18 +160,14 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, cons
 
 Vec3 ConeRenderer::secondary(const ConeHit& h, const Material& m, const Vec3& toward, double rate,
                              const PathState& path, RenderScratch& s, RenderCounters& counters) const {
-  if (!(m.reflect > 0) && m.opaque()) return {};
-  const uint32_t material = scene_.material_of(h.prim);
-  const SurfaceSplit split = split_at_surface(m, material, std::fabs(dot(h.normal, toward)), path.medium);
-  const double reflected = secondary_path(split.reflect, o_, path.depth, path.weight, kReflectionLimits, counters);
-  const double refracted = secondary_path(split.transmit, o_, path.depth, path.weight, kRefractionLimits, counters);
-  if (!(reflected > 0) && !(refracted > 0)) return {};
-  if (split.total_internal) ++counters.total_internal_reflections;
-  if (s.secondary_left < (reflected > 0) + (refracted > 0)) {
+  const SecondaryPaths p = secondary_paths(m, scene_.material_of(h.prim), std::fabs(dot(h.normal, toward)), path, o_,
+                                           counters);
+  if (p.count() == 0) return {};
+  if (s.secondary_left < p.count()) {
     ++counters.secondary_over_budget;
     return {};
   }
-  s.secondary_left -= (reflected > 0) + (refracted > 0);
+  s.secondary_left -= p.count();
   // A sphere's curvature bends the cone (convex seen from outside, concave from inside);
   // planes and polygons are flat.
   const Vec3 dir = -toward;
@@ -180,16 +176,16 @@ Vec3 ConeRenderer::secondary(const ConeHit& h, const Material& m, const Vec3& to
                                : 0.0;
   const Beam in{h.point, dir, h.footprint, rate};
   Vec3 out;
-  if (reflected > 0) {
+  if (p.reflected > 0) {
     const Beam b = reflect_beam(in, h.normal, curvature, m.reflect_spread);
-    out += follow_beam(b, ConeKind::reflection, h, {path.depth + 1, reflected, path.medium}, s, counters) *
-           split.reflect;
+    out += follow_beam(b, ConeKind::reflection, h, {path.depth + 1, p.reflected, path.medium}, s, counters) *
+           p.split.reflect;
   }
-  if (refracted > 0) {
-    if (const std::optional<Beam> b = refract_beam(in, h.normal, curvature, split.n_in, split.n_out,
+  if (p.refracted > 0) {
+    if (const std::optional<Beam> b = refract_beam(in, h.normal, curvature, p.split.n_in, p.split.n_out,
                                                    m.transmit_spread))
-      out += follow_beam(*b, ConeKind::refraction, h, {path.depth + 1, refracted, split.beyond}, s, counters) *
-             split.transmit;
+      out += follow_beam(*b, ConeKind::refraction, h, {path.depth + 1, p.refracted, p.split.beyond}, s, counters) *
+             p.split.transmit;
   }
   return out;
 }

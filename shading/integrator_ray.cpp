@@ -103,23 +103,19 @@ class RayRenderer final : public PixelRenderer {
   // shadow and ambient rays of a whole hit.
   Vec3 secondary(const RayHit& hit, const Material& m, const Vec3& dir, const PathState& path,
                  RenderCounters& counters) const {
-    if (!(m.reflect > 0) && m.opaque()) return {};
-    const uint32_t material = scene_.material_of(hit.prim);
-    const SurfaceSplit split = split_at_surface(m, material, std::fabs(dot(hit.normal, dir)), path.medium);
-    const double reflected = secondary_path(split.reflect, o_, path.depth, path.weight, kReflectionLimits, counters);
-    const double refracted = secondary_path(split.transmit, o_, path.depth, path.weight, kRefractionLimits, counters);
-    if (!(reflected > 0) && !(refracted > 0)) return {};
-    if (split.total_internal) ++counters.total_internal_reflections;
+    const SecondaryPaths p = secondary_paths(m, scene_.material_of(hit.prim), std::fabs(dot(hit.normal, dir)), path,
+                                             o_, counters);
+    if (p.count() == 0) return {};
     const Vec3 n = dot(hit.normal, dir) < 0 ? hit.normal : -hit.normal;
     Vec3 out;
-    if (reflected > 0)
-      out += follow(hit, normalize(reflect_dir(dir, n)), m.reflect_spread, {path.depth + 1, reflected, path.medium},
+    if (p.reflected > 0)
+      out += follow(hit, normalize(reflect_dir(dir, n)), m.reflect_spread, {path.depth + 1, p.reflected, path.medium},
                     counters) *
-             split.reflect;
-    if (refracted > 0) {
-      if (const std::optional<Beam> b = refract_beam({hit.point, dir, 0, 0}, n, 0, split.n_in, split.n_out))
-        out += follow(hit, b->dir, m.transmit_spread, {path.depth + 1, refracted, split.beyond}, counters) *
-               split.transmit;
+             p.split.reflect;
+    if (p.refracted > 0) {
+      if (const std::optional<Beam> b = refract_beam({hit.point, dir, 0, 0}, n, 0, p.split.n_in, p.split.n_out))
+        out += follow(hit, b->dir, m.transmit_spread, {path.depth + 1, p.refracted, p.split.beyond}, counters) *
+               p.split.transmit;
     }
     return out;
   }

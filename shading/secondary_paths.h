@@ -99,6 +99,27 @@ inline double secondary_path(double share, const RenderOptions& o, int depth, do
   return path;
 }
 
+// What a hit sends on, as both modes decide it: the surface's split and the path's weight
+// past each part (0 where it is not followed; the limits that stop it counted, and total
+// internal reflection where something is followed).
+struct SecondaryPaths {
+  SurfaceSplit split;
+  double reflected = 0, refracted = 0;
+  int count() const { return (reflected > 0) + (refracted > 0); }
+};
+
+// `material`: the hit's material index; `cos_in`: |cos| of the incidence angle.
+inline SecondaryPaths secondary_paths(const Material& m, uint32_t material, double cos_in, const PathState& path,
+                                      const RenderOptions& o, RenderCounters& counters) {
+  SecondaryPaths p;
+  if (!(m.reflect > 0) && m.opaque()) return p;
+  p.split = split_at_surface(m, material, cos_in, path.medium);
+  p.reflected = secondary_path(p.split.reflect, o, path.depth, path.weight, kReflectionLimits, counters);
+  p.refracted = secondary_path(p.split.transmit, o, path.depth, path.weight, kRefractionLimits, counters);
+  if (p.count() > 0 && p.split.total_internal) ++counters.total_internal_reflections;
+  return p;
+}
+
 // A sphere's curvature as the beam along `dir` meets it at `point`: convex (positive) from
 // outside, concave from inside.
 inline double sphere_curvature(const Sphere& s, const Vec3& point, const Vec3& dir) {

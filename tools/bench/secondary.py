@@ -21,12 +21,11 @@ absolute error); references cached in out/bench/shadow_refs/ by scene, binary an
                                      [--scenes figure3,glass] [--json FILE]
 """
 import argparse
-import math
 import tempfile
 from pathlib import Path
 
 from benchlib import ROOT, Table, add_json_option, emit, machine
-from shadows import errors, loglog, reference, render_s, rgb_mean, timed_renders
+from shadows import equal_error_of, errors, reference, render_s, rgb_mean, timed_renders
 
 SCENES = {"figure3": ROOT / "scenes" / "figure3.json", "glass": ROOT / "scenes" / "glass.json"}
 PLAIN = "[0.75,0.75,0.75]"
@@ -70,24 +69,10 @@ def scene_tables(a, name, d):
 
 
 def equal_error(t):
-    """Cone mode's error and time, the spp at which ray mode's error falls to it and ray
-    mode's time there (log-log between the bracketing rows; None outside them), and ray
-    mode's error and time at 64 spp."""
+    """Cone mode's error and time against ray mode's rows (shadows.equal_error_of)."""
     rs = [dict(zip(t.names, r)) for r in t.rows]
     cone = next(r for r in rs if r["mode"] == "cone" and r["bounces"] != 0)
-    ray = sorted((r for r in rs if r["mode"] == "ray"), key=lambda r: r["spp"])
-    out = {"cone_err": cone["rel RMSE"], "cone_s": cone["render s"], "spp": None, "ray_s": None,
-           "below_all": bool(ray) and ray[0]["rel RMSE"] <= cone["rel RMSE"]}
-    for r0, r1 in zip(ray, ray[1:]):
-        if r0["rel RMSE"] > cone["rel RMSE"] >= r1["rel RMSE"]:
-            spp = loglog(r0["spp"], r0["rel RMSE"], r1["spp"], r1["rel RMSE"], cone["rel RMSE"])
-            f = math.log(spp / r0["spp"]) / math.log(r1["spp"] / r0["spp"])
-            out["spp"], out["ray_s"] = spp, r0["render s"] * (r1["render s"] / r0["render s"]) ** f
-            break
-    at64 = next((r for r in ray if r["spp"] == 64), None)
-    if at64:
-        out["ray64_err"], out["ray64_s"] = at64["rel RMSE"], at64["render s"]
-    return out
+    return equal_error_of(cone, [r for r in rs if r["mode"] == "ray"])
 
 
 def target_line(name, e):

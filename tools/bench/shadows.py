@@ -192,7 +192,13 @@ def equal_error(t):
     and ray mode's error and time at 64 spp."""
     rs = [dict(zip(t.names, r)) for r in t.rows]
     cone = next(r for r in rs if r["mode"] == "cone" and r["shadows"] == "cone")
-    ray = sorted((r for r in rs if r["mode"] == "ray" and r["shadow rays"] == 1), key=lambda r: r["spp"])
+    return equal_error_of(cone, [r for r in rs if r["mode"] == "ray" and r["shadow rays"] == 1])
+
+
+def equal_error_of(cone, rays):
+    """equal_error's figures for one cone-mode row against ray-mode rows (columns "spp",
+    "render s" and "rel RMSE"); secondary.py's tables too."""
+    ray = sorted(rays, key=lambda r: r["spp"])
     out = {"cone_err": cone["rel RMSE"], "cone_s": cone["render s"], "spp": None, "ray_s": None,
            "below_all": bool(ray) and ray[0]["rel RMSE"] <= cone["rel RMSE"]}
     for r0, r1 in zip(ray, ray[1:]):
