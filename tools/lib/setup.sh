@@ -55,6 +55,19 @@ install_python_test_packages() {
   fi
 }
 
+# The module a pip package is imported as (to see whether it is installed).
+python_module_of() {
+  case "$1" in
+    pyyaml) echo yaml ;;
+    "dask[distributed]") echo distributed ;;
+    *) echo "${1%%[<>=\[]*}" ;;
+  esac
+}
+
+# What tools/test installs into .venv/ beside the package: pytest, and what conetrace.sweep
+# uses (YAML specs, progress bars, the Dask backend, export to CSV and Parquet, plots).
+VENV_TEST_PACKAGES=(pytest pyyaml tqdm "dask[distributed]" pandas pyarrow matplotlib)
+
 # install_python_package [PIP_PACKAGE...]: the conetrace package (pyproject.toml,
 # tools/python/) into the project's virtual environment .venv/, with the given packages
 # beside it (tools/test: pytest). Its build tools come from PyPI into the venv once; the
@@ -68,7 +81,9 @@ install_python_package() {
     python3 -m venv "$venv"
   fi
   local wanted=("scikit-build-core>=0.10" "nanobind>=2.0" numpy "$@")
-  if ! "$venv/bin/python" -c "import scikit_build_core, nanobind, numpy${1:+, $1}" 2>/dev/null; then
+  local modules="scikit_build_core, nanobind, numpy" p
+  for p in "$@"; do modules+=", $(python_module_of "$p")"; done
+  if ! "$venv/bin/python" -c "import $modules" 2>/dev/null; then
     say "installing scikit-build-core, nanobind, numpy${1:+ and $*} into .venv (pip)"
     "$venv/bin/pip" install -q "${wanted[@]}"
   fi

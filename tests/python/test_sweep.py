@@ -1,0 +1,324 @@
+"""conetrace.sweep: specs checked before any job runs (errors at the spec's line), one row
+per job whatever is killed (the driver, a worker) or runs at once (two drivers, a locked
+database), failed and timed-out jobs recorded while the rest finish, the same table from
+the local backend and a two-worker Dask LocalCluster, export and plot. Renders are 16x16
+or 32x32 of six_spheres, so that the whole file takes seconds; no assertion times."""
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from conetrace.sweep import SpecError, driver
+from conetrace.sweep.__main__ import main
+from conetrace.sweep.local_backend import LocalBackend
+
+ROOT = Path(__file__).resolve().parents[2]
+SIX = ROOT / "scenes" / "six_spheres.json"
+WAIT_S = 240  # a generous bound for a subprocess on a loaded machine: never a measured time
+
+
+def write_spec(folder, text):
+    (folder / "six_spheres.json").write_text(SIX.read_text())
+    spec = folder / "spec.yaml"
+    spec.write_text(text)
+    return spec
+
+
+SMALL = """\
+scenes: [six_spheres.json]
+options: {res: 16x16, accel: brute}
+axes:
+  footprint: [paper, equal-area, half-pixel]
+  coverage: [exact, approx]
+"""
+
+
+def rows(db):
+    with sqlite3.connect(db) as c:
+        c.row_factory = sqlite3.Row
+        return [dict(r) for r in c.execute("SELECT * FROM jobs")]
+
+
+def run_local(spec, jobs=2, **kw):
+    backend = LocalBackend(jobs=jobs)
+    try:
+        return driver.run(str(spec), backend, show_progress=False, out=open(os.devnull, "w"), **kw)
+    finally:
+        backend.close()
+
+
+def sweep(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "conetrace.sweep", *map(str, args)], capture_output=True,
+                          text=True, timeout=WAIT_S, **kw)
+
+
+def start_sweep(*args):
+    return subprocess.Popen([sys.executable, "-m", "conetrace.sweep", *map(str, args), "--no-progress"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def wait_for_rows(db, n, proc):
+    deadline = time.monotonic() + WAIT_S
+    while time.monotonic() < deadline:
+        if os.path.exists(db):
+            try:
+                if len(rows(db)) >= n:
+                    return
+            except sqlite3.OperationalError:
+                pass
+        assert proc.poll() is None, proc.stderr.read()
+        time.sleep(0.02)
+    pytest.fail(f"{db}: fewer than {n} rows after {WAIT_S} s")
+
+
+def assert_every_job_once(spec, db):
+    _, jobs, _ = driver.plan(str(spec))
+    keys = [r["key"] for r in rows(db)]
+    assert len(keys) == len(set(keys))
+    assert sorted(keys) == sorted(j.key for j in jobs)
+
+
+# --- specs ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text,where,message", [
+    ("scenes: [six_spheres.json]\naxes:\n  footprnt: [paper]\n", "3:3", "did you mean 'footprint'"),
+    ("scenes: [six_spheres.json]\naxes:\n  footprint: [paper, wide]\n", "3:22", "footprint takes one of"),
+    ("scenes: [six_spheres.json]\naxes:\n  spp: [1, 0]\n", "3:12", "spp must be in [1, 65536]"),
+    ("scenes: [six_spheres.json]\naxes:\n  warnock: [true, 1]\n", "3:19", "warnock is a flag"),
+    ("scenes: [six_spheres.json]\noptions:\n  res: big\n", "3:8", "res takes WIDTHxHEIGHT"),
+    ("scenes: [six_spheres.json, nowhere.json]\n", "1:28", "no scene file nowhere.json"),
+    ("scenes: [six_spheres.json]\naxes:\n  D.resolutoin: [[8, 8]]\n", "3:3", "declares no param 'resolutoin'"),
+    ("scenes: [six_spheres.json]\naxes:\n  output: [a.exr]\n", "3:3", "an option of the CLI only"),
+    ("scenes: [six_spheres.json]\nrepeat: 2\n", "2:1", "did you mean 'repeats'"),
+    ("scenes: [six_spheres.json]\naxes:\n  spp: {from: 1, to: 8}\n", "3:8", "needs one of 'step'"),
+    ("scenes: [six_spheres.json]\naxes:\n  spp: [1, 2]\nimages: out/{scene}.png\n", "4:9",
+     "two jobs would write one image: the pattern needs {key} or {spp}"),
+    ('{"scenes": ["six_spheres.json"],\n "axes": {"mode": ["cone",\n  "rays"]}}\n', "3:3", "mode takes one of"),
+    ("scenes: [six_spheres.json\n", "2:1", ""),
+])
+def test_a_bad_spec_is_an_error_at_its_line(tmp_path, text, where, message):
+    spec = write_spec(tmp_path, text)
+    with pytest.raises(SpecError) as e:
+        driver.plan(str(spec))
+    assert str(e.value).startswith(f"{spec}:{where}: "), str(e.value)
+    assert message in str(e.value)
+
+
+def test_a_bad_spec_fails_before_any_job_runs(tmp_path):
+    spec = write_spec(tmp_path, SMALL + "  spp: [1, 2, -4]\n")
+    r = sweep("run", spec)
+    assert r.returncode == 2
+    assert f"{spec}:6:15: spp must be in" in r.stderr
+    assert not (tmp_path / "spec.sqlite").exists()
+
+
+def test_ranges_and_defaults_expand_to_distinct_jobs(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  warnock_min_block: {from: 1, to: 16, factor: 2}\n"
+                      "  hitlist: [8, 8, 16]\nrepeats: 2\n")
+    s, jobs, _ = driver.plan(str(spec))
+    assert dict(s.axes)["warnock_min_block"] == [1, 2, 4, 8, 16]
+    assert len(jobs) == 5 * 2 * 2  # hitlist 8 listed twice is one job
+    # Naming an option at its default is the same job as leaving it out.
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    plain = write_spec(tmp_path / "a", "scenes: [six_spheres.json]\n")
+    explicit = write_spec(tmp_path / "b", "scenes: [six_spheres.json]\noptions: {hitlist: 8, spp: 1}\n")
+    keys_plain = [j.key for j in driver.plan(str(plain))[1]]
+    assert keys_plain == [j.key for j in driver.plan(str(explicit))[1]]
+
+
+# --- running ---------------------------------------------------------------------------
+
+
+def test_a_sweep_records_every_job_and_a_rerun_skips_them(tmp_path):
+    spec = write_spec(tmp_path, SMALL + "reference: {mode: ray, spp: 4, footprint: paper, coverage: exact}\n"
+                      "images: img/{scene}_{footprint}_{coverage}_{repeat}.png\n")
+    s = run_local(spec)
+    assert (s["jobs"], s["done"], s["failed"], s["ran"]) == (6, 6, 0, 6)
+    got = rows(tmp_path / "spec.sqlite")
+    assert_every_job_once(spec, tmp_path / "spec.sqlite")
+    for r in got:
+        params = json.loads(r["params"])
+        counters = json.loads(r["counters"])
+        assert r["status"] == "done" and r["error"] is None
+        assert counters["cones"] == 256 == r["cones"] and r["hits"] == counters["hits"] > 0
+        assert 0 < r["rel_rmse"] < 1 and 0 < r["mean_abs_error"] < 1
+        assert Path(r["image"]).name == f"six_spheres_{params['footprint']}_{params['coverage']}_0.png"
+        assert Path(r["image"]).exists()
+        assert json.loads(r["stats"])["settings"]["footprint"] == params["footprint"]
+    assert len(list((tmp_path / "spec.refs").glob("*.npy"))) == 1  # one reference for all six
+    again = run_local(spec)
+    assert (again["done"], again["ran"]) == (6, 0)
+    assert len(rows(tmp_path / "spec.sqlite")) == 6
+
+
+def test_export_status_and_plot(tmp_path, capsys):
+    def sweep_here(*args):  # in this process: pandas and matplotlib imported once
+        code = main([str(a) for a in args])
+        out = capsys.readouterr()
+        return code, out.out, out.err
+
+    spec = write_spec(tmp_path, SMALL)
+    assert "6 pending" in sweep_here("status", spec)[1]
+    run_local(spec)
+    assert "6 jobs: 6 done, 0 failed, 0 pending" in sweep_here("status", spec)[1]
+    code, out, err = sweep_here("export", spec, "--csv", tmp_path / "t.csv", "--parquet", tmp_path / "t.parquet")
+    assert code == 0, err
+    import pandas as pd
+    for table in (pd.read_csv(tmp_path / "t.csv"), pd.read_parquet(tmp_path / "t.parquet")):
+        assert len(table) == 6
+        assert {"footprint", "coverage", "res", "counters.hits", "counters.by_kind.primary.cones",
+                "time.render_s", "settings.footprint"} <= set(table.columns)
+        assert (table["footprint"] == table["settings.footprint"]).all()
+    for ext in ("png", "svg"):
+        out = tmp_path / f"p.{ext}"
+        code, _, err = sweep_here("plot", spec, "--x", "footprint", "--y", "counters.coverage_evals", "--hue",
+                                  "coverage", "--logy", "-o", out)
+        assert code == 0, err
+        assert out.stat().st_size > 1000
+    with pytest.raises(SystemExit, match="did you mean 'footprint'"):
+        sweep_here("plot", spec, "--x", "footprnt", "--y", "hits", "-o", tmp_path / "q.png")
+
+
+def test_a_failing_job_is_recorded_and_the_rest_finish(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {mode: ray}\naxes:\n"
+                      "  D.resolution: [[16, 16], [0, 0], [8, 8]]\n  max_rays: [1, 4294967296]\n")
+    s = run_local(spec)
+    assert (s["jobs"], s["done"], s["failed"]) == (6, 2, 4)
+    by = {(tuple(json.loads(r["params"])["D.resolution"]), json.loads(r["params"])["max_rays"]): r
+          for r in rows(tmp_path / "spec.sqlite")}
+    assert "resolution width must be an integer" in by[(0, 0), 4294967296]["error"]
+    assert "over the limit of 1" in by[(16, 16), 1]["error"]
+    assert by[(16, 16), 4294967296]["status"] == by[(8, 8), 4294967296]["status"] == "done"
+    # Failed jobs are kept as they are unless asked for, then run again (and fail again).
+    assert run_local(spec)["ran"] == 0
+    assert run_local(spec, retry_failed=True)["ran"] == 4
+    assert len(rows(tmp_path / "spec.sqlite")) == 6
+
+
+def test_a_job_past_its_time_limit_fails_and_the_sweep_goes_on(tmp_path):
+    # 64x64 rays x 65536 samples: a minute or more anywhere; the limit stops it at 3 s.
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 64x64, mode: ray}\ntime_limit: 3\n"
+                      "axes:\n  spp: [1, 65536, 2]\n")
+    s = run_local(spec, jobs=1)
+    assert (s["done"], s["failed"]) == (2, 1)
+    failed = [r for r in rows(tmp_path / "spec.sqlite") if r["status"] == "failed"]
+    assert json.loads(failed[0]["params"])["spp"] == 65536
+    assert "past its time limit of 3 s" in failed[0]["error"]
+
+
+def worker_pids(pid):
+    """The sweep worker processes the driver `pid` started."""
+    found = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        try:
+            children = (task / "children").read_text().split()
+        except OSError:
+            continue
+        for child in children:
+            try:
+                if b"conetrace.sweep.worker" in Path(f"/proc/{child}/cmdline").read_bytes():
+                    found.append(int(child))
+            except OSError:
+                pass
+    return found
+
+
+MANY = """\
+scenes: [six_spheres.json]
+options: {res: 32x32, mode: ray}
+axes:
+  spp: {from: 1, to: 20, step: 1}
+  shadow_rays: [1, 2]
+"""
+
+
+def test_killing_the_driver_then_running_again_gives_every_job_once(tmp_path):
+    spec = write_spec(tmp_path, MANY)
+    db = tmp_path / "spec.sqlite"
+    p = start_sweep("run", spec, "--jobs", "1")
+    wait_for_rows(db, 3, p)
+    p.send_signal(signal.SIGKILL)
+    p.wait(timeout=WAIT_S)
+    assert len(rows(db)) < 40  # it was killed mid-sweep
+    r = sweep("run", spec, "--no-progress")
+    assert r.returncode == 0, r.stderr
+    assert_every_job_once(spec, db)
+    assert all(row["status"] == "done" for row in rows(db))
+
+
+def test_killing_a_worker_fails_its_job_alone(tmp_path):
+    spec = write_spec(tmp_path, MANY)
+    db = tmp_path / "spec.sqlite"
+    p = start_sweep("run", spec, "--jobs", "2")
+    wait_for_rows(db, 2, p)
+    pids = worker_pids(p.pid)
+    assert pids
+    os.kill(pids[0], signal.SIGKILL)
+    p.wait(timeout=WAIT_S)
+    assert_every_job_once(spec, db)
+    failed = [r for r in rows(db) if r["status"] == "failed"]
+    assert len(failed) <= 1  # the job it was running, if it was in one
+    for r in failed:
+        assert "died (killed by SIGKILL)" in r["error"]
+    assert p.returncode == (1 if failed else 0)
+    r = sweep("run", spec, "--retry-failed", "--no-progress")
+    assert r.returncode == 0, r.stderr
+    assert_every_job_once(spec, db)
+    assert all(row["status"] == "done" for row in rows(db))
+
+
+def test_two_drivers_on_one_database_record_each_job_once(tmp_path):
+    spec = write_spec(tmp_path, MANY)
+    db = tmp_path / "spec.sqlite"
+    drivers = [start_sweep("run", spec, "--jobs", "1") for _ in range(2)]
+    for p in drivers:
+        p.wait(timeout=WAIT_S)
+        assert p.returncode == 0, p.stderr.read()
+    assert_every_job_once(spec, db)
+
+
+def test_a_locked_database_delays_rows_without_losing_them(tmp_path):
+    spec = write_spec(tmp_path, SMALL)
+    db = tmp_path / "spec.sqlite"
+    p = start_sweep("run", spec, "--jobs", "1")
+    wait_for_rows(db, 1, p)
+    lock = sqlite3.connect(db, isolation_level=None)
+    lock.execute("BEGIN EXCLUSIVE")  # another process holds the database: writers wait
+    time.sleep(1.0)
+    lock.execute("COMMIT")
+    lock.close()
+    p.wait(timeout=WAIT_S)
+    assert p.returncode == 0, p.stderr.read()
+    assert_every_job_once(spec, db)
+
+
+# --- Dask ------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def dask_backend():
+    from conetrace.sweep.dask_backend import DaskBackend
+    backend = DaskBackend(workers=2)
+    yield backend
+    backend.close()
+
+
+def test_a_two_worker_local_cluster_gives_the_local_table(tmp_path, dask_backend):
+    spec = write_spec(tmp_path, SMALL + "reference: {mode: ray, spp: 4, footprint: paper, coverage: exact}\n")
+    local_db, dask_db = tmp_path / "local.sqlite", tmp_path / "dask.sqlite"
+    run_local(spec, db_path=str(local_db))
+    s = driver.run(str(spec), dask_backend, db_path=str(dask_db), show_progress=False, out=open(os.devnull, "w"))
+    assert (s["done"], s["failed"]) == (6, 0)
+
+    def table(db):
+        return {r["key"]: (r["params"], r["counters"], r["status"], r["rel_rmse"], r["mean_abs_error"])
+                for r in rows(db)}
+    assert table(local_db) == table(dask_db)

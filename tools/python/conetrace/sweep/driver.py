@@ -1,0 +1,141 @@
+"""Runs a sweep: checks the spec in full, expands its jobs, skips those its database holds
+as done (and failed ones unless asked to retry them), renders the references the rest
+need, then runs the jobs on a backend and writes each row as its job finishes."""
+import os
+import sys
+
+from .database import Database
+from .jobs import code_version, expand
+from .progress import Progress
+from .spec import load_spec
+
+
+def default_db(spec_path):
+    """SPEC.sqlite beside the spec (its extension replaced)."""
+    return os.path.splitext(os.path.abspath(spec_path))[0] + ".sqlite"
+
+
+def refs_folder(db_path):
+    """Where the reference images are cached: DB.refs/ beside the database."""
+    return os.path.splitext(os.path.abspath(db_path))[0] + ".refs"
+
+
+def plan(spec_path, db_path=None):
+    """(spec, jobs of distinct keys in the spec's order, database path)."""
+    spec = load_spec(spec_path)
+    db_path = db_path or default_db(spec_path)
+    jobs, seen = [], set()
+    for job in expand(spec, refs_folder(db_path)):
+        if job.key not in seen:  # an axis listing a value twice, or a default given explicitly
+            seen.add(job.key)
+            jobs.append(job)
+    return spec, jobs, db_path
+
+
+class _ReferenceJob:
+    """Renders one reference image into its cache file (before the jobs that need it)."""
+
+    def __init__(self, job):
+        self.key = job.reference["key"]
+        self.time_limit = None  # a reference is the slow render by design
+        self._payload = dict(job.reference, reference_only=True, scene_path=job.scene_path,
+                             reference=job.reference)
+
+    def payload(self):
+        return self._payload
+
+
+def _references(todo, backend, show_progress, out):
+    """Renders the references the jobs need that are not cached yet: {reference key:
+    error} of those that failed."""
+    wanted = {}
+    for job in todo:
+        ref = job.reference
+        if ref and ref["key"] not in wanted and not os.path.exists(ref["file"]):
+            wanted[ref["key"]] = _ReferenceJob(job)
+    if not wanted:
+        return {}
+    print(f"rendering {len(wanted)} reference image{'s' if len(wanted) != 1 else ''}", file=out)
+    failed = {}
+    bar = Progress(len(wanted), show_progress)
+    try:
+        for ref_job, result in backend.results(list(wanted.values())):
+            if result["status"] != "done":
+                failed[ref_job.key] = result.get("error")
+            bar.finished(result["status"])
+    finally:
+        bar.close()
+    return failed
+
+
+def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, show_progress=True, out=sys.stdout):
+    """Runs the spec's jobs not done yet on `backend`. Returns {"done": N, "failed": N,
+    "ran": N} over the spec's jobs at the end."""
+    spec, jobs, db_path = plan(spec_path, db_path)
+    if time_limit is not None:
+        for job in jobs:
+            job.time_limit = time_limit
+    db = Database(db_path)
+    try:
+        statuses = db.statuses([j.key for j in jobs])
+        todo = [j for j in jobs if j.key not in statuses or (retry_failed and statuses[j.key] == "failed")]
+        done = sum(1 for s in statuses.values() if s == "done")
+        kept = sum(1 for s in statuses.values() if s == "failed") if not retry_failed else 0
+        print(f"{spec_path}: {len(jobs)} jobs: {done} done, {kept} failed kept"
+              f"{' (--retry-failed runs them again)' if kept else ''}, {len(todo)} to run"
+              + (f" ({backend.describe()})" if todo else ""), file=out)
+        if not todo:
+            return _summary(db, jobs, 0)
+        version = code_version()
+        ref_errors = _references(todo, backend, show_progress, out)
+        bar = Progress(len(todo), show_progress)
+        try:
+            runnable = []
+            for job in todo:
+                error = ref_errors.get(job.reference["key"]) if job.reference else None
+                if job.reference and job.reference["key"] in ref_errors:
+                    result = {"status": "failed", "error": f"its reference failed: {error}"}
+                    db.record(job, result, version)
+                    bar.finished("failed")
+                else:
+                    runnable.append(job)
+            for job, result in backend.results(runnable):
+                db.record(job, result, version)
+                bar.finished(result["status"])
+                if result["status"] != "done":
+                    bar.write(f"failed: job {job.index} ({_describe(job)}): {result.get('error')}")
+        finally:
+            bar.close()
+        return _summary(db, jobs, len(todo))
+    finally:
+        db.close()
+
+
+def _describe(job):
+    return ", ".join(f"{k}={v}" for k, v in job.params.items())
+
+
+def _summary(db, jobs, ran):
+    statuses = db.statuses([j.key for j in jobs])
+    return {"jobs": len(jobs), "done": sum(1 for s in statuses.values() if s == "done"),
+            "failed": sum(1 for s in statuses.values() if s == "failed"), "pending": len(jobs) - len(statuses),
+            "ran": ran}
+
+
+def status(spec_path, db_path=None):
+    """{"jobs", "done", "failed", "pending", "other"}: the spec's jobs by their state in
+    the database; "other" counts rows of jobs the spec no longer has (another code
+    version, a changed scene or spec)."""
+    spec, jobs, db_path = plan(spec_path, db_path)
+    if not os.path.exists(db_path):
+        return {"jobs": len(jobs), "done": 0, "failed": 0, "pending": len(jobs), "other": 0}
+    db = Database(db_path)
+    try:
+        all_rows = db.statuses()
+        s = _summary(db, jobs, 0)
+        s.pop("ran")
+        keys = {j.key for j in jobs}
+        s["other"] = sum(1 for k in all_rows if k not in keys)
+        return s
+    finally:
+        db.close()

@@ -1,0 +1,315 @@
+"""A sweep spec (docs/sweeps.md): read, checked in full before any job runs, every error at the
+spec's file:line:col, and expanded into its jobs.
+
+Option names and their checks come from conetrace.OPTIONS (the renderer's one option
+table), so a new render option is a sweep axis with no change here.
+"""
+import difflib
+import itertools
+import json
+import os
+import re
+
+import conetrace
+
+from .spec_source import Located, SpecError, read_spec_text
+
+TOP_KEYS = ("scenes", "options", "axes", "repeats", "reference", "images", "time_limit")
+DEFINE_PREFIX = "D."
+_RENDER = {o["name"]: o for o in conetrace.OPTIONS if o["scope"] == "render"}
+_LOAD = {o["name"]: o for o in conetrace.OPTIONS if o["scope"] == "load"}
+_CLI_ONLY = {o["name"] for o in conetrace.OPTIONS if o["scope"] == "cli"}
+_FIELD = re.compile(r"\{([^{}]*)\}")
+
+
+class Setting:
+    """One name a spec can set: a render option, a load option or a -D define."""
+
+    def __init__(self, name, option=None):
+        self.name = name  # as written in the spec's canonical form: "footprint", "D.resolution"
+        self.option = option  # the OPTIONS entry, None for a define
+
+    @property
+    def is_define(self):
+        return self.option is None
+
+    @property
+    def is_load(self):
+        return self.option is not None and self.option["scope"] == "load"
+
+
+class Spec:
+    """A checked spec: see docs/sweeps.md for its fields."""
+
+    def __init__(self, path, scenes, fixed, axes, repeats, reference, images, time_limit):
+        self.path = path  # absolute
+        self.scenes = scenes  # [(as written, absolute path)]
+        self.fixed = fixed  # {name: value}, the options and defines of every job
+        self.axes = axes  # [(name, [values])], in the spec's order
+        self.repeats = repeats
+        self.reference = reference  # {name: value} or None
+        self.images = images  # path pattern (absolute) or None
+        self.time_limit = time_limit  # seconds or None
+
+    @property
+    def folder(self):
+        return os.path.dirname(self.path)
+
+    def combinations(self):
+        """Every (scene as written, scene path, {name: value} of the axes, repeat index), in
+        the order the jobs run: scenes, then the axes as nested loops, then repeats."""
+        names = [n for n, _ in self.axes]
+        for (label, scene), values in itertools.product(self.scenes, itertools.product(*[v for _, v in self.axes])):
+            for repeat in range(self.repeats):
+                yield label, scene, dict(zip(names, values)), repeat
+
+
+def setting_of(name_node):
+    """The Setting a key of `options`, `axes` or `reference` names (a Located str), or a
+    SpecError at it with a did-you-mean."""
+    name = name_node.value
+    if name.startswith(DEFINE_PREFIX):
+        define = name[len(DEFINE_PREFIX):]
+        if not define:
+            raise name_node.error("'D.' needs the name of a scene param, as D.resolution")
+        return Setting(name)
+    canon = name.replace("-", "_")
+    if canon in _RENDER:
+        return Setting(canon, _RENDER[canon])
+    if canon in _LOAD:
+        return Setting(canon, _LOAD[canon])
+    if canon in _CLI_ONLY:
+        raise name_node.error(f"'{name}' is an option of the CLI only, not of a render (a sweep records "
+                              "stats and writes images itself: see 'images')")
+    known = list(_RENDER) + list(_LOAD)
+    close = difflib.get_close_matches(canon, known, n=1)
+    hint = f" (did you mean '{close[0]}'?)" if close else ""
+    raise name_node.error(f"unknown option '{name}'{hint}; a scene param is written D.NAME")
+
+
+def check_value(setting, node):
+    """The value `node` holds for `setting`, checked against its OPTIONS entry (type,
+    choices, range); a define takes any JSON value."""
+    v = node.value
+    if setting.is_define:
+        return node.plain()
+    o = setting.option
+    kind, name = o["type"], setting.name
+    if kind == "flag":
+        if not isinstance(v, bool):
+            raise node.error(f"{name} is a flag: true or false, not {v!r}")
+        return v
+    if kind == "int":
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise node.error(f"{name} takes an integer, not {v!r}")
+    elif kind == "float":
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise node.error(f"{name} takes a number, not {v!r}")
+        v = float(v)
+    elif kind == "choice":
+        if v not in o["choices"]:
+            close = difflib.get_close_matches(str(v), o["choices"], n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise node.error(f"{name} takes one of {', '.join(o['choices'])}, not {v!r}{hint}")
+        return v
+    elif kind == "str":
+        if not isinstance(v, str):
+            raise node.error(f"{name} takes a string, not {v!r}")
+        if name == "res" and v and not re.fullmatch(r"[1-9][0-9]*x[1-9][0-9]*", v):
+            raise node.error(f"res takes WIDTHxHEIGHT, as 64x64, not {v!r}")
+        return v
+    elif kind == "list":
+        if not isinstance(v, list) or not all(isinstance(x.value, str) for x in v):
+            raise node.error(f"{name} takes a list of strings")
+        return node.plain()
+    if "min" in o and not (o["min"] <= v <= o["max"]):
+        raise node.error(f"{name} must be in [{o['min']}, {o['max']}], not {v!r}")
+    return v
+
+
+def _mapping(node, what):
+    if not isinstance(node.value, dict):
+        raise node.error(f"{what} must be a mapping (name: value)")
+    return node.value
+
+
+def _number(node, what, integer=False, positive=True):
+    v = node.value
+    ok = isinstance(v, int) if integer else isinstance(v, (int, float))
+    if isinstance(v, bool) or not ok or (positive and v <= 0):
+        kind = "a positive integer" if integer else "a positive number"
+        raise node.error(f"{what} must be {kind}, not {v!r}")
+    return v
+
+
+def _range_values(setting, node):
+    """{from, to, step} (to included, step added) or {from, to, factor} (multiplied)."""
+    r = node.value
+    for k in r:
+        if k not in ("from", "to", "step", "factor"):
+            raise node.key(k).error(f"a range has from, to and step or factor, not '{k}'")
+    for k in ("from", "to"):
+        if k not in r:
+            raise node.error(f"a range needs '{k}'")
+    if ("step" in r) == ("factor" in r):
+        raise node.error("a range needs one of 'step' (added) or 'factor' (multiplied)")
+    lo, hi = (_number(r[k], f"range '{k}'", positive=False) for k in ("from", "to"))
+    if "step" in r:
+        step = _number(r["step"], "a range's step")
+        count = int((hi - lo) / step + 1e-9) + 1 if hi >= lo else 0
+        raw = [lo + i * step for i in range(count)]
+    else:
+        factor = _number(r["factor"], "a range's factor")
+        if factor <= 1 or lo <= 0:
+            raise node.error("a range with a factor needs factor > 1 and from > 0")
+        raw, x = [], lo
+        while x <= hi * (1 + 1e-12):
+            raw.append(x)
+            x *= factor
+    if not raw:
+        raise node.error(f"the range from {lo} to {hi} is empty")
+    integer = not setting.is_define and setting.option["type"] == "int"
+    values = []
+    for x in raw:
+        x = int(round(x)) if integer or all(isinstance(r[k].value, int) for k in r) else x
+        values.append(check_value(setting, Located(x, node.where)))
+    return values
+
+
+def _axis_values(setting, node):
+    if isinstance(node.value, list):
+        if not node.value:
+            raise node.error(f"the axis {setting.name} has no values")
+        return [check_value(setting, n) for n in node.value]
+    if isinstance(node.value, dict):
+        return _range_values(setting, node)
+    raise node.error(f"the axis {setting.name} takes a list of values or a range {{from, to, step}}")
+
+
+def _scene_params(path):
+    """The params a .json scene declares (None for a format without params)."""
+    if not path.lower().endswith(".json"):
+        return None
+    try:
+        with open(path, encoding="utf-8") as f:
+            params = json.load(f).get("params", {})
+        return set(params) if isinstance(params, dict) else set()
+    except (ValueError, AttributeError):
+        return set()  # the loader names the error when a job loads it
+
+
+def _check_defines(names, scenes):
+    """Every D.name node is a param of every scene (a scene without it would fail every job)."""
+    for node in names:
+        param = node.value[len(DEFINE_PREFIX):]
+        for label, path in scenes:
+            params = _scene_params(path)
+            if params is None:
+                raise node.error(f"the scene {label} has no params (only .json scenes do), so {node.value} "
+                                 "does not apply to it")
+            if param not in params:
+                declared = ", ".join(sorted(params)) or "none"
+                raise node.error(f"the scene {label} declares no param '{param}' (it declares: {declared})")
+
+
+def _scenes(node, folder):
+    items = node.value if isinstance(node.value, list) else [node]
+    if not items:
+        raise node.error("'scenes' lists no scene")
+    out = []
+    for n in items:
+        if not isinstance(n.value, str):
+            raise n.error("a scene is a path (relative to the spec's folder)")
+        path = os.path.normpath(os.path.join(folder, n.value))
+        if not os.path.isfile(path):
+            raise n.error(f"no scene file {n.value} (looked for {path})")
+        out.append((n.value, path))
+    return out
+
+
+def _image_pattern(node, folder, varying, axis_names):
+    """The images' path pattern; `varying`: the fields that differ between jobs (the axes
+    of two values or more, scene and repeat where there are several)."""
+    if not isinstance(node.value, str) or not node.value:
+        raise node.error("'images' is a path pattern, as images/{scene}_{footprint}.png")
+    ext = os.path.splitext(node.value)[1].lower()
+    if ext not in (".exr", ".png"):
+        raise node.error("the images must end in .exr or .png")
+    fields = _FIELD.findall(node.value)
+    allowed = {"scene", "repeat", "key", "index"} | set(axis_names)
+    for field in fields:
+        if field not in allowed:
+            close = difflib.get_close_matches(field, sorted(allowed), n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise node.error(f"the pattern's field {{{field}}} is not one of {', '.join(sorted(allowed))}{hint}")
+    missing = [f for f in varying if f not in fields]
+    if "key" not in fields and "index" not in fields and missing:
+        raise node.error("two jobs would write one image: the pattern needs {key} or "
+                         + ", ".join(f"{{{f}}}" for f in missing))
+    return os.path.join(folder, node.value)
+
+
+def parse_spec(text, path):
+    """The checked Spec of `text`, read from `path` (its folder is where relative paths
+    start). Raises SpecError naming file:line:col."""
+    root = read_spec_text(text, path)
+    top = _mapping(root, "the spec")
+    for k in top:
+        if k not in TOP_KEYS:
+            close = difflib.get_close_matches(k, TOP_KEYS, n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise root.key(k).error(f"unknown key '{k}'{hint}: a spec has {', '.join(TOP_KEYS)}")
+    if "scenes" not in top:
+        raise root.error("the spec needs 'scenes'")
+    folder = os.path.dirname(os.path.abspath(path))
+    scenes = _scenes(top["scenes"], folder)
+
+    def settings(section, what):
+        out, key_nodes = {}, []
+        for name, value in _mapping(section, what).items():
+            key_node = section.key(name)
+            s = setting_of(key_node)
+            if s.name in out:
+                raise value.error(f"{s.name} is given twice")
+            out[s.name] = (s, value)
+            if s.is_define:
+                key_nodes.append(key_node)
+        return out, key_nodes
+
+    fixed, axes, reference = {}, [], None
+    define_nodes = []
+    if "options" in top:
+        given, d = settings(top["options"], "'options'")
+        define_nodes += d
+        fixed = {n: check_value(s, v) for n, (s, v) in given.items()}
+    if "axes" in top:
+        given, d = settings(top["axes"], "'axes'")
+        define_nodes += d
+        for n, (s, v) in given.items():
+            if n in fixed:
+                raise v.error(f"{n} is both an option and an axis")
+            axes.append((n, _axis_values(s, v)))
+    if "reference" in top:
+        given, d = settings(top["reference"], "'reference'")
+        define_nodes += d
+        reference = {n: check_value(s, v) for n, (s, v) in given.items()}
+        if not reference:
+            raise top["reference"].error("the reference sets nothing: it would be every job itself")
+    _check_defines(define_nodes, scenes)
+    repeats = _number(top["repeats"], "'repeats'", integer=True) if "repeats" in top else 1
+    time_limit = _number(top["time_limit"], "'time_limit' (seconds)") if "time_limit" in top else None
+    images = None
+    if "images" in top:
+        varying = [n for n, v in axes if len(v) > 1] + ["scene"] * (len(scenes) > 1) + ["repeat"] * (repeats > 1)
+        images = _image_pattern(top["images"], folder, varying, [n for n, _ in axes])
+    return Spec(os.path.abspath(path), scenes, fixed, axes, repeats, reference, images, time_limit)
+
+
+def load_spec(path):
+    """The checked Spec in the file `path` (SpecError for a missing or bad one)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        raise SpecError(f"{path}: cannot read the spec: {e.strerror}") from None
+    return parse_spec(text, path)
