@@ -322,3 +322,45 @@ def test_a_two_worker_local_cluster_gives_the_local_table(tmp_path, dask_backend
         return {r["key"]: (r["params"], r["counters"], r["status"], r["rel_rmse"], r["mean_abs_error"])
                 for r in rows(db)}
     assert table(local_db) == table(dask_db)
+
+
+# --- generated scenes ------------------------------------------------------------------
+
+
+def test_generated_scenes_are_made_once_and_keyed_by_their_program(tmp_path):
+    spec = write_spec(tmp_path, f"""\
+scenes:
+  - generate: [{ROOT / 'tools' / 'sphereflake'}, "{{depth}}"]
+    format: nff
+options: {{res: 16x16}}
+axes:
+  G.depth: [0, 1, 99]
+  accel: [brute, embree-box]
+""")
+    s = run_local(spec)
+    assert (s["done"], s["failed"]) == (4, 2)
+    by = {(json.loads(r["params"])["G.depth"], json.loads(r["params"])["accel"]): r
+          for r in rows(tmp_path / "spec.sqlite")}
+    for accel in ("brute", "embree-box"):
+        assert json.loads(by[0, accel]["stats"])["scene"]["spheres"] == 1
+        assert json.loads(by[1, accel]["stats"])["scene"]["spheres"] == 10
+        assert "generator failed" in by[99, accel]["error"] and "depth must be 0..8" in by[99, accel]["error"]
+    assert len(list((tmp_path / "spec.scenes").glob("*.nff"))) == 2
+    # Planning runs nothing: the keys come from the program and its arguments.
+    assert [j.key for j in driver.plan(str(spec))[1]] == [j.key for j in driver.plan(str(spec))[1]]
+    assert run_local(spec)["ran"] == 0
+
+
+@pytest.mark.parametrize("scene,axes,where,message", [
+    ("{generate: [nowhere, '{depth}'], format: nff}", "G.depth: [1]", "2:17", "no program nowhere"),
+    ("{generate: [SF, '{depth}'], format: xyz}", "G.depth: [1]", "2:", "the format is one of"),
+    ("{generate: [SF, '{depth}'], format: nff}", "accel: [brute]", "2:5", "takes {depth}: give G.depth"),
+    ("{generate: [SF, '{depth}'], format: nff}", "G.depth: [1]\n  G.size: [2]", "5:3", "field of no generated"),
+])
+def test_a_bad_generated_scene_is_an_error_at_its_line(tmp_path, scene, axes, where, message):
+    scene = scene.replace("SF", str(ROOT / "tools" / "sphereflake"))
+    spec = write_spec(tmp_path, f"scenes:\n  - {scene}\naxes:\n  {axes}\n")
+    with pytest.raises(SpecError) as e:
+        driver.plan(str(spec))
+    assert str(e.value).startswith(f"{spec}:{where}"), str(e.value)
+    assert message in str(e.value)

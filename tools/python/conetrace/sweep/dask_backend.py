@@ -47,7 +47,9 @@ class DaskBackend:
     def describe(self):
         return f"Dask, {self.where}"
 
-    def results(self, jobs):
+    def results(self, jobs, skip=None):
+        """Yields (job, result) as each job finishes. (skip: for the local backend's
+        signature; the jobs are all submitted at once here.)"""
         futures = {}
         for job in jobs:
             f = self.client.submit(run_on_worker, job.payload(), job.time_limit, self.threads,

@@ -11,6 +11,7 @@ import datetime
 import json
 import sqlite3
 import sys
+import threading
 import time
 
 BUSY_TIMEOUT_S = 30
@@ -44,7 +45,10 @@ NAMES = [n for n, _ in COLUMNS]
 class Database:
     def __init__(self, path):
         self.path = path
-        self.db = sqlite3.connect(path, timeout=BUSY_TIMEOUT_S, isolation_level=None)
+        # One connection, used by the driver's threads in turn (the local backend asks
+        # whether a job is still to do just before it runs it).
+        self.db = sqlite3.connect(path, timeout=BUSY_TIMEOUT_S, isolation_level=None, check_same_thread=False)
+        self.lock = threading.RLock()
         self._retrying(lambda: self._create())
 
     def _create(self):
@@ -56,7 +60,8 @@ class Database:
         warned = False
         while True:
             try:
-                return work()
+                with self.lock:
+                    return work()
             except sqlite3.OperationalError as e:
                 if "locked" not in str(e) and "busy" not in str(e):
                     raise
@@ -67,6 +72,11 @@ class Database:
 
     def close(self):
         self.db.close()
+
+    def is_done(self, key):
+        """Whether the job's row is done (written by this driver or another one)."""
+        row = self._retrying(lambda: self.db.execute("SELECT status FROM jobs WHERE key = ?", (key,)).fetchone())
+        return row is not None and row[0] == "done"
 
     def statuses(self, keys=None):
         """{key: status} of the rows (of the given keys only, if given)."""

@@ -7,6 +7,7 @@ import sys
 from .database import Database
 from .jobs import code_version, expand
 from .progress import Progress
+from .scene_generators import make
 from .spec import load_spec
 
 
@@ -20,12 +21,17 @@ def refs_folder(db_path):
     return os.path.splitext(os.path.abspath(db_path))[0] + ".refs"
 
 
+def scenes_folder(db_path):
+    """Where generated scenes are made: DB.scenes/ beside the database."""
+    return os.path.splitext(os.path.abspath(db_path))[0] + ".scenes"
+
+
 def plan(spec_path, db_path=None):
     """(spec, jobs of distinct keys in the spec's order, database path)."""
     spec = load_spec(spec_path)
     db_path = db_path or default_db(spec_path)
     jobs, seen = [], set()
-    for job in expand(spec, refs_folder(db_path)):
+    for job in expand(spec, refs_folder(db_path), scenes_folder(db_path)):
         if job.key not in seen:  # an axis listing a value twice, or a default given explicitly
             seen.add(job.key)
             jobs.append(job)
@@ -43,6 +49,23 @@ class _ReferenceJob:
 
     def payload(self):
         return self._payload
+
+
+def _generate(todo, out):
+    """Makes the generated scenes the jobs need that are not made yet: {scene path: error}
+    of those whose program failed."""
+    failed, made = {}, set()
+    for job in todo:
+        if job.generator is None or job.scene_path in made or job.scene_path in failed:
+            continue
+        if not os.path.exists(job.scene_path):
+            print(f"generating {job.scene_label}", file=out)
+        try:
+            make(job.generator, job.generator_values, os.path.dirname(job.scene_path))
+            made.add(job.scene_path)
+        except (OSError, RuntimeError, ValueError) as e:
+            failed[job.scene_path] = str(e)
+    return failed
 
 
 def _references(todo, backend, show_progress, out):
@@ -87,6 +110,11 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
         if not todo:
             return _summary(db, jobs, 0)
         version = code_version()
+        scene_errors = _generate(todo, out)
+        for job in [j for j in todo if j.scene_path in scene_errors]:
+            db.record(job, {"status": "failed", "error": f"its scene's generator failed: {scene_errors[job.scene_path]}"},
+                      version)
+        todo = [j for j in todo if j.scene_path not in scene_errors]
         ref_errors = _references(todo, backend, show_progress, out)
         bar = Progress(len(todo), show_progress)
         try:
@@ -99,7 +127,11 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
                     bar.finished("failed")
                 else:
                     runnable.append(job)
-            for job, result in backend.results(runnable):
+            # A job another driver on this database finished meanwhile is not run again.
+            for job, result in backend.results(runnable, skip=lambda job: db.is_done(job.key)):
+                if result is None:
+                    bar.finished("done")
+                    continue
                 db.record(job, result, version)
                 bar.finished(result["status"])
                 if result["status"] != "done":

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import conetrace
 
+from .scene_generators import GENERATOR_PREFIX, Generator
 from .spec import DEFINE_PREFIX, _LOAD, _RENDER
 
 KEY_LENGTH = 20  # hex digits of SHA-256 kept: 80 bits, no collision in any sweep
@@ -102,6 +103,8 @@ class Job:
     image: str = None  # where to write the image, or None
     reference: dict = field(default=None)  # {key, scene_key, options, ...} or None
     time_limit: float = None
+    generator: Generator = None  # a generated scene's program, which makes scene_path
+    generator_values: dict = None  # {field: value} of its G. settings
 
     def payload(self):
         """What a worker needs (a plain dict: it goes through pickling and Dask)."""
@@ -113,6 +116,8 @@ def _split(settings):
     """{name: value} of a spec into (load options, defines, render options)."""
     load, defines, render = {}, {}, {}
     for name, value in settings.items():
+        if name.startswith(GENERATOR_PREFIX):
+            continue
         if name.startswith(DEFINE_PREFIX):
             defines[name[len(DEFINE_PREFIX):]] = value
         elif name in _LOAD:
@@ -140,19 +145,28 @@ def image_path(pattern, job):
     return re.sub(r"\{([^{}]*)\}", lambda m: _field_text(values[m.group(1)]), pattern)
 
 
-def expand(spec, refs_folder=None):
+def expand(spec, refs_folder=None, scenes_folder=None):
     """The spec's jobs, in order. refs_folder: where the reference images are cached (a
-    job's reference carries its file there)."""
+    job's reference carries its file there); scenes_folder: where generated scenes go."""
     version = code_version()
     jobs = []
     for index, (label, path, axis_values, repeat) in enumerate(spec.combinations()):
         settings = dict(spec.fixed, **axis_values)
         load, defines, options = _split(settings)
-        digest = scene_digest(path)
+        generator, generator_values = None, None
+        if isinstance(path, Generator):
+            generator = path
+            generator_values = {k[len(GENERATOR_PREFIX):]: v for k, v in settings.items()
+                                if k.startswith(GENERATOR_PREFIX) and k[len(GENERATOR_PREFIX):] in generator.fields()}
+            digest = _digest("generated", generator.key(generator_values))
+            label = generator.label_for(generator_values)
+            path = generator.scene_path(scenes_folder or os.path.join(spec.folder, "generated"), generator_values)
+        else:
+            digest = scene_digest(path)
         key = _digest("job", digest, load, defines, _without_defaults(options), repeat, version)
         params = {"scene": label, "repeat": repeat, **settings}
         job = Job(index, key, label, path, _scene_key(digest, load, defines), load, defines, options, repeat, params,
-                  time_limit=spec.time_limit)
+                  time_limit=spec.time_limit, generator=generator, generator_values=generator_values)
         if spec.images:
             job.image = image_path(spec.images, job)
         if spec.reference is not None:

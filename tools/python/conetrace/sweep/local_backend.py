@@ -22,8 +22,9 @@ class LocalBackend:
     def describe(self):
         return f"local, {self.jobs} worker process{'es' if self.jobs != 1 else ''}"
 
-    def results(self, jobs):
-        """Yields (job, result) as each job finishes, in the order they finish."""
+    def results(self, jobs, skip=None):
+        """Yields (job, result) as each job finishes, in the order they finish; (job, None)
+        for a job that skip(job) says is no longer to run (another driver did it)."""
         todo, done = queue.Queue(), queue.Queue()
         for job in jobs:
             todo.put(job)
@@ -35,6 +36,9 @@ class LocalBackend:
                         job = todo.get_nowait()
                     except queue.Empty:
                         return
+                    if skip is not None and skip(job):
+                        done.put((job, None))
+                        continue
                     try:
                         result = runner.run(job.payload(), job.time_limit)
                     except Exception as e:  # the runner's own failure: the job fails, not the sweep

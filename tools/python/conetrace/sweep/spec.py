@@ -12,6 +12,7 @@ import re
 
 import conetrace
 
+from .scene_generators import FORMATS, GENERATOR_PREFIX, Generator
 from .spec_source import Located, SpecError, read_spec_text
 
 TOP_KEYS = ("scenes", "options", "axes", "repeats", "reference", "images", "time_limit")
@@ -26,16 +27,16 @@ class Setting:
     """One name a spec can set: a render option, a load option or a -D define."""
 
     def __init__(self, name, option=None):
-        self.name = name  # as written in the spec's canonical form: "footprint", "D.resolution"
-        self.option = option  # the OPTIONS entry, None for a define
+        self.name = name  # as written in the spec's canonical form: "footprint", "D.resolution", "G.depth"
+        self.option = option  # the OPTIONS entry, None for a define or a generator's value
 
     @property
     def is_define(self):
-        return self.option is None
+        return self.option is None and self.name.startswith(DEFINE_PREFIX)
 
     @property
-    def is_load(self):
-        return self.option is not None and self.option["scope"] == "load"
+    def is_generator_value(self):
+        return self.name.startswith(GENERATOR_PREFIX)
 
 
 class Spec:
@@ -68,6 +69,10 @@ def setting_of(name_node):
     """The Setting a key of `options`, `axes` or `reference` names (a Located str), or a
     SpecError at it with a did-you-mean."""
     name = name_node.value
+    if name.startswith(GENERATOR_PREFIX):
+        if not name[len(GENERATOR_PREFIX):]:
+            raise name_node.error("'G.' needs the name of a generator's field, as G.depth")
+        return Setting(name)
     if name.startswith(DEFINE_PREFIX):
         define = name[len(DEFINE_PREFIX):]
         if not define:
@@ -84,14 +89,15 @@ def setting_of(name_node):
     known = list(_RENDER) + list(_LOAD)
     close = difflib.get_close_matches(canon, known, n=1)
     hint = f" (did you mean '{close[0]}'?)" if close else ""
-    raise name_node.error(f"unknown option '{name}'{hint}; a scene param is written D.NAME")
+    raise name_node.error(f"unknown option '{name}'{hint}; a scene param is written D.NAME, a generator's "
+                          "field G.NAME")
 
 
 def check_value(setting, node):
     """The value `node` holds for `setting`, checked against its OPTIONS entry (type,
     choices, range); a define takes any JSON value."""
     v = node.value
-    if setting.is_define:
+    if setting.option is None:  # a define or a generator's value: any JSON value
         return node.plain()
     o = setting.option
     kind, name = o["type"], setting.name
@@ -168,7 +174,7 @@ def _range_values(setting, node):
             x *= factor
     if not raw:
         raise node.error(f"the range from {lo} to {hi} is empty")
-    integer = not setting.is_define and setting.option["type"] == "int"
+    integer = setting.option is not None and setting.option["type"] == "int"
     values = []
     for x in raw:
         x = int(round(x)) if integer or all(isinstance(r[k].value, int) for k in r) else x
@@ -203,6 +209,11 @@ def _check_defines(names, scenes):
     for node in names:
         param = node.value[len(DEFINE_PREFIX):]
         for label, path in scenes:
+            if isinstance(path, Generator):
+                if path.format != "json":
+                    raise node.error(f"the generated scene {label} is .{path.format}, which has no params, so "
+                                     f"{node.value} does not apply to it")
+                continue  # its params are known once it is made: the loader checks them
             params = _scene_params(path)
             if params is None:
                 raise node.error(f"the scene {label} has no params (only .json scenes do), so {node.value} "
@@ -212,19 +223,63 @@ def _check_defines(names, scenes):
                 raise node.error(f"the scene {label} declares no param '{param}' (it declares: {declared})")
 
 
+def _generator(n, folder):
+    entry = n.value
+    for k in entry:
+        if k not in ("generate", "format"):
+            raise n.key(k).error(f"a generated scene has 'generate' and 'format', not '{k}'")
+    if "generate" not in entry or "format" not in entry:
+        raise n.error("a generated scene needs 'generate' (the program and its arguments) and 'format' (nff, json, "
+                      "...); a plain scene is a path")
+    g, fmt = entry["generate"], entry["format"]
+    args = g.value if isinstance(g.value, list) else None
+    if not args or not all(isinstance(a.value, (str, int, float)) and not isinstance(a.value, bool) for a in args):
+        raise g.error("'generate' is a list: the program (relative to the spec) and its arguments, "
+                      "as [../../tools/sphereflake, '{depth}']")
+    if fmt.value not in FORMATS:
+        raise fmt.error(f"the format is one of {', '.join(FORMATS)}, not {fmt.value!r}")
+    program = os.path.normpath(os.path.join(folder, args[0].value))
+    if not os.path.isfile(program):
+        raise args[0].error(f"no program {args[0].value} (looked for {program})")
+    if not os.access(program, os.X_OK):
+        raise args[0].error(f"{args[0].value} is not executable")
+    return Generator(program, [str(a.value) for a in args[1:]], fmt.value, args[0].value)
+
+
 def _scenes(node, folder):
     items = node.value if isinstance(node.value, list) else [node]
     if not items:
         raise node.error("'scenes' lists no scene")
     out = []
     for n in items:
+        if isinstance(n.value, dict):
+            generator = _generator(n, folder)
+            out.append((generator.label, generator, n))
+            continue
         if not isinstance(n.value, str):
-            raise n.error("a scene is a path (relative to the spec's folder)")
+            raise n.error("a scene is a path (relative to the spec's folder) or {generate: [...], format: ...}")
         path = os.path.normpath(os.path.join(folder, n.value))
         if not os.path.isfile(path):
             raise n.error(f"no scene file {n.value} (looked for {path})")
-        out.append((n.value, path))
+        out.append((n.value, path, n))
     return out
+
+
+def _check_generators(scenes, settings):
+    """Every {field} of a generator is a G. setting, and every G. setting is some
+    generator's field. `settings`: {name: key node} of options and axes."""
+    given = {n[len(GENERATOR_PREFIX):]: node for n, node in settings.items() if n.startswith(GENERATOR_PREFIX)}
+    used = set()
+    for label, path, node in scenes:
+        if isinstance(path, Generator):
+            for field in sorted(path.fields()):
+                if field not in given:
+                    raise node.error(f"the generator {label} takes {{{field}}}: give G.{field} in 'axes' or "
+                                     "'options'")
+            used |= path.fields()
+    for name, node in given.items():
+        if name not in used:
+            raise node.error(f"G.{name} is a field of no generated scene")
 
 
 def _image_pattern(node, folder, varying, axis_names):
@@ -262,7 +317,10 @@ def parse_spec(text, path):
     if "scenes" not in top:
         raise root.error("the spec needs 'scenes'")
     folder = os.path.dirname(os.path.abspath(path))
-    scenes = _scenes(top["scenes"], folder)
+    scene_entries = _scenes(top["scenes"], folder)
+    scenes = [(label, path) for label, path, _ in scene_entries]
+
+    all_keys = {}
 
     def settings(section, what):
         out, key_nodes = {}, []
@@ -272,6 +330,10 @@ def parse_spec(text, path):
             if s.name in out:
                 raise value.error(f"{s.name} is given twice")
             out[s.name] = (s, value)
+            if what != "'reference'":
+                all_keys[s.name] = key_node
+            elif s.is_generator_value:
+                raise key_node.error("a reference renders the job's own scene: it cannot set a generator's field")
             if s.is_define:
                 key_nodes.append(key_node)
         return out, key_nodes
@@ -296,6 +358,7 @@ def parse_spec(text, path):
         if not reference:
             raise top["reference"].error("the reference sets nothing: it would be every job itself")
     _check_defines(define_nodes, scenes)
+    _check_generators(scene_entries, all_keys)
     repeats = _number(top["repeats"], "'repeats'", integer=True) if "repeats" in top else 1
     time_limit = _number(top["time_limit"], "'time_limit' (seconds)") if "time_limit" in top else None
     images = None
