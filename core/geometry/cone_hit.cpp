@@ -28,16 +28,15 @@ namespace {
 // inward normal exceeds 90 degrees plus the spread, i.e. dot(n, w) < -sin(a) |n|. Cheap
 // next to a coverage evaluation, and it rejects most of the candidates that the bounding
 // sphere lets through near a triangle's corners and edges.
-bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Polygon& p) {
-  const Vec3* v = scene.polygon_vertices(p);
+bool outside_an_edge_plane(const ConeFrame& cone, const Vec3* v, uint32_t count) {
   // The vertex mean lies inside a convex polygon (its bounding box centre may not).
   Vec3 mean;
-  for (uint32_t i = 0; i < p.count; ++i) mean += v[i];
-  const Vec3 inside = mean / p.count - cone.apex;
+  for (uint32_t i = 0; i < count; ++i) mean += v[i];
+  const Vec3 inside = mean / count - cone.apex;
   // Slack against rounding: never reject a cone that touches.
   const double sin_a = cone.sin_a + 1e-12;
-  Vec3 a = v[p.count - 1] - cone.apex;
-  for (uint32_t i = 0; i < p.count; ++i) {
+  Vec3 a = v[count - 1] - cone.apex;
+  for (uint32_t i = 0; i < count; ++i) {
     const Vec3 b = v[i] - cone.apex;
     Vec3 n = cross(a, b);
     a = b;
@@ -51,13 +50,48 @@ bool outside_an_edge_plane(const Scene& scene, const ConeFrame& cone, const Poly
   return false;
 }
 
+// A convex polygon that crosses the cone's far depth (a neighbouring facet of the surface a
+// shadow cone leaves, mostly: the cone ends a clearance above it) counts only if some of
+// what the cone covers lies nearer than z_far, since its representative point lies in the
+// covered part (convex: the part of a convex polygon in a cone) and a point beyond z_far is
+// no hit. So its part nearer than z_far, clipped off (with slack against rounding), that lies
+// wholly outside an edge plane of the cone, rules it out before its coverage is computed.
+// Measured on the diffuse SPD teapot at 512x512, 113,461 of the shadow cones' 308,458
+// coverage evaluations were such polygons.
+constexpr uint32_t kMaxClippedVertices = 16;
+
+bool covers_only_beyond_far_end(const Scene& scene, const ConeFrame& cone, const Polygon& p) {
+  if (!std::isfinite(cone.z_far) || p.count + 1 > kMaxClippedVertices) return false;
+  const Vec3* v = scene.polygon_vertices(p);
+  double depth[kMaxClippedVertices];
+  double deepest = -INFINITY;
+  const double far = cone.z_far +
+                     1e-9 * (std::fabs(cone.z_far) + length(p.bound_center - cone.apex) + p.bound_radius);
+  for (uint32_t i = 0; i < p.count; ++i) {
+    depth[i] = dot(v[i] - cone.apex, cone.frame.w);
+    deepest = std::fmax(deepest, depth[i]);
+  }
+  if (!(deepest > far)) return false;  // wholly nearer: nothing to clip
+  Vec3 clipped[kMaxClippedVertices];
+  uint32_t n = 0;
+  for (uint32_t i = 0; i < p.count; ++i) {
+    const uint32_t j = (i + 1) % p.count;
+    const bool in_i = depth[i] <= far, in_j = depth[j] <= far;
+    if (in_i) clipped[n++] = v[i];
+    if (in_i != in_j) clipped[n++] = v[i] + (v[j] - v[i]) * ((far - depth[i]) / (depth[j] - depth[i]));
+  }
+  if (n < 3) return n == 0;  // a vertex or an edge at the far depth: left to the kernel
+  return outside_an_edge_plane(cone, clipped, n);
+}
+
 }  // namespace
 
 bool cone_may_touch(const Scene& scene, const ConeFrame& cone, uint32_t prim) {
   return scene.visit(prim, Overloaded{[&](const Sphere& s) { return inout_sphere(cone, s.center, s.radius); },
                                       [&](const Polygon& p) {
     return inout_polygon(cone, p.bound_center, p.bound_radius, scene.vertices[p.first], p.normal) &&
-           !(p.convex && outside_an_edge_plane(scene, cone, p));
+           !(p.convex && outside_an_edge_plane(cone, scene.polygon_vertices(p), p.count)) &&
+           !(p.convex && covers_only_beyond_far_end(scene, cone, p));
                                       },
                                       [&](const Plane& p) { return inout_plane(cone, p.point, p.normal); }});
 }

@@ -1,5 +1,6 @@
-// cone_may_touch (the quick in/out test, with the edge-plane test for convex polygons) is
-// conservative: it never rejects a primitive the cone covers.
+// cone_may_touch (the quick in/out test, with the edge-plane test for convex polygons and
+// the far-end test for cones of finite depth) is conservative: it never rejects a
+// primitive the cone covers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +93,52 @@ TEST(ConeMayTouch, NeverRejectsACoveredPolygonOfTheSpdMeshes) {
     }
   }
   EXPECT_GT(covered, 10000);
+  EXPECT_EQ(wrong, 0);
+}
+
+// Cones that end where polygons are, as shadow cones do (from a point light to just short
+// of a facet): the far-end test rejects the polygons whose covered part lies wholly beyond
+// z_far, and never one that cone_coverage would keep.
+TEST(ConeMayTouch, FarEndTestNeverRejectsAHitOfAFiniteCone) {
+  std::mt19937_64 rng(47);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u01(0, 1);
+  int covered = 0, wrong = 0, rejected_at_far_end = 0;
+  for (const char* name : {"teapot", "mount", "gears"}) {
+    const Scene s = load_scene(std::string(CT_SHARED_DIR) + "/spd/" + name + ".nff");
+    for (int k = 0; k < 3000; ++k) {
+      const uint32_t target = static_cast<uint32_t>(s.spheres.size() + rng() % s.polygons.size());
+      const Polygon& tp = s.polygons[s.local_index(target)];
+      const double spread = std::exp(std::log(1e-7) + (std::log(0.3) - std::log(1e-7)) * u01(rng));
+      Cone cone;
+      cone.origin = s.lights.empty() ? s.camera.from : s.lights[k % s.lights.size()].position;
+      const Vec3 aim = tp.bound_center + Vec3{g(rng), g(rng), g(rng)} * tp.bound_radius * 0.5;
+      cone.dir = normalize(aim - cone.origin);
+      cone.tan_spread = std::tan(spread);
+      // Ending short of the aim, at it, or past it, by up to the target's size.
+      cone.t_max = length(aim - cone.origin) + tp.bound_radius * 2 * (u01(rng) - 0.7);
+      ConeFrame f = ConeFrame::from(cone);
+      ConeFrame endless = f;
+      endless.z_far = INFINITY;
+      for (uint32_t p = std::max<uint32_t>(target, 40) - 40; p < std::min(s.prim_count(), target + 40); ++p) {
+        const bool may = cone_may_touch(s, f, p);
+        rejected_at_far_end += !may && cone_may_touch(s, endless, p);
+        ConeHit h;
+        ConeCounters cc;
+        if (!cone_coverage(s, f, p, CoverageMethod::exact, &h, cc)) continue;
+        ++covered;
+        if (!may) {
+          ++wrong;
+          ADD_FAILURE() << name << ": rejected polygon " << p << " with coverage " << h.coverage << " at depth "
+                        << h.depth << " of z_far " << f.z_far;
+        }
+      }
+    }
+  }
+  std::printf("far end: %d covered polygons, %d rejected at the far end, %d wrongly\n", covered, rejected_at_far_end,
+              wrong);
+  EXPECT_GT(covered, 5000);
+  EXPECT_GT(rejected_at_far_end, 1000);  // the test exercises the far-end test
   EXPECT_EQ(wrong, 0);
 }
 
