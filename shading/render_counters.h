@@ -34,7 +34,9 @@ inline constexpr Counter<RenderCounters> kRayCounters[] = {
     {"bounce", "bounce rays", &RenderCounters::bounce_rays,
      "reflected and refracted rays traced (ray mode, --bounces)"},
     {"tests", "ray tests", &RenderCounters::ray_tests,
-     "ray-primitive intersection tests, primary, shadow and ambient"},
+     "ray-primitive intersection tests, primary, shadow, ambient and bounce: every test brute force runs, or those "
+     "Embree's traversal asks of the exact primitives (all of them under --ray-precision exact; Embree's own float "
+     "triangles are not counted)"},
     {"hits", "hit", &RenderCounters::ray_hits, "primary rays that hit a primitive"}};
 
 // What the hit lists merged and skipped (the stats JSON's counters, beside the cones').

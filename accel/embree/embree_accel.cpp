@@ -106,8 +106,12 @@ class EmbreeAccel final : public Accel {
     return true;
   }
 
-  bool ray_closest(const Ray& ray, RayHit* hit, uint64_t*) const override { return rays_->closest(ray, hit); }
-  bool ray_occluded(const Ray& ray, uint32_t self, uint64_t*) const override { return rays_->occluded(ray, self); }
+  bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const override {
+    return rays_->closest(ray, hit, tests);
+  }
+  bool ray_occluded(const Ray& ray, uint32_t self, uint64_t* tests) const override {
+    return rays_->occluded(ray, self, tests);
+  }
 
  private:
   AccelKind kind_;

@@ -31,6 +31,7 @@ struct RayContext {
   uint32_t self;
   double sphere_t;  // exact t of the best sphere hit so far
   uint32_t sphere_prim;
+  uint64_t tests = 0;  // our exact primitive tests that Embree's traversal asked for
 };
 
 void user_bounds(const RTCBoundsFunctionArguments* args) {
@@ -51,6 +52,7 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
   RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const UserPrimTable* u = static_cast<const UserPrimTable*>(args->geometryUserPtr);
   const uint32_t prim = u->prims[args->primID];
+  ++ctx->tests;
   RayHit h;
   h.t = ctx->sphere_t;
   Ray ray = *ctx->ray;
@@ -73,6 +75,7 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
   RayContext* ctx = reinterpret_cast<RayContext*>(args->context);
   RTCRay* r = reinterpret_cast<RTCRay*>(args->ray);
   const UserPrimTable* u = static_cast<const UserPrimTable*>(args->geometryUserPtr);
+  ++ctx->tests;
   if (occludes(*u->scene, u->prims[args->primID], *ctx->ray, ctx->self)) r->tfar = -INFINITY;
 }
 
@@ -219,7 +222,7 @@ EmbreeRayScene::~EmbreeRayScene() {
   if (rtc_scene_) rtcReleaseScene(rtc_scene_);
 }
 
-bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
+bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit, uint64_t* tests) const {
   RayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.owner = this;
@@ -259,12 +262,15 @@ bool EmbreeRayScene::closest(const Ray& ray, RayHit* hit) const {
   // Infinite planes are outside the BVH.
   for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p)
     any |= intersect_primitive(scene_, p, ray, hit);
+  if (tests) *tests += ctx.tests + (scene_.prim_count() - scene_.first_plane());
   return any;
 }
 
-bool EmbreeRayScene::occluded(const Ray& ray, uint32_t self) const {
-  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p)
+bool EmbreeRayScene::occluded(const Ray& ray, uint32_t self, uint64_t* tests) const {
+  for (uint32_t p = scene_.first_plane(); p < scene_.prim_count(); ++p) {
+    if (tests) ++*tests;
     if (occludes(scene_, p, ray, self)) return true;
+  }
   RayContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.owner = this;
@@ -272,6 +278,7 @@ bool EmbreeRayScene::occluded(const Ray& ray, uint32_t self) const {
   ctx.self = self;
   RTCRay r = to_rtc(ray, tri_geom_ != ~0u);
   rtcOccluded1(rtc_scene_, &ctx.rtc, &r);
+  if (tests) *tests += ctx.tests;
   return r.tfar == -INFINITY;
 }
 

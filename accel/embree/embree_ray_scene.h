@@ -27,8 +27,11 @@ class EmbreeRayScene {
   EmbreeRayScene(const EmbreeRayScene&) = delete;
   EmbreeRayScene& operator=(const EmbreeRayScene&) = delete;
 
-  bool closest(const Ray& ray, RayHit* hit) const;
-  bool occluded(const Ray& ray, uint32_t self) const;
+  // Both add to *tests (if given) the primitive tests they ran: the exact tests Embree's
+  // traversal asked of the user geometry, and the infinite planes. Embree's own float
+  // triangles (--ray-precision float) are tested inside Embree, uncounted.
+  bool closest(const Ray& ray, RayHit* hit, uint64_t* tests = nullptr) const;
+  bool occluded(const Ray& ray, uint32_t self, uint64_t* tests = nullptr) const;
 
   double build_seconds() const { return build_s_; }
   size_t triangle_count() const { return tri_prim_.size(); }

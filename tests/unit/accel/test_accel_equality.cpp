@@ -303,5 +303,44 @@ TEST(Counting, CandidatesAreWhatCullingHandsOver) {
   }
 }
 
+// Ray mode counts its primitive tests (issue 17: tests per ray beside Havran's N_IT): brute
+// force every primitive per closest ray; Embree the exact tests its traversal asks for,
+// which include the hit primitive, and far fewer; shadow rays toward the lights likewise.
+TEST(Counting, RayTestsAreThePrimitiveTestsRun) {
+  const Scene scene = load_scene(std::string(CT_SHARED_DIR) + "/spd/teapot.nff");
+  RenderOptions o;
+  o.width = o.height = 24;
+  const Camera cam = make_camera(scene, o);
+  const CullingHints hints{cam.eye(), cam.tan_spread()};
+  const std::unique_ptr<Accel> brute = make_accel(AccelKind::brute, scene, hints);
+  for (AccelKind k : {AccelKind::embree_box, AccelKind::embree_fatray}) {
+    const std::unique_ptr<Accel> accel = make_accel(k, scene, hints);
+    uint64_t tests = 0, brute_tests = 0, shadow_tests = 0, rays = 0, hits = 0;
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x) {
+        const Cone c = cam.primary_cone(x, y);
+        const Ray ray{c.origin, c.dir, c.t_min, INFINITY};
+        RayHit hit, brute_hit;
+        uint64_t t = 0;
+        const bool any = accel->ray_closest(ray, &hit, &t);
+        ASSERT_EQ(any, brute->ray_closest(ray, &brute_hit, &brute_tests));
+        ++rays;
+        EXPECT_GE(t, any ? 1u : 0u) << name_of(k) << " " << x << "," << y << ": a hit needs a test";
+        tests += t;
+        if (!any) continue;
+        ++hits;
+        for (const Light& l : scene.lights) {
+          const Vec3 d = normalize(l.position - hit.point);
+          const Ray shadow{hit.point, d, 1e-6, length(l.position - hit.point)};
+          accel->ray_occluded(shadow, hit.prim, &shadow_tests);
+        }
+      }
+    EXPECT_EQ(brute_tests, rays * scene.prim_count());
+    EXPECT_GT(hits, rays / 4) << name_of(k);
+    EXPECT_LT(tests, brute_tests / 20) << name_of(k);
+    EXPECT_GT(shadow_tests, 0u) << name_of(k) << ": shadow rays count their tests too";
+  }
+}
+
 }  // namespace
 }  // namespace ct
