@@ -16,6 +16,7 @@ add_library(ct_shading STATIC
   deep_samples.cpp
   integrator.cpp
   integrator_cone.cpp
+  integrator_hybrid.cpp
   integrator_ray.cpp
   integrator_warnock.cpp
   color_ocio.cpp)

@@ -62,6 +62,9 @@ class ConeRenderer final : public PixelRenderer {
   // weights'), reached by a cone of `rate` from `apex`.
   Vec3 shade_list(const HitList& hits, const Vec3& apex, double rate, const PathState& next, double* alpha,
                   RenderScratch& s, RenderCounters& counters) const;
+  // Hybrid mode: what shading the hit at its representative point may get wrong for its
+  // footprint (kUnsureTexture, kUnsureTerminator, kUnsureHighlight).
+  uint32_t unsure_of_shading(const ConeHit& h, const Material& m, const Vec3& view) const;
   // What the hit reflects of the ambient light (shading/ambient.h); `base` its albedo.
   Vec3 ambient(const ConeHit& h, const Material& m, const Vec3& base, const Vec3& view, RenderScratch& s,
                RenderCounters& counters) const;
@@ -78,6 +81,7 @@ class ConeRenderer final : public PixelRenderer {
   bool depth_first_;          // culled cones stop their first pass where the neighbours settled
   double max_apex_;           // how far behind its surface a parallel reflected beam's apex may lie
   const Scene* see_through_;  // the scene when shadow rays must attenuate (ShadowRays)
+  bool hybrid_;               // mark what each pixel is unsure of (PixelResult::unsure)
 };
 
 }  // namespace ct

@@ -22,6 +22,9 @@ RenderResult render_pixels(const RenderSetup& setup, Progress* progress);
 // may be null.
 RenderResult render_warnock(const RenderSetup& setup, Progress* progress);
 
+// The driver the options ask for: hybrid mode's (shading/hybrid.h), Warnock's, or per pixel.
+RenderResult render(const RenderSetup& setup, Progress* progress);
+
 // Renders one pixel and describes how (the CLI's --pixel x,y).
 void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out);
 

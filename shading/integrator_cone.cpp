@@ -5,6 +5,8 @@
 #include "core/limits.h"
 #include "shading/ambient.h"
 #include "shading/cone_renderer.h"
+#include "shading/hybrid_counters.h"
+#include "shading/light_sample.h"
 #include "shading/phong.h"
 #include "shading/shadow_rays.h"
 #include "shading/texture.h"
@@ -22,7 +24,8 @@ ConeRenderer::ConeRenderer(const RenderSetup& setup)
       tracer_(setup.scene, setup.accel, setup.options), shadows_(setup.scene, tracer_, setup.options),
       ambient_(setup.scene, tracer_, setup.options), ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
       packets_(o_.packets && accel_.batches_primary_cones()), depth_first_(o_.depth_first && o_.occlusion_cull),
-      max_apex_(1e4 * shadows_.extent), see_through_(setup.scene.any_transmissive() ? &setup.scene : nullptr) {}
+      max_apex_(1e4 * shadows_.extent), see_through_(setup.scene.any_transmissive() ? &setup.scene : nullptr),
+      hybrid_(setup.options.mode == RenderMode::hybrid) {}
 
 // Only neighbours this thread rendered just before within the run (or the pixel left of
 // the run, when the tile loop says it was the last one), so that the counts do not depend
@@ -98,8 +101,10 @@ PixelResult ConeRenderer::background() const {
 PixelResult ConeRenderer::render_cone(int x, const Cone& cone, const ConeFrame& frame, const CandidateSource& source,
                                       double first_depth, RenderScratch& s, RenderCounters& counters,
                                       PixelTrace* trace) const {
+  const uint64_t overflows = counters.hitlist_overflows;
   const TracedCone traced = tracer_.trace(frame, ConeKind::primary, source, first_depth, s.primary, counters);
   s.secondary_left = kMaxSecondaryCones;
+  s.unsure = 0;
   if (depth_first_ && source.kind != CandidateSource::inherited) s.settled.settle(x, traced.settled);
   if (trace) {
     trace->cone = cone;
@@ -110,8 +115,10 @@ PixelResult ConeRenderer::render_cone(int x, const Cone& cone, const ConeFrame& 
     px = background();
   } else {
     composite(s.primary.hits, cone, s, counters, px, trace);
+    if (hybrid_ && counters.hitlist_overflows > overflows) s.unsure |= kUnsureOverflow;
   }
   px.primary = traced.work;
+  px.unsure = s.unsure;
   return px;
 }
 
@@ -131,6 +138,11 @@ void ConeRenderer::composite(const HitList& hits, const Cone& cone, RenderScratc
     }
   }
   px.rgb += scene_.background * (1.0 - px.alpha);
+  if (hybrid_) {
+    int visible = 0;
+    for (int i = 0; i < hits.size(); ++i) visible += weights[i] > 0;
+    if (visible > 1 || px.alpha < 1 - 1e-9) s.unsure |= kUnsureEdge;
+  }
 }
 
 Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, const PathState& path, RenderScratch& s,
@@ -147,6 +159,7 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, cons
     shine = clamp_phong_exponent(m.shine, footprint / sphere.radius);
   }
   const Vec3 base = albedo(scene_, m, h.prim, h.point);
+  if (hybrid_) s.unsure |= unsure_of_shading(h, m, view);
   const Vec3 own = m.emission + ambient(h, m, base, view, s, counters) +
                    secondary(h, m, view, rate, path, s, counters);
   if (o_.shadow_method == ShadowMethod::ray) {
@@ -155,7 +168,50 @@ Vec3 ConeRenderer::shade(const ConeHit& h, const Vec3& toward, double rate, cons
     return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, rays);
   }
   const ShadowCones cones(shadows_, h, view, s.shadow, counters);
-  return own + shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
+  const Vec3 lit = shade_phong(scene_, m, base, h.point, h.normal, view, shine, cones);
+  if (cones.saw_part_of_a_light()) s.unsure |= kUnsurePenumbra;
+  return own + lit;
+}
+
+// The shading that one representative point may get wrong for the whole footprint: a
+// checker edge inside it, a light near the horizon of some normal a sphere turns through
+// across it (the footprint's radius over the sphere's, widened by the light's own angular
+// radius), or a highlight whose lobe (about 2 / sqrt(shine + 1) wide) is narrower than
+// the turn of the mirror direction (twice the normal's) and whose peak lies within that
+// turn and the lobe of the view, which one point samples (or, clamped, spreads) wrongly.
+uint32_t ConeRenderer::unsure_of_shading(const ConeHit& h, const Material& m, const Vec3& view) const {
+  uint32_t bits = 0;
+  const double cos_i = std::max(std::fabs(dot(h.normal, view)), 0.05);
+  const double reach = h.footprint / cos_i;  // the footprint's longest radius on the surface
+  const bool checks = m.checker && (m.checker->colors[0].x != m.checker->colors[1].x ||
+                                    m.checker->colors[0].y != m.checker->colors[1].y ||
+                                    m.checker->colors[0].z != m.checker->colors[1].z);
+  if (checks && scene_.kind(h.prim) != PrimKind::sphere) {
+    const Vec3& n = scene_.kind(h.prim) == PrimKind::plane ? scene_.planes[scene_.local_index(h.prim)].normal
+                                                           : scene_.polygons[scene_.local_index(h.prim)].normal;
+    const PlaneAxes axes = checker_axes(n);
+    const double size = m.checker->size;
+    const double a = dot(h.point, axes.u) / size, b = dot(h.point, axes.v) / size;
+    const double to_edge = std::min({a - std::floor(a), std::ceil(a) - a, b - std::floor(b), std::ceil(b) - b}) *
+                           size;
+    if (to_edge < reach) bits |= kUnsureTexture;
+  }
+  if (scene_.kind(h.prim) == PrimKind::sphere && m.kd > 0) {
+    const double turn = std::min(reach / scene_.spheres[scene_.local_index(h.prim)].radius, M_PI / 2);
+    for (const Light& light : scene_.lights) {
+      const LightSample ls = sample_light(light, h.point);
+      if (!(ls.distance > 0) || ls.inside) continue;
+      const double below_horizon = std::asin(std::clamp(dot(h.normal, ls.dir), -1.0, 1.0));
+      if (std::fabs(below_horizon) < turn + std::asin(std::min(ls.sin_a, 1.0))) bits |= kUnsureTerminator;
+      const double lobe = 2 / std::sqrt(m.shine + 1);
+      if (m.ks > 0 && lobe < 2 * turn) {
+        const Vec3 r = h.normal * (2.0 * dot(h.normal, ls.dir)) - ls.dir;
+        const double off_peak = std::acos(std::clamp(dot(r, view), -1.0, 1.0));
+        if (off_peak < 2 * turn + lobe) bits |= kUnsureHighlight;
+      }
+    }
+  }
+  return bits;
 }
 
 Vec3 ConeRenderer::secondary(const ConeHit& h, const Material& m, const Vec3& toward, double rate,
@@ -168,6 +224,7 @@ Vec3 ConeRenderer::secondary(const ConeHit& h, const Material& m, const Vec3& to
     return {};
   }
   s.secondary_left -= p.count();
+  s.unsure |= kUnsureSecondary;
   // A sphere's curvature bends the cone (convex seen from outside, concave from inside);
   // planes and polygons are flat.
   const Vec3 dir = -toward;
@@ -291,8 +348,8 @@ Vec3 ConeRenderer::ambient(const ConeHit& h, const Material& m, const Vec3& base
 }
 
 std::unique_ptr<PixelRenderer> make_pixel_renderer(const RenderSetup& setup) {
-  if (setup.options.mode == RenderMode::cone) return std::make_unique<ConeRenderer>(setup);
-  return make_ray_renderer(setup);
+  if (setup.options.mode == RenderMode::ray) return make_ray_renderer(setup);
+  return std::make_unique<ConeRenderer>(setup);
 }
 
 }  // namespace ct

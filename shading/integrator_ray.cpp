@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 
 #include "core/geometry/cone_optics.h"
 #include "shading/ambient.h"
+#include "shading/hybrid.h"
 #include "shading/phong.h"
 #include "shading/pixel_renderer.h"
 #include "shading/secondary_paths.h"
@@ -31,7 +33,18 @@ double pixel_rotation(int x, int y) {
   return (h >> 11) * (1.0 / 9007199254740992.0) * 2.0 * M_PI;
 }
 
-class RayRenderer final : public PixelRenderer {
+// The pixel's k-th ray of n takes the light's (and the hemisphere's) stratum k m mod n,
+// with m coprime to n near n / phi: both spirals lay their sample k at radius sqrt(k / n)
+// and angle k golden angles, so taking stratum k itself would pair the pixel's rim with
+// the light's rim and its centre with the light's centre, which biases a penumbra (by
+// about 0.02 in figure 2's at 256 rays against 1,024 x 4).
+int coprime_stride(int n) {
+  int m = std::max(1, static_cast<int>(std::lround(n * 0.6180339887498949)));
+  while (std::gcd(m, n) != 1) ++m;
+  return m;
+}
+
+class RayRenderer final : public PixelRenderer, public RaySampler {
  public:
   explicit RayRenderer(const RenderSetup& setup)
       : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
@@ -44,16 +57,28 @@ class RayRenderer final : public PixelRenderer {
   void render_run(const PixelRun& run, RenderScratch&, RenderCounters& counters, PixelResult* out,
                   PixelTrace* traces) const override {
     for (int x = run.x0; x < run.x1; ++x)
-      out[x - run.x0] = render_pixel(x, run.y, counters, traces ? &traces[x - run.x0] : nullptr);
+      out[x - run.x0] = render_pixel(x, run.y, o_.spp, counters, traces ? &traces[x - run.x0] : nullptr, nullptr, 0);
+  }
+
+  PixelResult sample(int x, int y, int spp, RenderCounters& counters, double* error2, int batch) const override {
+    return render_pixel(x, y, spp, counters, nullptr, error2, batch);
   }
 
  private:
-  PixelResult render_pixel(int x, int y, RenderCounters& counters, PixelTrace* trace) const {
+  // With `error2`, also the squared error of the colour estimated from the difference of
+  // the means of its even and odd samples (each half a spiral of its own): half that
+  // difference per channel, squared, averaged over R, G, B; infinite for one sample.
+  // Batch b > 0 turns the pixel's spiral (and its shadow and ambient samples) by b golden
+  // angles, so that successive batches do not repeat each other's layout.
+  PixelResult render_pixel(int x, int y, int spp, RenderCounters& counters, PixelTrace* trace, double* error2,
+                           int batch) const {
     const Cone cone = camera_.primary_cone(x, y);
     const ConeFrame frame = ConeFrame::from(cone);
-    const int n = std::max(1, o_.spp);
+    const int n = std::max(1, spp);
+    Vec3 halves[2];
+    const int stride = coprime_stride(n);
     const double golden = M_PI * (3.0 - std::sqrt(5.0));
-    const double rot = pixel_rotation(x, y);
+    const double rot = std::fmod(pixel_rotation(x, y) + batch * golden, 2.0 * M_PI);
     PixelResult px;
     int hits = 0;
     double depth_sum = 0;
@@ -71,16 +96,31 @@ class RayRenderer final : public PixelRenderer {
               INFINITY};
       RayHit hit;
       ++counters.primary_rays;
-      if (!accel_.ray_closest(ray, &hit, &counters.ray_tests)) continue;
+      if (!accel_.ray_closest(ray, &hit, &counters.ray_tests)) {
+        halves[k & 1] += scene_.background;
+        continue;
+      }
       ++counters.ray_hits;
       ++hits;
       depth_sum += hit.t;
       const int per_hit = std::max(1, o_.shadow_rays);
-      px.rgb += shade(hit, dir, {k * per_hit, per_hit, n * per_hit, rot},
-                      {k * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{}, counters);
+      const int stratum = static_cast<int>(static_cast<int64_t>(k) * stride % n);
+      const Vec3 c = shade(hit, dir, {stratum * per_hit, per_hit, n * per_hit, rot},
+                           {stratum * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{},
+                           counters);
+      px.rgb += c;
+      halves[k & 1] += c;
     }
     px.alpha = static_cast<double>(hits) / n;
     px.rgb = px.rgb / n + scene_.background * (1.0 - px.alpha);
+    if (error2) {
+      if (n < 2) {
+        *error2 = INFINITY;
+      } else {
+        const Vec3 d = (halves[0] / ((n + 1) / 2) - halves[1] / (n / 2)) * 0.5;
+        *error2 = dot(d, d) / 3.0;
+      }
+    }
     px.depth = hits ? depth_sum / hits : 0;
     if (trace) trace->cone = cone;
     return px;
@@ -167,6 +207,10 @@ class RayRenderer final : public PixelRenderer {
 }  // namespace
 
 std::unique_ptr<PixelRenderer> make_ray_renderer(const RenderSetup& setup) {
+  return std::make_unique<RayRenderer>(setup);
+}
+
+std::unique_ptr<RaySampler> make_ray_sampler(const RenderSetup& setup) {
   return std::make_unique<RayRenderer>(setup);
 }
 

@@ -12,9 +12,13 @@
 
 namespace ct {
 
-enum class RenderMode { cone, ray };
+enum class RenderMode { cone, ray, hybrid };
 inline constexpr EnumName<RenderMode> kRenderModeNames[] = {
-    {RenderMode::cone, "cone", "one cone per pixel"}, {RenderMode::ray, "ray", "--spp rays over each pixel's cone"}};
+    {RenderMode::cone, "cone", "one cone per pixel"},
+    {RenderMode::ray, "ray", "--spp rays over each pixel's cone"},
+    {RenderMode::hybrid, "hybrid",
+     "one cone per pixel, then rays in the pixels its indicators mark as unsure, as many as --target-error needs "
+     "(shading/hybrid.h)"}};
 constexpr std::span<const EnumName<RenderMode>> enum_names(RenderMode) { return kRenderModeNames; }
 
 // How cone mode shadows each hit (ray mode always traces rays).
@@ -44,7 +48,11 @@ struct RenderOptions {
   // K for shadow and ambient cones, which shade none of their hits: only their transmittance
   // counts, and occluders dropped past K would let light through.
   int shadow_hitlist = 32;
-  int spp = 1;      // rays per pixel in ray mode (1: the centre ray)
+  int spp = 1;  // rays per pixel in ray mode (1: the centre ray)
+  // Hybrid mode (shading/hybrid.h): the relative RMSE the refinement aims at, and the most
+  // rays one pixel may take.
+  double target_error = 0.01;
+  int hybrid_max_spp = 256;
   int threads = 0;  // 0: every core
   int width = 0;    // 0: the scene's resolution
   int height = 0;

@@ -10,6 +10,7 @@
 #include "core/deep_image.h"
 #include "core/film.h"
 #include "core/geometry/cone_hit.h"
+#include "shading/hybrid_counters.h"
 #include "shading/render_counters.h"
 
 namespace ct {
@@ -18,6 +19,7 @@ struct RenderResult {
   Film film;
   RenderCounters counters;
   WarnockCounters warnock;  // zero unless rendered by render_warnock
+  HybridCounters hybrid;    // zero unless rendered by render_hybrid
   DeepImage deep;           // empty unless RenderOptions::deep
   double render_s = 0;
   uint64_t pixels_done = 0;  // width * height unless RenderOptions::cancel stopped it
@@ -29,6 +31,7 @@ struct PixelResult {
   double alpha = 0;
   double depth = 0;
   ConeCounters primary;  // this pixel's primary cone work, for the count AOVs
+  uint32_t unsure = 0;   // hybrid mode: what the cone was unsure of (UnsureBit)
 };
 
 struct PixelTrace {

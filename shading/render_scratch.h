@@ -48,6 +48,7 @@ struct RenderScratch {
   ConeScratch ambient;              // an ambient cone's, likewise
   std::vector<ConeScratch> bounce;  // the secondary cones', one per depth (grown to --bounces)
   int secondary_left = 0;           // secondary cones the current primary cone may still trace
+  uint32_t unsure = 0;              // hybrid mode: the current primary cone's UnsureBits so far
   PrimaryPacket packet;
   SettledDepths settled;
 };

@@ -101,6 +101,12 @@ ShadowCones::ShadowCones(const ShadowConeSetup& setup, const ConeHit& hit, const
 }
 
 double ShadowCones::visibility(const Light& light, const LightSample& s) const {
+  const double v = visibility_of(light, s);
+  saw_part_ = saw_part_ || (v > 1e-6 && v < 1 - 1e-6);
+  return v;
+}
+
+double ShadowCones::visibility_of(const Light& light, const LightSample& s) const {
   if (!setup_.o.shadows || !light.casts_shadows) return 1.0;
   if (s.inside) return 1.0;  // inside the emitter: nothing lies between
   const Scene& scene = setup_.scene;

@@ -89,6 +89,8 @@ class ShadowCones final : public LightVisibility {
               RenderCounters& counters);
 
   double visibility(const Light& light, const LightSample& s) const override;
+  // Some light's visibility so far lay strictly between 0 and 1 (hybrid mode's penumbra).
+  bool saw_part_of_a_light() const { return saw_part_; }
   void faces_away(const Light& light) const override {
     if (setup_.o.shadows && light.casts_shadows) ++counters_.shadows_facing_away;
   }
@@ -100,6 +102,8 @@ class ShadowCones final : public LightVisibility {
   ShadowScratch& scratch_;
   RenderCounters& counters_;
   ShadowRays ray_;  // where a cone degenerates to a ray
+  mutable bool saw_part_ = false;
+  double visibility_of(const Light& light, const LightSample& s) const;
 };
 
 }  // namespace ct

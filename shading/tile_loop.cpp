@@ -7,6 +7,11 @@ namespace ct {
 TileLoop::TileLoop(const RenderSetup& setup, Progress* progress)
     : setup_(setup), progress_(progress), film_(setup.camera.width(), setup.camera.height()),
       arena_(setup.options.threads > 0 ? setup.options.threads : tbb::task_arena::automatic) {
+  if (setup.options.mode == RenderMode::hybrid) {
+    // What each cone was unsure of, and the rays the refinement spent there (0: none).
+    unsure_channel_ = film_.add_channel("hybrid.unsure");
+    film_.add_channel("hybrid.rays");
+  }
   if (setup.options.deep) {
     deep_ = DeepImage(setup.camera.width(), setup.camera.height());
     deep_.background[0] = static_cast<float>(setup.scene.background.x);
@@ -27,6 +32,9 @@ bool TileLoop::render_block(const PixelRenderer& renderer, const PixelBlock& b) 
       for (PixelTrace& t : w.traces) t.clear();
     renderer.render_run(run, w.scratch, w.counters, w.row.data(), deep ? w.traces.data() : nullptr);
     for (int x = b.x0; x < b.x1; ++x) store_pixel(film_, x, y, w.row[x - b.x0]);
+    if (unsure_channel_ >= 0)
+      for (int x = b.x0; x < b.x1; ++x)
+        film_.pixel(x, y)[unsure_channel_] = static_cast<float>(w.row[x - b.x0].unsure);
     if (deep) keep_deep_samples(w, y, b.x0, b.x1);
     w.last_x = b.x1 - 1;
     w.last_y = y;
@@ -48,7 +56,7 @@ void TileLoop::keep_deep_samples(Worker& w, int y, int x0, int x1) {
 }
 
 RenderResult TileLoop::finish() {
-  RenderResult result{std::move(film_), {}, {}, std::move(deep_), render_s_, pixels_done_};
+  RenderResult result{std::move(film_), {}, {}, {}, std::move(deep_), render_s_, pixels_done_};
   for (Worker& w : workers_) {
     result.counters += w.counters;
     const size_t bytes = w.deep.bytes();

@@ -61,7 +61,8 @@ class TileLoop {
   const RenderSetup& setup_;
   Progress* progress_;
   Film film_;
-  DeepImage deep_;  // empty unless RenderOptions::deep
+  DeepImage deep_;           // empty unless RenderOptions::deep
+  int unsure_channel_ = -1;  // hybrid mode: the film's "hybrid.unsure" channel
   tbb::task_arena arena_;
   tbb::enumerable_thread_specific<Worker> workers_;
   std::atomic<uint64_t> pixels_done_{0};

@@ -126,7 +126,9 @@ def test_every_render_and_load_option_is_a_keyword_with_the_cli_default():
 def test_defaults_render_as_the_cli_does_without_options(cli, tmp_path):
     scene = conetrace.load(SCENES / "six_spheres.json")
     everything = {o["name"]: o["default"] for o in conetrace.OPTIONS if o["scope"] == "render"}
-    del everything["spp"], everything["shadow"]  # cone mode refuses them when given, as the CLI does
+    # Cone mode refuses these when given, as the CLI does.
+    for name in ("spp", "shadow", "target_error", "hybrid_max_spp"):
+        del everything[name]
     everything["res"] = "24x24"
     assert np.array_equal(scene.render(**everything).pixels, scene.render(res="24x24").pixels)
 

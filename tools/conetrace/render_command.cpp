@@ -173,7 +173,7 @@ RenderResult render_cancellable(const RenderSetup& setup, bool verbose) {
   Progress progress("render", static_cast<uint64_t>(setup.camera.width()) * setup.camera.height(),
                     verbose && Progress::stderr_is_terminal());
   begin_cancellable_render();
-  RenderResult result = setup.options.warnock ? render_warnock(setup, &progress) : render_pixels(setup, &progress);
+  RenderResult result = render(setup, &progress);
   end_cancellable_render();
   progress.finish();
   return result;

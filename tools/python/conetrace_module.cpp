@@ -137,7 +137,7 @@ std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& opti
     nb::gil_scoped_release release;
     const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
     const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, o);
-    RenderResult result = o.warnock ? render_warnock(setup, nullptr) : render_pixels(setup, nullptr);
+    RenderResult result = render(setup, nullptr);
     api::RunReport report;
     report.scene_path = loaded.name;
     report.options = o;

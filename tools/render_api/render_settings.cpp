@@ -140,6 +140,12 @@ std::vector<OptionSpec> make_table() {
   t.push_back(choice("--mode", kQuality, CT_FIELD(RenderMode, options.mode), "Render mode"));
   t.push_back(integer("--spp", kQuality, kRender, CT_FIELD(int, options.spp), 1, kMaxSpp,
                       "Rays per pixel in ray mode (1: the centre ray)"));
+  t.push_back(real("--target-error", kQuality, kRender, CT_FIELD(double, options.target_error), 1e-6, 1.0,
+                   "Hybrid mode: the relative RMSE (over the image's mean) the rays in the pixels the cones mark "
+                   "as unsure aim at, each marked pixel allowed its share"));
+  t.push_back(integer("--hybrid-max-spp", kQuality, kRender, CT_FIELD(int, options.hybrid_max_spp), 1, kMaxSpp,
+                      "Hybrid mode: the most rays one marked pixel's last batch may take (its batches double from "
+                      "16)"));
   t.push_back(choice("--coverage", kQuality, CT_FIELD(CoverageMethod, options.coverage), "Coverage kernels"));
   t.push_back(integer("--hitlist", kQuality, kRender, CT_FIELD(int, options.hitlist), 1, kMaxHitList,
                       "K closest hits kept per cone"));
@@ -316,12 +322,18 @@ void resolve(RenderSettings& s) {
   RenderOptions& o = s.options;
   o.shadow_method = o.mode == RenderMode::ray ? ShadowMethod::ray : s.shadow;
   o.deep = s.deep || std::any_of(s.outputs.begin(), s.outputs.end(), is_deep_path);
-  if (o.warnock && o.mode != RenderMode::cone) throw UsageError("--warnock applies to --mode cone only");
+  if (o.warnock && o.mode == RenderMode::ray) throw UsageError("--warnock applies to --mode cone and hybrid only");
 }
 
 void check_mode_options(const RenderSettings& s) {
   const RenderOptions& o = s.options;
-  if (s.given.count("spp") && o.mode != RenderMode::ray) throw UsageError("--spp applies to --mode ray only");
+  if (s.given.count("spp") && o.mode != RenderMode::ray)
+    throw UsageError(o.mode == RenderMode::hybrid
+                         ? "--spp applies to --mode ray only (hybrid mode takes --target-error and --hybrid-max-spp)"
+                         : "--spp applies to --mode ray only");
+  for (const char* name : {"target_error", "hybrid_max_spp"})
+    if (s.given.count(name) && o.mode != RenderMode::hybrid)
+      throw UsageError(find_option(name)->long_flag() + " applies to --mode hybrid only");
   if (o.deep && o.mode != RenderMode::cone)
     throw UsageError(std::string(s.deep ? "--deep" : "a .deep.exr output") +
                      " needs --mode cone: a deep sample is a hit-list entry, and ray mode keeps no hit list");

@@ -63,6 +63,10 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"packets", o.packets},
                       {"ray_precision", name_of(r.ray_precision)},
                       {"warnock", o.warnock}};
+  if (o.mode == RenderMode::hybrid) {
+    j["target_error"] = o.target_error;
+    j["hybrid_max_spp"] = o.hybrid_max_spp;
+  }
   if (o.warnock)
     j["warnock_options"] = {{"min_block", o.warnock_options.min_block},
                             {"stop_unchanged", o.warnock_options.stop_unchanged},
@@ -90,6 +94,26 @@ nlohmann::json all_counters_json(const RenderCounters& rc) {
   for (const Counter<ConeCounters>& f : kConeWorkCounters) per_cone[f.name] = per(p.*f.member, p.cones);
   c["per_primary_cone"] = per_cone;
   return c;
+}
+
+// What hybrid mode marked and refined (shading/hybrid.h).
+nlohmann::json hybrid_json(const RenderResult& result) {
+  const HybridCounters& h = result.hybrid;
+  nlohmann::json by = nlohmann::json::object();
+  for (int k = 0; k < kUnsureKinds; ++k) by[kUnsureNames[k].name] = h.marked_by[k];
+  const uint64_t pixels = static_cast<uint64_t>(result.film.width()) * result.film.height();
+  return {{"marked", h.marked},
+          {"marked_fraction", per(h.marked, pixels)},
+          {"marked_by", by},
+          {"cone_kept", h.cone_kept},
+          {"refined", h.refined},
+          {"at_max_spp", h.at_max_spp},
+          {"rays", h.rays},
+          {"rays_per_pixel", per(h.rays, pixels)},
+          {"image_mean", h.image_mean},
+          {"pixel_tolerance", h.pixel_tolerance},
+          {"rays_per_sigma", h.rays_per_sigma},
+          {"refine_s", h.refine_s}};
 }
 
 // The block level's work beside the pixel level's, and what it saved against brute force.
@@ -127,6 +151,7 @@ std::string stats_json_text(const RunReport& r, const Scene& scene, const Render
   if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
   j["counters"] = all_counters_json(rc);
   if (r.options.warnock) j["warnock"] = warnock_json(scene, result);
+  if (r.options.mode == RenderMode::hybrid) j["hybrid"] = hybrid_json(result);
   j["time"] = {{"load_s", r.load_s},
                {"build_s", r.build_s},
                {"render_s", r.render_s},
@@ -162,12 +187,14 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
   out << "scene    " << r.scene_path << ": " << scene.spheres.size() << " spheres, " << scene.polygons.size()
       << " polygons, " << scene.planes.size() << " planes, " << scene.lights.size() << " lights\n";
   out << "image    " << result.film.width() << "x" << result.film.height() << ", "
-      << (o.mode == RenderMode::cone ? "cone mode" : "ray mode, " + std::to_string(o.spp) + " spp") << ", "
-      << name_of(o.coverage) << " coverage, K=" << o.hitlist << ", " << threads_used(o) << " threads, accel "
+      << (o.mode == RenderMode::cone     ? "cone mode"
+          : o.mode == RenderMode::hybrid ? "hybrid mode, target error " + std::to_string(o.target_error)
+                                         : "ray mode, " + std::to_string(o.spp) + " spp")
+      << ", " << name_of(o.coverage) << " coverage, K=" << o.hitlist << ", " << threads_used(o) << " threads, accel "
       << (r.accel ? name_of(r.accel->kind()) : "?") << "\n";
   out << "time     load " << r.load_s << " s, build " << r.build_s << " s, render " << r.render_s << " s, write "
       << r.write_s << " s\n";
-  if (o.mode == RenderMode::cone) {
+  if (o.mode != RenderMode::ray) {
     out << std::setprecision(2);
     out << "cones    " << p.cones << " primary (" << (r.render_s > 0 ? p.cones / r.render_s / 1e6 : 0)
         << " M/s); per cone: ";
@@ -180,6 +207,14 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
       out << "warnock  " << w.blocks << " blocks (" << w.background_blocks << " background, " << w.opaque_blocks
           << " opaque-covered); tests per pixel: " << (w.block_inout_tests + w.block_coverage_evals) / pixels
           << " block level + " << (p.inout_tests + p.coverage_evals) / pixels << " pixel level\n";
+    }
+    if (o.mode == RenderMode::hybrid) {
+      const HybridCounters& h = result.hybrid;
+      const double pixels = double(result.film.width()) * result.film.height();
+      out << "hybrid   " << h.marked << " pixels marked unsure (" << 100.0 * h.marked / pixels
+          << "%): " << h.cone_kept << " kept the cone, " << h.refined << " refined (" << h.at_max_spp
+          << " at --hybrid-max-spp); " << h.rays << " rays (" << h.rays / pixels << " per pixel), " << h.refine_s
+          << " s\n";
     }
     if (rc.hitlist_overflows)
       out << "hitlist  " << rc.hitlist_overflows << " cones had more than K=" << o.hitlist

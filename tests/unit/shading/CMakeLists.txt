@@ -21,4 +21,5 @@ ct_test(test_render
   test_render_shadows.cpp
   test_render_ambient.cpp
   test_render_reflections.cpp
-  test_render_refractions.cpp)
+  test_render_refractions.cpp
+  test_render_hybrid.cpp)
