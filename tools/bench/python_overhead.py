@@ -23,8 +23,10 @@ from pathlib import Path
 try:
     import conetrace
 except ImportError:
-    venv_python = Path(__file__).resolve().parents[2] / ".venv" / "bin" / "python"
-    if venv_python.is_file() and Path(sys.executable).resolve() != venv_python.resolve():
+    venv = Path(__file__).resolve().parents[2] / ".venv"
+    venv_python = venv / "bin" / "python"
+    # By sys.prefix, not the interpreter's path: the venv's python is a link to the same one.
+    if venv_python.is_file() and Path(sys.prefix).resolve() != venv.resolve():
         os.execv(str(venv_python), [str(venv_python), *sys.argv])
     sys.exit("python_overhead.py: the conetrace package is not installed (./tools/test installs it into .venv/)")
 

@@ -46,6 +46,8 @@ STEPS = [
     ("secondary", ["secondary.py", "--res", "512", "--repeat", "3"]),
     # Needs the Python package in .venv/ (tools/test installs it); the script runs under it.
     ("python_overhead", ["python_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
+    # The same jobs through conetrace.sweep (local 1 and 2 workers, a Dask LocalCluster of 2).
+    ("sweep_overhead", ["sweep_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
 ]
 
 

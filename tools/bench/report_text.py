@@ -181,6 +181,10 @@ def targets(results):
     if py:
         out.append(("#17", "the package's small jobs ≥ 20x the CLI's rate, overhead < 5 ms per job", py[1], met(py[0]),
                     "python_overhead"))
+    sw = sweep_overhead_target(results)
+    if sw:
+        out.append(("#17", "a sweep's small jobs (1 worker) ≥ 20x the CLI's rate, overhead < 5 ms per job", sw[1],
+                    met(sw[0]), "sweep_overhead"))
     lines = ["## Targets at a glance", "",
              "Each target of the issues measured here, with this run's figure (computed from the tables below). \"Load\" is "
              "the 1-minute load average before and after the step of a timed figure.", "",
@@ -531,6 +535,40 @@ time per job less it.
 {tables_md(results, "python_overhead", ["python_overhead"])}{after}"""
 
 
+SWEEP_WAY = "sweep, local, 1 worker"
+
+
+def sweep_overhead_target(results):
+    """(met, figure) of issue 17's target for a sweep on one worker: its overhead is the
+    wall time per job less the render's."""
+    r = rows(table(results, "sweep_overhead", "sweep_overhead"), way=SWEEP_WAY)
+    if not r:
+        return None
+    r = r[0]
+    overhead = r["wall ms/job"] - r["render ms/job"]
+    return (r["x CLI"] >= 20 and overhead < 5,
+            f"{r['x CLI']:.1f}x the CLI's jobs per second, {overhead:.2f} ms overhead per job "
+            f"({r['worker ms/job']:.2f} ms of it in the worker)")
+
+
+def sweep_overhead(results):
+    after = ""
+    target = sweep_overhead_target(results)
+    if target:
+        after = (f"\n**Target** (at least 20 times the CLI's jobs per second, under 5 ms of overhead per job "
+                 f"beyond its render time; \"{SWEEP_WAY}\"): {met(target[0])}. {target[1]}.\n")
+    return f"""## A sweep's overhead per job (issue 17)
+
+The same small jobs through `python -m conetrace.sweep` (docs/sweeps.md), each its own row
+in the sweep's SQLite database: the local backend with 1 and 2 worker processes, and a Dask
+LocalCluster of 2. "wall ms/job" is the run's wall time per job (planning, starting the
+workers, every row written); "worker ms/job" a job's time in its worker beyond its render;
+"start s" the LocalCluster's start, outside the wall time. The sweep's jobs write no image
+(the spec names none); the CLI's each write an EXR, as a CLI job must write something.
+
+{tables_md(results, "sweep_overhead", ["sweep_overhead"])}{after}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -573,5 +611,6 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), shadows(results), secondary(results), python_overhead(results), MEASURED_ONCE]
+             warnock(results), shadows(results), secondary(results), python_overhead(results),
+             sweep_overhead(results), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)

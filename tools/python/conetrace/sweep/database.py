@@ -53,6 +53,9 @@ class Database:
 
     def _create(self):
         self.db.execute("PRAGMA journal_mode=WAL")
+        # A commit survives the process killed at any point (a power loss may take the last
+        # rows, which a re-run renders again): no fsync per row, which cost more than a small job.
+        self.db.execute("PRAGMA synchronous=NORMAL")
         self.db.execute(f"CREATE TABLE IF NOT EXISTS jobs ({', '.join(f'{n} {t}' for n, t in COLUMNS)})")
 
     def _retrying(self, work):
