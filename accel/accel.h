@@ -87,6 +87,11 @@ class Accel {
   virtual bool ray_closest(const Ray& ray, RayHit* hit, uint64_t* tests) const = 0;
   // Any hit in (t_min, t_max), ignoring `self` where it cannot block (see occludes()).
   virtual bool ray_occluded(const Ray& ray, uint32_t self, uint64_t* tests) const = 0;
+  // Points the part built for the primary cones' family (fat rays: the eye and the spread)
+  // at another camera's, for the next frame of a batch: the rest (the cone BVH, the ray
+  // scene) depends on the scene only and stays. True when something was rebuilt. Brute
+  // force and the cone BVH know nothing of the camera: nothing to do.
+  virtual bool aim_primary_cones(const CullingHints& /*hints*/) { return false; }
 
  protected:
   BuildInfo build_;

@@ -63,6 +63,7 @@ class EmbreeAccel final : public Accel {
       why += " (fat rays would grow the scene beyond Embree's float range: the cone BVH serves every cone)";
     else if (kind_ == AccelKind::embree_fatray)
       fat_ = std::make_unique<FatRayCuller>(scene, hints.eye, hints.primary_tan_spread);
+    aimed_ = hints;
     rays_ = std::make_unique<EmbreeRayScene>(scene, hints.float_triangles);
     build_.build_s = clock.seconds();
     const int64_t embree_bytes = device.bytes_in_use() - before;
@@ -77,6 +78,21 @@ class EmbreeAccel final : public Accel {
   }
 
   AccelKind kind() const override { return kind_; }
+
+  // Only the fat rays depend on the camera; a camera whose eye or spread they do not fit
+  // leaves the cone BVH serving every cone (the same images), as at the first build.
+  bool aim_primary_cones(const CullingHints& hints) override {
+    if (kind_ != AccelKind::embree_fatray) return false;
+    if (hints.eye.x == aimed_.eye.x && hints.eye.y == aimed_.eye.y && hints.eye.z == aimed_.eye.z &&
+        hints.primary_tan_spread == aimed_.primary_tan_spread)
+      return false;
+    check_embree_range(scene_, hints.eye);
+    fat_.reset();
+    if (fat_rays_fit(scene_, hints))
+      fat_ = std::make_unique<FatRayCuller>(scene_, hints.eye, hints.primary_tan_spread);
+    aimed_ = hints;
+    return true;
+  }
 
   void cone_candidates(const ConeFrame& cone, ConeKind kind, const CandidateSink& sink,
                        ConeCounters& counters) const override {
@@ -114,6 +130,7 @@ class EmbreeAccel final : public Accel {
   const Scene& scene_;
   std::unique_ptr<ConeBVH> box_;
   std::unique_ptr<FatRayCuller> fat_;
+  CullingHints aimed_;  // what fat_ was built for
   std::unique_ptr<EmbreeRayScene> rays_;
   uint32_t first_plane_ = 0;
 };

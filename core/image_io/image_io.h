@@ -14,6 +14,12 @@ namespace ct {
 // Linear float EXR with every film channel (RGBA + AOVs), zip compressed; `int_attributes`
 // go into its header as they are (e.g. "conetrace:partial").
 void write_exr(const std::string& path, const Film& film, const std::map<std::string, int>& int_attributes = {});
+// The threads OpenEXR compresses an EXR's blocks of lines with: its global pool, shared by
+// every EXR write of the process (OIIO's `exr_threads` and Imf::setGlobalThreadCount, set
+// together so that OIIO's plugin does not set its own back). 0 = none (the writing thread
+// compresses alone); the default is one per core, set before the first write.
+void set_exr_threads(int n);
+int exr_threads();
 // 8-bit RGB PNG of already display-encoded bytes (width * height * 3).
 void write_png_rgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 

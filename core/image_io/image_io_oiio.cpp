@@ -1,5 +1,6 @@
 // The OpenImageIO gateway: the only file that includes OIIO (EXR through OIIO's OpenEXR
-// plugin, PNG through its libpng plugin).
+// plugin, PNG through its libpng plugin), and of OpenEXR only its global thread pool,
+// which that plugin compresses with.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,8 +10,11 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
+#include <OpenEXR/ImfThreading.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -42,7 +46,35 @@ std::vector<unsigned char> encode(const char* format, const std::string& path, O
   return bytes;
 }
 
+std::mutex exr_threads_mutex;
+int exr_thread_count = -1;  // not set yet
+
+// OIIO's OpenEXR plugin sets OpenEXR's pool from its `exr_threads` attribute as it opens a
+// file (OIIO: 0 = one per core, -1 = none); Imf::setGlobalThreadCount (0 = none) is set
+// too, so that the pool is the one asked for whichever sets it last.
+void apply_exr_threads(int n) {
+  OIIO::attribute("exr_threads", n == 0 ? -1 : n);
+  Imf::setGlobalThreadCount(n);
+  exr_thread_count = n;
+}
+
+void ensure_exr_threads() {
+  std::lock_guard<std::mutex> lock(exr_threads_mutex);
+  if (exr_thread_count < 0) apply_exr_threads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
 }  // namespace
+
+void set_exr_threads(int n) {
+  if (n < 0) throw std::invalid_argument("set_exr_threads: expected 0 (none) or more threads");
+  std::lock_guard<std::mutex> lock(exr_threads_mutex);
+  apply_exr_threads(n);
+}
+
+int exr_threads() {
+  ensure_exr_threads();
+  return Imf::globalThreadCount();
+}
 
 void write_exr(const std::string& path, const Film& film, const std::map<std::string, int>& int_attributes) {
   OIIO::ImageSpec spec(film.width(), film.height(), film.channels(), OIIO::TypeDesc::FLOAT);
@@ -53,6 +85,7 @@ void write_exr(const std::string& path, const Film& film, const std::map<std::st
   spec.attribute("oiio:ColorSpace", "Linear");
   spec.attribute("Software", "conetrace");
   for (const auto& [name, value] : int_attributes) spec.attribute(name, value);
+  ensure_exr_threads();
   const std::vector<unsigned char> bytes = encode("openexr", path, spec, film.data().data(), OIIO::TypeDesc::FLOAT);
   write_file_atomically(path, bytes.data(), bytes.size());
 }

@@ -48,6 +48,8 @@ STEPS = [
     ("python_overhead", ["python_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
     # The same jobs through conetrace.sweep (local 1 and 2 workers, a Dask LocalCluster of 2).
     ("sweep_overhead", ["sweep_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
+    # A 64-frame orbit around six_spheres at 512x512, EXR out: serial, a batch, and a sweep's frames.
+    ("batch_frames", ["batch_frames.py", "--res", "512", "--frames", "64", "--repeat", "2"]),
 ]
 
 

@@ -569,6 +569,22 @@ workers, every row written); "worker ms/job" a job's time in its worker beyond i
 {tables_md(results, "sweep_overhead", ["sweep_overhead"])}{after}"""
 
 
+def batch_frames(results):
+    return f"""## Batch rendering: frames per second on a camera path (issue 17)
+
+A 64-frame orbit around six_spheres at 512x512 (frame 0 is the scene's own view), each
+frame written as an EXR (every channel, zip): in one process, frame after frame (camera
+set, render, write), with OpenEXR's own threads off and on; as a batch
+(`conetrace.batch.render_frames`: the accelerator built once, each image written on a
+writer thread while the next frame renders); and as a sweep whose spec has the orbit as
+its `frames` (docs/sweeps.md), on the local backend with 1 and 2 workers and on a Dask
+LocalCluster of 2. "write ms" is a frame's mean write (on the writer thread in a batch and
+a sweep), "write share" what the write adds to a frame's wall time beyond its render, where
+one frame renders at a time.
+
+{tables_md(results, "batch_frames", ["batch_frames"])}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -612,5 +628,5 @@ def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
              warnock(results), shadows(results), secondary(results), python_overhead(results),
-             sweep_overhead(results), MEASURED_ONCE]
+             sweep_overhead(results), batch_frames(results), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)

@@ -20,6 +20,7 @@
 #include "core/util/stats.h"
 #include "shading/color.h"
 #include "shading/integrator.h"
+#include "tools/render_api/frame_renderer.h"
 #include "tools/render_api/render_job.h"
 #include "tools/render_api/render_settings.h"
 #include "tools/render_api/stats_report.h"
@@ -124,34 +125,70 @@ std::unique_ptr<LoadedScene> load_text(const std::string& text, const std::strin
   return loaded;
 }
 
-// Renders with the GIL released: other Python threads run meanwhile.
-std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
+// The render keywords as resolved settings, checked as the CLI checks them.
+api::RenderSettings render_settings(const nb::dict& options) {
   api::RenderSettings s;
   apply_options(s, options, api::OptionScope::render);
   api::resolve(s);
   RenderOptions& o = s.options;
   if (!s.res.empty()) api::parse_resolution(s.res, &o.width, &o.height);
   api::check_mode_options(s);
-  std::shared_ptr<Rendered> out;
-  {
-    nb::gil_scoped_release release;
-    const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
-    const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, o);
-    RenderResult result = o.warnock ? render_warnock(setup, nullptr) : render_pixels(setup, nullptr);
-    api::RunReport report;
-    report.scene_path = loaded.name;
-    report.options = o;
-    report.accel_requested = s.accel;
-    report.ray_precision = s.ray_precision;
-    report.accel = prepared.accel.get();
-    report.load_s = loaded.load_s;
-    report.build_s = prepared.build_s;
-    report.render_s = result.render_s;
-    report.peak_rss_mib = peak_rss_mib();
-    std::string stats = api::stats_json_text(report, loaded.scene, result);
-    out = std::make_shared<Rendered>(std::move(result), std::move(stats));
-  }
-  return out;
+  return s;
+}
+
+// The render with its stats JSON (the --stats code).
+std::shared_ptr<Rendered> rendered(const LoadedScene& loaded, const api::RenderSettings& s, const Accel& accel,
+                                   double build_s, RenderResult result) {
+  api::RunReport report;
+  report.scene_path = loaded.name;
+  report.options = s.options;
+  report.accel_requested = s.accel;
+  report.ray_precision = s.ray_precision;
+  report.accel = &accel;
+  report.load_s = loaded.load_s;
+  report.build_s = build_s;
+  report.render_s = result.render_s;
+  report.peak_rss_mib = peak_rss_mib();
+  std::string stats = api::stats_json_text(report, loaded.scene, result);
+  return std::make_shared<Rendered>(std::move(result), std::move(stats));
+}
+
+// Renders with the GIL released: other Python threads run meanwhile.
+std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
+  const api::RenderSettings s = render_settings(options);
+  nb::gil_scoped_release release;
+  const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
+  const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, s.options);
+  RenderResult result = s.options.warnock ? render_warnock(setup, nullptr) : render_pixels(setup, nullptr);
+  return rendered(loaded, s, *prepared.accel, prepared.build_s, std::move(result));
+}
+
+// A batch's renderer (tools/render_api/frame_renderer.h): the scene it renders is kept
+// alive by the binding (keep_alive), its accelerator built once for every frame.
+struct Frames {
+  Frames(LoadedScene& scene, api::RenderSettings s, std::vector<CameraSpec> path)
+      : loaded(scene), settings(std::move(s)), renderer(scene.scene, settings, scene.max_memory, std::move(path)) {}
+  LoadedScene& loaded;
+  api::RenderSettings settings;
+  api::FrameRenderer renderer;
+};
+
+CameraSpec camera_spec(const CameraSpec& base, const nb::dict& d);
+
+std::unique_ptr<Frames> frames(LoadedScene& loaded, const nb::dict& options, const nb::list& cameras) {
+  api::RenderSettings s = render_settings(options);
+  std::vector<CameraSpec> path;
+  for (nb::handle c : cameras) path.push_back(camera_spec(loaded.scene.camera, nb::cast<nb::dict>(c)));
+  nb::gil_scoped_release release;
+  return std::make_unique<Frames>(loaded, std::move(s), std::move(path));
+}
+
+std::shared_ptr<Rendered> render_frame(Frames& f, size_t i) {
+  nb::gil_scoped_release release;
+  RenderResult result = f.renderer.render(i);
+  // The first frame's stats carry the accelerator's build; the others what re-aiming it cost.
+  const double build_s = (i == 0 ? f.renderer.build_s() : 0) + f.renderer.last_aim_s();
+  return rendered(f.loaded, f.settings, f.renderer.accel(), build_s, std::move(result));
 }
 
 // The film as a (height, width, channels) float32 array that keeps the render alive.
@@ -244,9 +281,20 @@ Vec3 vec3(nb::handle v, const char* what) {
   return {x[0], x[1], x[2]};
 }
 
+void apply_camera_changes(CameraSpec& c, const nb::dict& d, bool resolution_allowed);
+
 // Changes the camera: any of from, at, up, fov_deg, resolution; the rest stays.
-void set_camera(LoadedScene& s, const nb::dict& d) {
-  CameraSpec& c = s.scene.camera;
+void set_camera(LoadedScene& s, const nb::dict& d) { apply_camera_changes(s.scene.camera, d, true); }
+
+// A frame's camera: the scene's with from, at, up or fov_deg changed (its resolution is
+// the batch's).
+CameraSpec camera_spec(const CameraSpec& base, const nb::dict& d) {
+  CameraSpec c = base;
+  apply_camera_changes(c, d, false);
+  return c;
+}
+
+void apply_camera_changes(CameraSpec& c, const nb::dict& d, bool resolution_allowed) {
   for (auto [key, value] : d) {
     const std::string k = nb::cast<std::string>(key);
     if (k == "from") {
@@ -259,7 +307,7 @@ void set_camera(LoadedScene& s, const nb::dict& d) {
       const double f = nb::cast<double>(value);
       if (!(f > 0 && f < 180)) throw nb::value_error("camera fov_deg: expected (0, 180)");
       c.fov_deg = f;
-    } else if (k == "resolution") {
+    } else if (k == "resolution" && resolution_allowed) {
       const std::vector<int> r = nb::cast<std::vector<int>>(value);
       if (r.size() != 2 || r[0] < 1 || r[1] < 1 || r[0] > kMaxImageSide || r[1] > kMaxImageSide)
         throw nb::value_error(
@@ -267,7 +315,9 @@ void set_camera(LoadedScene& s, const nb::dict& d) {
       c.width = r[0];
       c.height = r[1];
     } else {
-      throw nb::key_error(("camera has no '" + k + "' (from, at, up, fov_deg, resolution)").c_str());
+      throw nb::key_error(("camera has no '" + k + "' (from, at, up, fov_deg" +
+                           (resolution_allowed ? ", resolution)" : "; a frame's resolution is its batch's)"))
+                              .c_str());
     }
   }
 }
@@ -310,7 +360,19 @@ NB_MODULE(_conetrace, m) {
           })
       .def("write_png", &write_png, "path"_a, "config"_a);
 
+  nb::class_<Frames>(m, "Frames")
+      .def_prop_ro("count", [](const Frames& f) { return f.renderer.frames(); })
+      .def_prop_ro("build_s", [](const Frames& f) { return f.renderer.build_s(); })
+      .def_prop_ro("aims", [](const Frames& f) { return f.renderer.aims(); })
+      .def("render", &render_frame, "index"_a);
+
   m.def("option_table", &option_table);
+  m.def("frames", &frames, "scene"_a, "options"_a, "cameras"_a, nb::keep_alive<0, 1>());
+  m.def("set_exr_threads", [](int n) {
+    if (n < 0) throw nb::value_error("set_exr_threads: expected 0 (none) or more threads");
+    ct::set_exr_threads(n);
+  });
+  m.def("exr_threads", &ct::exr_threads);
   m.def("load_file", &load_file, "path"_a, "defines"_a, "options"_a);
   m.def("load_text", &load_text, "text"_a, "name"_a, "defines"_a, "options"_a);
   m.def("render", &render, "scene"_a, "options"_a);

@@ -3,9 +3,10 @@ as done (and failed ones unless asked to retry them), renders the references the
 need, then runs the jobs on a backend and writes each row as its job finishes."""
 import os
 import sys
+import time
 
 from .database import Database
-from .jobs import code_version, expand
+from .jobs import FrameChunk, code_version, expand, frame_chunks
 from .progress import Progress
 from .scene_generators import make
 from .spec import load_spec
@@ -109,6 +110,7 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
               + (f" ({backend.describe()})" if todo else ""), file=out)
         if not todo:
             return _summary(db, jobs, 0)
+        _make_image_folders(spec, todo)
         version = code_version()
         scene_errors = _generate(todo, out)
         for job in [j for j in todo if j.scene_path in scene_errors]:
@@ -127,20 +129,62 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
                     bar.finished("failed")
                 else:
                     runnable.append(job)
+            tasks = frame_chunks(runnable, spec.frames.chunk) if spec.frames else runnable
+            started = time.perf_counter()
             # A job another driver on this database finished meanwhile is not run again.
-            for job, result in backend.results(runnable, skip=lambda job: db.is_done(job.key)):
-                if result is None:
-                    bar.finished("done")
-                    continue
-                db.record(job, result, version)
-                bar.finished(result["status"])
-                if result["status"] != "done":
-                    bar.write(f"failed: job {job.index} ({_describe(job)}): {result.get('error')}")
+            for task, task_result in backend.results(tasks, skip=lambda task: _all_done(db, task)):
+                for job, result in _per_job(task, task_result):
+                    if result is None:
+                        bar.finished("done")
+                        continue
+                    db.record(job, result, version)
+                    bar.finished(result["status"])
+                    if result["status"] != "done":
+                        bar.write(f"failed: job {job.index} ({_describe(job)}): {result.get('error')}")
+            wall = time.perf_counter() - started
         finally:
             bar.close()
-        return _summary(db, jobs, len(todo))
+        summary = _summary(db, jobs, len(todo))
+        if spec.frames and runnable:
+            summary["frames_per_second"] = len(runnable) / wall if wall > 0 else float("inf")
+            print(f"{len(runnable)} frames in {wall:.2f} s: {summary['frames_per_second']:.2f} frames per second",
+                  file=out)
+        return summary
     finally:
         db.close()
+
+
+def _make_image_folders(spec, todo):
+    """Makes the folders the images go to, before any job runs: a folder that cannot be
+    made or written is the spec's error, not every job's."""
+    from .spec_source import SpecError
+
+    for folder in sorted({os.path.dirname(j.image) for j in todo if j.image}):
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except OSError as e:
+            raise SpecError(f"{spec.path}: images: cannot make the folder {folder}: {e.strerror}") from None
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise SpecError(f"{spec.path}: images: the folder {folder} is not writable")
+
+
+def _all_done(db, task):
+    if isinstance(task, FrameChunk):
+        return all(db.is_done(j.key) for j in task.jobs)
+    return db.is_done(task.key)
+
+
+def _per_job(task, result):
+    """(job, result) for each job of a task: a chunk of frames answers for each frame (a
+    chunk that failed as a whole, its worker dead or past its limit, fails every frame)."""
+    if not isinstance(task, FrameChunk):
+        return [(task, result)]
+    if result is None:
+        return [(j, None) for j in task.jobs]
+    frames = result.get("frames")
+    if frames is None:
+        return [(j, dict(result)) for j in task.jobs]
+    return [(j, dict(r, worker=result.get("worker"))) for j, r in zip(task.jobs, frames)]
 
 
 def _describe(job):

@@ -105,11 +105,58 @@ class Job:
     time_limit: float = None
     generator: Generator = None  # a generated scene's program, which makes scene_path
     generator_values: dict = None  # {field: value} of its G. settings
+    frame: int = None  # with a camera path (spec `frames`): this job's frame
+    path: "FramePath" = None  # and the path, shared by the combination's frames
 
     def payload(self):
         """What a worker needs (a plain dict: it goes through pickling and Dask)."""
         return {k: getattr(self, k) for k in ("key", "scene_path", "scene_key", "load_options", "defines",
                                               "options", "image", "reference")}
+
+
+@dataclass
+class FramePath:
+    """One combination's camera path: its frames are rendered by one renderer per worker,
+    which keeps it by `key` (the scene, the options and the path)."""
+    key: str
+    cameras: list
+
+
+class FrameChunk:
+    """Consecutive frames of one path, run as one task by a worker (conetrace.batch: the
+    accelerator built once, each image written while the next frame renders); each frame
+    is still its own job and row."""
+
+    def __init__(self, jobs):
+        self.jobs = jobs
+        first = jobs[0]
+        self.key = "frames-" + "-".join(j.key for j in jobs[:1]) + f"-{len(jobs)}"
+        self.index = first.index
+        self.params = dict(first.params, frames=f"{jobs[0].frame}..{jobs[-1].frame}")
+        limit = first.time_limit
+        self.time_limit = limit * len(jobs) if limit is not None else None
+
+    def payload(self):
+        first = self.jobs[0]
+        return dict(first.payload(), image=None, path_key=first.path.key, cameras=first.path.cameras,
+                    frames=[{"key": j.key, "frame": j.frame, "image": j.image} for j in self.jobs])
+
+
+def frame_chunks(jobs, chunk):
+    """The jobs with each path's frames grouped `chunk` at a time (in their order); other
+    jobs as they are."""
+    out, run = [], []
+    for job in jobs:
+        if run and (job.path is None or job.path.key != run[0].path.key or len(run) == chunk):
+            out.append(FrameChunk(run))
+            run = []
+        if job.path is None:
+            out.append(job)
+        else:
+            run.append(job)
+    if run:
+        out.append(FrameChunk(run))
+    return out
 
 
 def _split(settings):
@@ -142,7 +189,11 @@ def image_path(pattern, job):
     """The pattern's {fields} replaced by the job's values (made safe for a file name)."""
     values = dict(job.params, scene=os.path.splitext(os.path.basename(job.scene_label))[0], repeat=job.repeat,
                   key=job.key, index=job.index)
-    return re.sub(r"\{([^{}]*)\}", lambda m: _field_text(values[m.group(1)]), pattern)
+
+    def one(m):
+        name, _, fmt = m.group(1).partition(":")
+        return format(values[name], fmt) if fmt else _field_text(values[name])
+    return re.sub(r"\{([^{}]*)\}", one, pattern)
 
 
 def expand(spec, refs_folder=None, scenes_folder=None):
@@ -150,7 +201,8 @@ def expand(spec, refs_folder=None, scenes_folder=None):
     job's reference carries its file there); scenes_folder: where generated scenes go."""
     version = code_version()
     jobs = []
-    for index, (label, path, axis_values, repeat) in enumerate(spec.combinations()):
+    frames = spec.frames
+    for label, path, axis_values, repeat in spec.combinations():
         settings = dict(spec.fixed, **axis_values)
         load, defines, options = _split(settings)
         generator, generator_values = None, None
@@ -165,15 +217,27 @@ def expand(spec, refs_folder=None, scenes_folder=None):
             digest = scene_digest(path)
         key = _digest("job", digest, load, defines, _without_defaults(options), repeat, version)
         params = {"scene": label, "repeat": repeat, **settings}
-        job = Job(index, key, label, path, _scene_key(digest, load, defines), load, defines, options, repeat, params,
-                  time_limit=spec.time_limit, generator=generator, generator_values=generator_values)
-        if spec.images:
-            job.image = image_path(spec.images, job)
-        if spec.reference is not None:
+        combination = []
+        if frames is None:
+            combination.append(Job(len(jobs), key, label, path, _scene_key(digest, load, defines), load, defines,
+                                   options, repeat, params, time_limit=spec.time_limit, generator=generator,
+                                   generator_values=generator_values))
+        else:
+            fp = FramePath(_digest("path", key, frames.described), frames.cameras)
+            for i, camera in enumerate(frames.cameras):
+                combination.append(Job(len(jobs) + i, _digest("frame", key, i, camera), label, path,
+                                       _scene_key(digest, load, defines), load, defines, options, repeat,
+                                       dict(params, frame=i), time_limit=spec.time_limit, generator=generator,
+                                       generator_values=generator_values, frame=i, path=fp))
+        for job in combination:
+            if spec.images:
+                job.image = image_path(spec.images, job)
+        if spec.reference is not None:  # (a spec with frames has none: spec.py)
+            job = combination[0]
             r_load, r_defines, r_options = _split(dict(settings, **spec.reference))
             r_key = _digest("reference", digest, r_load, r_defines, _without_defaults(r_options), version)
             job.reference = {"key": r_key, "scene_key": _scene_key(digest, r_load, r_defines), "load_options": r_load,
                              "defines": r_defines, "options": r_options,
                              "file": os.path.join(refs_folder, f"{r_key}.npy") if refs_folder else None}
-        jobs.append(job)
+        jobs += combination
     return jobs

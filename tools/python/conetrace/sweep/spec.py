@@ -15,7 +15,11 @@ import conetrace
 from .scene_generators import FORMATS, GENERATOR_PREFIX, Generator
 from .spec_source import Located, SpecError, read_spec_text
 
-TOP_KEYS = ("scenes", "options", "axes", "repeats", "reference", "images", "time_limit")
+TOP_KEYS = ("scenes", "options", "axes", "repeats", "reference", "images", "time_limit", "frames")
+FRAME_KEYS = ("orbit", "keyframes", "count", "chunk")
+ORBIT_KEYS = ("center", "radius", "height", "start_deg", "turns", "fov_deg")
+DEFAULT_CHUNK = 8  # frames a worker renders in one task: the accelerator's build and the
+# task's round trip shared by 8, and 64 frames still spread over 8 workers
 DEFINE_PREFIX = "D."
 _RENDER = {o["name"]: o for o in conetrace.OPTIONS if o["scope"] == "render"}
 _LOAD = {o["name"]: o for o in conetrace.OPTIONS if o["scope"] == "load"}
@@ -42,7 +46,7 @@ class Setting:
 class Spec:
     """A checked spec: see docs/sweeps.md for its fields."""
 
-    def __init__(self, path, scenes, fixed, axes, repeats, reference, images, time_limit):
+    def __init__(self, path, scenes, fixed, axes, repeats, reference, images, time_limit, frames=None):
         self.path = path  # absolute
         self.scenes = scenes  # [(as written, absolute path)]
         self.fixed = fixed  # {name: value}, the options and defines of every job
@@ -50,7 +54,8 @@ class Spec:
         self.repeats = repeats
         self.reference = reference  # {name: value} or None
         self.images = images  # path pattern (absolute) or None
-        self.time_limit = time_limit  # seconds or None
+        self.time_limit = time_limit  # seconds or None (a frame's, with frames)
+        self.frames = frames  # FramesSpec or None
 
     @property
     def folder(self):
@@ -63,6 +68,59 @@ class Spec:
         for (label, scene), values in itertools.product(self.scenes, itertools.product(*[v for _, v in self.axes])):
             for repeat in range(self.repeats):
                 yield label, scene, dict(zip(names, values)), repeat
+
+
+class FramesSpec:
+    """A camera path: every combination of the other axes renders its frames, one job (and
+    row) per frame, `chunk` frames at a time in one worker (conetrace.batch)."""
+
+    def __init__(self, cameras, chunk, described):
+        self.cameras = cameras  # [{from, at, up[, fov_deg]}], one per frame
+        self.chunk = chunk
+        self.described = described  # the spec's entry as plain values (part of every frame's key)
+
+
+def _frames(node):
+    from .. import batch
+
+    m = _mapping(node, "'frames'")
+    for k in m:
+        if k not in FRAME_KEYS:
+            close = difflib.get_close_matches(k, FRAME_KEYS, n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise node.key(k).error(f"unknown key '{k}'{hint}: 'frames' has {', '.join(FRAME_KEYS)}")
+    paths = [k for k in ("orbit", "keyframes") if k in m]
+    if len(paths) != 1:
+        raise node.error("'frames' needs one camera path: orbit {center, radius, height} or keyframes [...]")
+    if "count" not in m:
+        raise node.error("'frames' needs count, the number of frames")
+    count = _number(m["count"], "'count' (frames)", integer=True)
+    chunk = _number(m["chunk"], "'chunk' (frames per task)", integer=True) if "chunk" in m else DEFAULT_CHUNK
+    if "orbit" in m:
+        o = _mapping(m["orbit"], "'orbit'")
+        for k in o:
+            if k not in ORBIT_KEYS:
+                raise m["orbit"].key(k).error(f"unknown key '{k}': an orbit has {', '.join(ORBIT_KEYS)}")
+        for k in ("center", "radius", "height"):
+            if k not in o:
+                raise m["orbit"].error(f"the orbit needs {k} (it has center, radius, height, and optionally "
+                                       "start_deg, turns, fov_deg)")
+        for k in ("radius", "height", "start_deg", "turns", "fov_deg"):
+            if k in o and (isinstance(o[k].value, bool) or not isinstance(o[k].value, (int, float))):
+                raise o[k].error(f"the orbit's {k} must be a number, not {o[k].value!r}")
+        plain = {k: v.plain() for k, v in o.items()}
+        try:
+            cameras = batch.orbit(plain.pop("center"), plain.pop("radius"), plain.pop("height"), count, **plain)
+        except ValueError as e:
+            raise m["orbit"].error(str(e)) from None
+    else:
+        if not isinstance(m["keyframes"].value, list):
+            raise m["keyframes"].error("'keyframes' is a list of {from, at[, up, fov_deg]}")
+        try:
+            cameras = batch.keyframes(m["keyframes"].plain(), count)
+        except ValueError as e:
+            raise m["keyframes"].error(str(e)) from None
+    return FramesSpec(cameras, chunk, node.plain())
 
 
 def setting_of(name_node):
@@ -290,9 +348,18 @@ def _image_pattern(node, folder, varying, axis_names):
     ext = os.path.splitext(node.value)[1].lower()
     if ext not in (".exr", ".png"):
         raise node.error("the images must end in .exr or .png")
-    fields = _FIELD.findall(node.value)
+    fields = []
     allowed = {"scene", "repeat", "key", "index"} | set(axis_names)
-    for field in fields:
+    for written in _FIELD.findall(node.value):
+        field, _, fmt = written.partition(":")
+        fields.append(field)
+        if fmt and field not in ("frame", "index", "repeat"):
+            raise node.error(f"the pattern's field {{{written}}}: only frame, index and repeat take a format")
+        if fmt:
+            try:
+                format(0, fmt)
+            except ValueError as e:
+                raise node.error(f"the pattern's field {{{written}}}: {e}") from None
         if field not in allowed:
             close = difflib.get_close_matches(field, sorted(allowed), n=1)
             hint = f" (did you mean '{close[0]}'?)" if close else ""
@@ -361,11 +428,15 @@ def parse_spec(text, path):
     _check_generators(scene_entries, all_keys)
     repeats = _number(top["repeats"], "'repeats'", integer=True) if "repeats" in top else 1
     time_limit = _number(top["time_limit"], "'time_limit' (seconds)") if "time_limit" in top else None
+    frames = _frames(top["frames"]) if "frames" in top else None
+    if frames is not None and reference is not None:
+        raise top["frames"].error("a spec with frames has no reference (render the path, then compare its frames)")
     images = None
     if "images" in top:
         varying = [n for n, v in axes if len(v) > 1] + ["scene"] * (len(scenes) > 1) + ["repeat"] * (repeats > 1)
-        images = _image_pattern(top["images"], folder, varying, [n for n, _ in axes])
-    return Spec(os.path.abspath(path), scenes, fixed, axes, repeats, reference, images, time_limit)
+        varying += ["frame"] * (frames is not None and len(frames.cameras) > 1)
+        images = _image_pattern(top["images"], folder, varying, [n for n, _ in axes] + ["frame"] * (frames is not None))
+    return Spec(os.path.abspath(path), scenes, fixed, axes, repeats, reference, images, time_limit, frames)
 
 
 def load_spec(path):

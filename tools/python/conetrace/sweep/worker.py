@@ -19,6 +19,7 @@ from . import wire
 
 SCENES_KEPT = 4  # loaded scenes kept, the last used first (a sweep's jobs come scene by scene)
 REFERENCES_KEPT = 8
+PATHS_KEPT = 2  # camera paths' renderers (each holds its scene's accelerator)
 
 
 class _Kept(collections.OrderedDict):
@@ -49,6 +50,7 @@ class JobRunner:
         self.threads = threads  # for a job whose spec does not set threads: 0 = every core
         self.scenes = _Kept(SCENES_KEPT)
         self.references = _Kept(REFERENCES_KEPT)
+        self.paths = _Kept(PATHS_KEPT)
 
     def _scene(self, s):
         return self.scenes.get_or_make(
@@ -74,9 +76,50 @@ class JobRunner:
             return rgb
         return self.references.get_or_make(ref["key"], make)[0]
 
+    def _run_frames(self, payload, started):
+        """A chunk of a camera path's frames (jobs.FrameChunk): one result per frame, each
+        done once its image is written; a failed write fails its frame and those after it."""
+        from .. import batch
+
+        scene, loaded = self._scene(payload)
+        load_s = time.perf_counter() - started if loaded else 0.0
+        options = dict(payload["options"])
+        if "threads" not in options and self.threads:
+            options["threads"] = self.threads
+        frames, built = self.paths.get_or_make(
+            payload["path_key"], lambda: batch.Frames(scene, payload["cameras"], **options))
+        wanted = payload["frames"]
+        paths = {}
+        for f in wanted:
+            if f["image"]:
+                os.makedirs(os.path.dirname(os.path.abspath(f["image"])), exist_ok=True)
+                paths[f["frame"]] = f["image"]
+        results = {}
+        last = [time.perf_counter()]
+
+        def finished(r):
+            now = time.perf_counter()
+            stats = dict(r.stats)
+            stats["time"] = dict(stats.get("time") or {}, write_s=r.write_s)
+            results[r.frame] = {"status": "done", "stats": stats, "scene_cached": not loaded,
+                                "render_wall_s": r.render_s, "job_s": now - last[0],
+                                "load_s": load_s if not results else 0.0}
+            last[0] = now
+        error = None
+        try:
+            batch.render_with(frames, [f["frame"] for f in wanted], paths, on_frame=finished)
+        except Exception as e:  # noqa: BLE001 (the frames not written fail with it)
+            error = str(e) or type(e).__name__
+        return {"status": "done" if error is None else "failed", "job_s": time.perf_counter() - started,
+                "accel_built": built,
+                "frames": [results.get(f["frame"]) or {"status": "failed", "error": error or "not rendered"}
+                           for f in wanted]}
+
     def run(self, payload):
         started = time.perf_counter()
         try:
+            if payload.get("frames") is not None:
+                return self._run_frames(payload, started)
             if payload.get("reference_only"):
                 self._reference_rgb(payload)
                 return {"status": "done", "job_s": time.perf_counter() - started}
