@@ -12,8 +12,8 @@ Ways, each from an empty output folder (and database), best of --repeat rounds:
 "frames/s" is frames over the wall time (a sweep's: planning, the workers' start, every row
 written); "render ms" and "write ms" a frame's mean render and write (the write on the
 writer thread in a batch); "write share" the part of a frame's wall time the write adds to
-its render: 1 - render / (wall per frame), where one worker renders at a time (the serial
-and one-worker ways; with two workers the frames overlap each other).
+its render: 1 - render / (wall per frame), in one process (a sweep's wall time holds its
+workers' start too, and with two workers the frames overlap each other).
 
     python3 tools/bench/batch_frames.py [--res 512] [--frames 64] [--repeat 2] [--json FILE]
 
@@ -119,13 +119,14 @@ def main():
     n = a.frames
     cameras = batch.orbit(count=n, **ORBIT)
     print(f"machine: {machine()}\n{SCENE.name} at {res}, a {n}-frame orbit, EXR out, best of {a.repeat} rounds\n")
+    # (1: one process, where the write's share of the wall time is measured; 0: a sweep)
     ways = {
         "one process, serial, OpenEXR without threads": (1, lambda d: serial(cameras, res, fresh(d), 0)),
         f"one process, serial, OpenEXR {CORES} threads": (1, lambda d: serial(cameras, res, fresh(d), CORES)),
         "one process, batch (writer thread)": (1, lambda d: in_batch(cameras, res, fresh(d))),
-        "sweep frames, local, 1 worker": (1, lambda d: in_sweep(n, res, fresh(d), lambda: LocalBackend(jobs=1))),
-        "sweep frames, local, 2 workers": (2, lambda d: in_sweep(n, res, fresh(d), lambda: LocalBackend(jobs=2))),
-        "sweep frames, Dask LocalCluster, 2 workers": (2, lambda d: in_sweep(n, res, fresh(d),
+        "sweep frames, local, 1 worker": (0, lambda d: in_sweep(n, res, fresh(d), lambda: LocalBackend(jobs=1))),
+        "sweep frames, local, 2 workers": (0, lambda d: in_sweep(n, res, fresh(d), lambda: LocalBackend(jobs=2))),
+        "sweep frames, Dask LocalCluster, 2 workers": (0, lambda d: in_sweep(n, res, fresh(d),
                                                                              lambda: dask_backend(2))),
     }
     best = {}
@@ -141,8 +142,7 @@ def main():
                ("write ms", "{:.1f}"), ("write share", "{:.0%}"), ("start s", "{:.2f}")])
     for name, r in best.items():
         wall, render_s, write_s = r[:3]
-        one_at_a_time = ways[name][0] == 1
-        share = max(0.0, 1 - render_s / wall) if one_at_a_time else None
+        share = max(0.0, 1 - render_s / wall) if ways[name][0] else None
         t.add(name, n / wall, 1e3 * wall / n, 1e3 * render_s / n, 1e3 * write_s / n, share,
               r[3] if "Dask" in name else None)
     emit(a, [t], settings={"res": a.res, "frames": n, "repeat": a.repeat, "cores": CORES})

@@ -579,8 +579,8 @@ set, render, write), with OpenEXR's own threads off and on; as a batch
 writer thread while the next frame renders); and as a sweep whose spec has the orbit as
 its `frames` (docs/sweeps.md), on the local backend with 1 and 2 workers and on a Dask
 LocalCluster of 2. "write ms" is a frame's mean write (on the writer thread in a batch and
-a sweep), "write share" what the write adds to a frame's wall time beyond its render, where
-one frame renders at a time.
+a sweep), "write share" what the write adds to a frame's wall time beyond its render in
+one process (a sweep's wall time holds its workers' start too: ~1 s for the local backend's).
 
 {tables_md(results, "batch_frames", ["batch_frames"])}"""
 
