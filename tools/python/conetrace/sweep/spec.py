@@ -368,7 +368,7 @@ def _image_pattern(node, folder, varying, axis_names):
     if "key" not in fields and "index" not in fields and missing:
         raise node.error("two jobs would write one image: the pattern needs {key} or "
                          + ", ".join(f"{{{f}}}" for f in missing))
-    return os.path.join(folder, node.value)
+    return os.path.normpath(os.path.join(folder, node.value))
 
 
 def parse_spec(text, path):
