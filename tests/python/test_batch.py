@@ -57,8 +57,9 @@ def test_the_accelerator_is_built_once_and_fat_rays_follow_the_eye():
     assert all(s["counters"] == single(SIX, c, res="16x16", accel="embree-fatray").stats["counters"]
                for s, c in zip(stats, cameras))
     box = batch.Frames(conetrace.load(SIX), cameras, res="16x16", accel="embree-box")
-    for i in range(3):
-        box.render(i)
+    # The first frame rendered, whichever, carries the one build; the others none.
+    builds = [box.render(i).stats["time"]["build_s"] for i in (2, 0, 1)]
+    assert builds[0] > 0 and builds[1:] == [0, 0]
     assert box._frames.aims == 0  # nothing of the cone BVH depends on the camera
 
 

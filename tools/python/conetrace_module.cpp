@@ -171,6 +171,7 @@ struct Frames {
   LoadedScene& loaded;
   api::RenderSettings settings;
   api::FrameRenderer renderer;
+  bool build_reported = false;  // by the first frame rendered, whichever it is
 };
 
 CameraSpec camera_spec(const CameraSpec& base, const nb::dict& d);
@@ -186,8 +187,10 @@ std::unique_ptr<Frames> frames(LoadedScene& loaded, const nb::dict& options, con
 std::shared_ptr<Rendered> render_frame(Frames& f, size_t i) {
   nb::gil_scoped_release release;
   RenderResult result = f.renderer.render(i);
-  // The first frame's stats carry the accelerator's build; the others what re-aiming it cost.
-  const double build_s = (i == 0 ? f.renderer.build_s() : 0) + f.renderer.last_aim_s();
+  // The first frame rendered carries the accelerator's build in its stats; every frame what
+  // re-aiming it cost.
+  const double build_s = (f.build_reported ? 0 : f.renderer.build_s()) + f.renderer.last_aim_s();
+  f.build_reported = true;
   return rendered(f.loaded, f.settings, f.renderer.accel(), build_s, std::move(result));
 }
 
