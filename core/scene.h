@@ -121,6 +121,10 @@ struct TessellatedSurface {
   bool outward = true;               // facets face outward (NFF's negative radii: inward)
   Vec3 bound_center;                 // bounding sphere of all its facets, set by finalize()
   double bound_radius = 0;
+  // As the scene gave it, for writing it back (Scene.to_dict in the Python package): the
+  // true radii (negative when only the inside is visible) and the number of facets.
+  double base_radius = 0, top_radius = 0;
+  int segments = 0;
 };
 
 struct Plane {

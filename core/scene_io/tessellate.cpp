@@ -78,6 +78,9 @@ void append_tessellated_cone(Scene& scene, const ConeSpec& c, int segments, uint
   surface.base_rho = rho0;
   surface.top_rho = rho1;
   surface.outward = !inside;
+  surface.base_radius = c.base_radius;
+  surface.top_radius = c.apex_radius;
+  surface.segments = segments;
   scene.surfaces.push_back(surface);
 }
 

@@ -10,6 +10,7 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
+#include <cmath>
 #include <memory>
 #include <mutex>
 
@@ -272,6 +273,182 @@ void set_camera(LoadedScene& s, const nb::dict& d) {
   }
 }
 
+nb::list list3(const Vec3& v) {
+  nb::list l;
+  l.append(v.x);
+  l.append(v.y);
+  l.append(v.z);
+  return l;
+}
+
+nb::dict material_dict(const Material& m) {
+  nb::dict d;
+  d["color"] = list3(m.color);
+  d["kd"] = m.kd;
+  d["ks"] = m.ks;
+  d["shine"] = m.shine;
+  d["reflect"] = m.reflect;
+  d["reflect_spread"] = m.reflect_spread;
+  d["transmittance"] = m.transmittance;
+  d["transmit_spread"] = m.transmit_spread;
+  d["ior"] = m.ior;
+  d["emission"] = list3(m.emission);
+  if (m.checker) {
+    nb::dict t;
+    t["type"] = "checker";
+    nb::list colors;
+    colors.append(list3(m.checker->colors[0]));
+    colors.append(list3(m.checker->colors[1]));
+    t["colors"] = colors;
+    t["size"] = m.checker->size;
+    d["texture"] = t;
+  }
+  return d;
+}
+
+// A light as the JSON format gives it, of strength 1 times its colour (already scaled): a
+// light that falls off by a power of 4 pi, which the loader divides by exactly 4 pi.
+nb::dict light_dict(const Light& l) {
+  nb::dict d;
+  switch (l.type) {
+    case LightType::point:
+      d["type"] = "point";
+      d["position"] = list3(l.position);
+      if (l.falloff) d["power"] = 4.0 * M_PI;
+      break;
+    case LightType::directional:
+      d["type"] = "directional";
+      d["direction"] = list3(l.direction);
+      break;
+    case LightType::sphere:
+      d["type"] = "sphere";
+      d["position"] = list3(l.position);
+      d["radius"] = l.radius;
+      d["radiance"] = 1.0;
+      d["visible"] = l.visible;
+      break;
+  }
+  d["color"] = list3(l.color);
+  d["shadows"] = l.casts_shadows;
+  return d;
+}
+
+// A tessellated surface as the cylinder or cone it was made from, with its own facet count.
+nb::dict surface_dict(const TessellatedSurface& s) {
+  nb::dict d;
+  const bool cylinder = s.base_radius == s.top_radius;
+  d["type"] = cylinder ? "cylinder" : "cone";
+  d["base"] = list3(s.base);
+  d["apex"] = list3(s.top);
+  if (cylinder) {
+    d["radius"] = std::fabs(s.base_radius);
+  } else {
+    d["base_radius"] = std::fabs(s.base_radius);
+    d["apex_radius"] = std::fabs(s.top_radius);
+  }
+  d["segments"] = s.segments;
+  d["inside_visible"] = !s.outward;
+  return d;
+}
+
+// The loaded scene in the JSON format (scenes/FORMAT.md), resolved: NFF, meshes, cylinders,
+// params and -D already applied, each light's strength folded into its colour. Loading it
+// gives the same scene, so the same pixels: the primitives of each family in their order
+// (cylinders and cones as themselves, so that their facets keep their surface), only the
+// materials a shape uses, in their order; the emitters of spherical lights come back from
+// their lights.
+nb::dict scene_dict(const LoadedScene& loaded) {
+  const Scene& s = loaded.scene;
+  std::vector<bool> is_emitter(s.spheres.size(), false);
+  for (const Light& l : s.lights)
+    if (l.emitter != UINT32_MAX) is_emitter[l.emitter] = true;
+  std::vector<bool> used(s.materials.size(), false);
+  for (size_t i = 0; i < s.spheres.size(); ++i)
+    if (!is_emitter[i]) used[s.spheres[i].material] = true;
+  for (const Polygon& p : s.polygons) used[p.material] = true;
+  for (const Plane& p : s.planes) used[p.material] = true;
+
+  nb::dict d;
+  d["conetrace_scene"] = 1;
+  const CameraSpec& c = s.camera;
+  nb::dict cam;
+  cam["from"] = list3(c.from);
+  cam["at"] = list3(c.at);
+  cam["up"] = list3(c.up);
+  cam["fov_deg"] = c.fov_deg;
+  cam["fov_convention"] = c.fov_convention == FovConvention::pixel_centers ? "pixel_centers" : "image_edges";
+  nb::list res;
+  res.append(c.width);
+  res.append(c.height);
+  cam["resolution"] = res;
+  cam["hither"] = c.hither;
+  d["camera"] = cam;
+  d["background"] = list3(s.background);
+  if (s.ambient.x != 0 || s.ambient.y != 0 || s.ambient.z != 0) {
+    nb::dict a;
+    a["color"] = list3(s.ambient);
+    d["ambient"] = a;
+  }
+  nb::dict materials;
+  for (size_t i = 0; i < s.materials.size(); ++i) {
+    if (!used[i]) continue;
+    if (materials.contains(s.materials[i].name.c_str()))
+      throw nb::value_error(("two materials are named '" + s.materials[i].name + "'").c_str());
+    materials[s.materials[i].name.c_str()] = material_dict(s.materials[i]);
+  }
+  d["materials"] = materials;
+  nb::list lights;
+  for (const Light& l : s.lights) lights.append(light_dict(l));
+  d["lights"] = lights;
+
+  nb::list shapes;
+  auto material_name = [&](uint32_t m) { return nb::str(s.materials[m].name.c_str()); };
+  for (size_t i = 0; i < s.spheres.size(); ++i) {
+    if (is_emitter[i]) continue;
+    const Sphere& sp = s.spheres[i];
+    nb::dict o;
+    o["type"] = "sphere";
+    o["center"] = list3(sp.center);
+    o["radius"] = sp.radius;
+    o["inside_visible"] = sp.inside_visible;
+    o["material"] = material_name(sp.material);
+    shapes.append(o);
+  }
+  uint32_t last_surface = kNoSurface;
+  for (const Polygon& p : s.polygons) {
+    if (p.surface != kNoSurface) {
+      if (p.surface == last_surface) continue;  // one of the facets already written
+      last_surface = p.surface;
+      nb::dict o = surface_dict(s.surfaces[p.surface]);
+      o["material"] = material_name(p.material);
+      shapes.append(o);
+      continue;
+    }
+    nb::dict o;
+    o["type"] = "polygon";
+    nb::list vs;
+    for (uint32_t k = 0; k < p.count; ++k) vs.append(list3(s.vertices[p.first + k]));
+    o["vertices"] = vs;
+    if (p.has_vertex_normals) {
+      nb::list ns;
+      for (uint32_t k = 0; k < p.count; ++k) ns.append(list3(s.normals[p.first + k]));
+      o["normals"] = ns;
+    }
+    o["material"] = material_name(p.material);
+    shapes.append(o);
+  }
+  for (const Plane& p : s.planes) {
+    nb::dict o;
+    o["type"] = "plane";
+    o["point"] = list3(p.point);
+    o["normal"] = list3(p.normal);
+    o["material"] = material_name(p.material);
+    shapes.append(o);
+  }
+  d["shapes"] = shapes;
+  return d;
+}
+
 }  // namespace
 
 }  // namespace ct::py
@@ -295,6 +472,7 @@ NB_MODULE(_conetrace, m) {
                                          {"lights", s.scene.lights.size()}};
           })
       .def("camera", &camera_dict)
+      .def("to_dict", &scene_dict)
       .def("set_camera", &set_camera, "changes"_a);
 
   nb::class_<Rendered>(m, "Rendered")

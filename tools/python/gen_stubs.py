@@ -47,6 +47,7 @@ class Scene:
         fov_deg: float = ...,
         resolution: Sequence[int] = ...,
     ) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
     def render(
         self,
         *,

@@ -462,7 +462,7 @@ void Reader::read_lights(const Value& v) {
         const double len = length(d);
         if (!(len > 0) || !std::isfinite(len))
           fail_value(*o.find("direction"), "the " + what + " direction is zero (or overflows): it has no direction");
-        l.direction = d / len;
+        l.direction = unit_direction(d, len);
       } else {
         l.position = point_key(o, "position", what);
       }

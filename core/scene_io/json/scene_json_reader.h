@@ -3,6 +3,7 @@
 // is documented in scenes/FORMAT.md and scenes/scene.schema.json.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -103,6 +104,11 @@ class Reader {
   std::vector<bool> material_used_;
   int default_material_ = -1;
 };
+
+// v / |v| (len = |v| > 0), or v itself when it is of unit length within 1e-12 already: a
+// direction written back from a loaded scene (Scene.to_dict), normalised when it was first
+// read, reloads bit for bit.
+inline Vec3 unit_direction(const Vec3& v, double len) { return std::fabs(len - 1) <= 1e-12 ? v : v / len; }
 
 // "$name" with an identifier name: the only strings that are substituted.
 bool is_param_reference(const std::string& s);

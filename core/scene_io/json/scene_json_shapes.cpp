@@ -43,13 +43,43 @@ static std::vector<Vec3> polygon_vertices(Reader& r, const Value& key) {
   return pts;
 }
 
-static void add_polygon(Scene& s, const Vec3* corners, size_t n, uint32_t material, const SourceLoc& loc) {
+// The optional "normals" of a polygon: one non-zero shading normal per vertex (normalised),
+// as NFF's "pp" gives them.
+static std::vector<Vec3> polygon_normals(Reader& r, const Value& polygon, size_t vertex_count) {
+  const Value* key = polygon.find("normals");
+  if (!key) return {};
+  const Resolved res = r.resolve(*key);
+  const Value& ns = *res.value;
+  if (!ns.is(Kind::array) || ns.items.size() != vertex_count)
+    r.fail(key->loc, "expected an array of " + std::to_string(vertex_count) +
+                         " [x, y, z] normals (one per vertex) for the polygon, got " +
+                         (ns.is(Kind::array) ? "an array of " + std::to_string(ns.items.size()) : json::to_text(ns)) +
+                         res.via);
+  std::vector<Vec3> normals;
+  normals.reserve(vertex_count);
+  for (size_t k = 0; k < vertex_count; ++k) {
+    const Vec3 n = r.vec3(ns.items[k], "polygon normals[" + std::to_string(k) + "]");
+    const double len = length(n);
+    if (!(len > 0) || !std::isfinite(len))
+      r.fail_value(ns.items[k], "the polygon normal " + std::to_string(k) + " is zero (or overflows)");
+    normals.push_back(unit_direction(n, len));
+  }
+  return normals;
+}
+
+// `normals`: none, or one per corner (the polygon then shades with them, as an NFF patch).
+static void add_polygon(Scene& s, const Vec3* corners, size_t n, uint32_t material, const SourceLoc& loc,
+                        const Vec3* normals = nullptr) {
   Polygon p;
   p.first = static_cast<uint32_t>(s.vertices.size());
   p.count = static_cast<uint32_t>(n);
   p.material = material;
+  p.has_vertex_normals = normals != nullptr;
+  if (normals && s.normals.empty()) s.normals.resize(s.vertices.size());  // parallel from the first on
   s.vertices.insert(s.vertices.end(), corners, corners + n);
-  if (!s.normals.empty()) s.normals.resize(s.vertices.size());
+  if (normals) s.normals.insert(s.normals.end(), normals, normals + n);
+  else if (!s.normals.empty())
+    s.normals.resize(s.vertices.size());
   s.polygons.push_back(p);
   s.polygon_locs.push_back(loc);
 }
@@ -147,7 +177,7 @@ void Reader::read_plane(const Value& v, const std::string& what) {
   const double len = length(n);
   if (!(len > 0) || !std::isfinite(len))
     fail_value(*v.find("normal"), "the plane normal is zero (or overflows): it has no direction");
-  p.normal = n / len;
+  p.normal = unit_direction(n, len);
   p.material = material_key(v, what);
   scene_.planes.push_back(p);
   scene_.plane_locs.push_back(v.loc);
@@ -156,15 +186,16 @@ void Reader::read_plane(const Value& v, const std::string& what) {
 // Kept whole when planar, split into triangles (with a warning) when not, dropped (with a
 // warning) when of zero area: the rule of every format (core/scene_io/polygon_util.h).
 void Reader::read_polygon(const Value& v, const std::string& what, const std::string& index) {
-  check_keys(v, {"type", "vertices", "material"}, what);
+  check_keys(v, {"type", "vertices", "normals", "material"}, what);
   const std::vector<Vec3> pts = polygon_vertices(*this, require_key(v, "vertices", what));
+  const std::vector<Vec3> normals = polygon_normals(*this, v, pts.size());
   const uint32_t material = material_key(v, what);
   if (polygon_is_degenerate(pts.data(), pts.size())) {
     scene_.warnings.push_back(v.loc.str() + ": dropped a degenerate polygon (" + index + ", zero area)");
     return;
   }
   if (polygon_fate(pts.data(), pts.size()) != PolygonFate::split_nonplanar) {
-    add_polygon(scene_, pts.data(), pts.size(), material, v.loc);
+    add_polygon(scene_, pts.data(), pts.size(), material, v.loc, normals.empty() ? nullptr : normals.data());
     return;
   }
   scene_.warnings.push_back(v.loc.str() + ": split a non-planar polygon (" + index + ", a vertex " +
@@ -174,7 +205,13 @@ void Reader::read_polygon(const Value& v, const std::string& what, const std::st
   const std::vector<uint32_t> tris = triangulate_mesh_face(pts.data(), pts.size(), used_fan);
   for (size_t k = 0; k + 2 < tris.size(); k += 3) {
     const Vec3 tri[3] = {pts[tris[k]], pts[tris[k + 1]], pts[tris[k + 2]]};
-    if (!polygon_is_degenerate(tri, 3)) add_polygon(scene_, tri, 3, material, v.loc);
+    if (polygon_is_degenerate(tri, 3)) continue;
+    if (normals.empty()) {
+      add_polygon(scene_, tri, 3, material, v.loc);
+    } else {
+      const Vec3 tri_normals[3] = {normals[tris[k]], normals[tris[k + 1]], normals[tris[k + 2]]};
+      add_polygon(scene_, tri, 3, material, v.loc, tri_normals);
+    }
   }
 }
 
@@ -182,13 +219,14 @@ void Reader::read_polygon(const Value& v, const std::string& what, const std::st
 void Reader::read_cylinder_or_cone(const Value& v, const std::string& what, const std::string& type) {
   ConeSpec c;
   if (type == "cylinder") {
-    check_keys(v, {"type", "base", "apex", "radius", "material"}, what);
+    check_keys(v, {"type", "base", "apex", "radius", "segments", "inside_visible", "material"}, what);
     c.base = vec3_key(v, "base", type);
     c.apex = vec3_key(v, "apex", type);
     c.base_radius = c.apex_radius = number_key(v, "radius", type);
     if (!(c.base_radius > 0)) fail_value(*v.find("radius"), "the cylinder radius must be > 0");
   } else {
-    check_keys(v, {"type", "base", "base_radius", "apex", "apex_radius", "material"}, what);
+    check_keys(v, {"type", "base", "base_radius", "apex", "apex_radius", "segments", "inside_visible", "material"},
+               what);
     c.base = vec3_key(v, "base", type);
     c.base_radius = number_key(v, "base_radius", type);
     c.apex = vec3_key(v, "apex", type);
@@ -196,9 +234,22 @@ void Reader::read_cylinder_or_cone(const Value& v, const std::string& what, cons
     if (c.base_radius < 0 || c.apex_radius < 0) fail_value(v, "the cone radii must be >= 0");
     if (c.base_radius == 0 && c.apex_radius == 0) fail_value(v, "the cone radii are both zero");
   }
+  // Only the inside seen: NFF's negative radii.
+  if (boolean_key(v, "inside_visible", type, false)) {
+    c.base_radius = -c.base_radius;
+    c.apex_radius = -c.apex_radius;
+  }
+  int segments = options_.cylinder_segments;
+  if (const Value* sv = v.find("segments")) {
+    const double n = number_key(v, "segments", type);
+    if (!(n == std::floor(n) && n >= kMinCylinderSegments && n <= kMaxCylinderSegments))
+      fail_value(*sv, "the " + type + " segments must be an integer " + std::to_string(kMinCylinderSegments) + ".." +
+                          std::to_string(kMaxCylinderSegments));
+    segments = static_cast<int>(n);
+  }
   const std::string problem = cone_problem(c);
   if (!problem.empty()) fail_value(v, "the " + type + ": " + problem);
-  append_tessellated_cone(scene_, c, options_.cylinder_segments, material_key(v, what), v.loc);
+  append_tessellated_cone(scene_, c, segments, material_key(v, what), v.loc);
 }
 
 void Reader::read_mesh(const Value& v, const std::string& what) {

@@ -84,6 +84,12 @@ class Scene:
             changes["from"] = changes.pop("from_")
         self._loaded.set_camera(changes)
 
+    def to_dict(self):
+        """The scene as loaded (NFF, meshes, cylinders, params and -D resolved) as a dict
+        of the .json format: conetrace.load(scene.to_dict()) renders the same pixels, and an
+        edited copy loads as a changed scene. A new dict each call."""
+        return self._loaded.to_dict()
+
     def render(self, **options):
         """Renders the scene: see conetrace.render."""
         return render(self, **options)
