@@ -608,6 +608,10 @@ def main():
     v.add_argument("--json", type=Path, metavar="FILE", help="also write the table as JSON")
     a = p.parse_args()
     if not mitsuba_available():
+        # Run with another Python (python3): the project's .venv/ may have it.
+        venv_python = Path(__file__).resolve().parents[2] / ".venv" / "bin" / "python"
+        if venv_python.is_file() and Path(sys.prefix).resolve() != venv_python.parents[1].resolve():
+            os.execv(str(venv_python), [str(venv_python), *sys.argv])
         sys.exit(INSTALL)
     {"render": cmd_render, "verify": cmd_verify}[a.command](a)
 

@@ -4,7 +4,10 @@ records the commit, the machine and its load average before and after every step
 assembles the tables, the command that made each, and the targets of issues 2 to 4 as
 computed from this run's numbers. Build Release first (tools/test, or a build/ configured
 with -DCONETRACE_TESTS=ON -DCONETRACE_BENCHMARKS=ON: it needs conetrace, test_coverage,
-bench_coverage and bench_culling). About 17 minutes on an idle 2-core machine.
+bench_coverage and bench_culling). About 17 minutes on an idle 2-core machine, without the
+optional step `peer` (issue 18's Mitsuba 3 comparison, peer_equal_error.py: about half an
+hour), which runs only where mitsuba is installed in .venv/ and is skipped with a message
+otherwise.
 
     python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--from-runs]
 
@@ -46,7 +49,25 @@ STEPS = [
     ("secondary", ["secondary.py", "--res", "512", "--repeat", "3"]),
     # Needs the Python package in .venv/ (tools/test installs it); the script runs under it.
     ("python_overhead", ["python_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
+    # Optional: needs mitsuba in .venv/ (skipped with a message where it is not); both
+    # renderers' references and Mitsuba's curves take most of its time.
+    ("peer", ["peer_equal_error.py", "--res", "512", "--repeat", "3"]),
 ]
+
+
+def mitsuba_missing():
+    """Why the peer step cannot run (None if it can): mitsuba must import in .venv/."""
+    venv_python = ROOT / ".venv" / "bin" / "python"
+    if not venv_python.is_file():
+        return "no .venv/ (./tools/test makes it)"
+    if subprocess.run([str(venv_python), "-c", "import mitsuba"], capture_output=True).returncode != 0:
+        return ("mitsuba is not installed in .venv/: `.venv/bin/pip install mitsuba` (and, for its llvm_ad_rgb "
+                "variant, `apt-get install libllvm19` on Debian 12)")
+    return None
+
+
+# Steps that need what the project does not install: a function giving why they are skipped.
+OPTIONAL = {"peer": mitsuba_missing}
 
 
 def git(*args):
@@ -91,6 +112,13 @@ def measure(runs, steps):
               "steps": {}}
     start = time.monotonic()
     for name, (script, *args) in steps:
+        skip = OPTIONAL[name]() if name in OPTIONAL else None
+        if skip:
+            print(f"== {name}: skipped: {skip}", file=sys.stderr, flush=True)
+            (runs / f"{name}.json").unlink(missing_ok=True)  # no table of an earlier run
+            record["steps"][name] = {"start": now(), "skipped": skip, "exit": 0, "seconds": 0,
+                                     "load_start": load_average(), "load_end": load_average()}
+            continue
         print(f"== {name}: {script} {' '.join(args)}", file=sys.stderr, flush=True)
         step = {"start": now(), "load_start": load_average()}
         t0 = time.monotonic()

@@ -181,6 +181,10 @@ def targets(results):
     if py:
         out.append(("#17", "the package's small jobs ≥ 20x the CLI's rate, overhead < 5 ms per job", py[1], met(py[0]),
                     "python_overhead"))
+    pt = peer_target(results)
+    if pt:
+        out.append(("#18", "equal-error speedup over Mitsuba 3 (10x six_spheres, figure2, figure3; 3x teapot, balls)",
+                    pt[1], met(pt[0]), "peer"))
     lines = ["## Targets at a glance", "",
              "Each target of the issues measured here, with this run's figure (computed from the tables below). \"Load\" is "
              "the 1-minute load average before and after the step of a timed figure.", "",
@@ -531,6 +535,48 @@ time per job less it.
 {tables_md(results, "python_overhead", ["python_overhead"])}{after}"""
 
 
+# Issue 18's targets of the equal-error speedup over Mitsuba 3, per scene.
+PEER_TARGETS = {"six_spheres": 10, "figure2": 10, "figure3": 10, "teapot": 3, "balls": 3}
+
+
+def peer_target(results):
+    """(met, figure) of issue 18's speedup over Mitsuba 3 on the scenes measured."""
+    r = rows(table(results, "peer", "peer_equal_error"))
+    r = [x for x in r if x["scene"] in PEER_TARGETS]
+    if not r:
+        return None
+    ok = all(x["speedup"] is not None and x["speedup"] >= PEER_TARGETS[x["scene"]] and not x["note"].startswith("<=")
+             for x in r)
+    return ok, "; ".join(f"{x['scene']} " + ("-" if x["speedup"] is None else f"{x['speedup']:.1f}x") +
+                         f" (target {PEER_TARGETS[x['scene']]}x)" for x in r)
+
+
+def peer(results, record):
+    step = record["steps"].get("peer", {})
+    if step.get("skipped"):
+        return f"""## Against a peer: Mitsuba 3 (issue 18)
+
+*Skipped in this run: {step['skipped']}.*
+"""
+    after = ""
+    target = peer_target(results)
+    if target:
+        after = (f"\n**Target** (equal-error speedup of cone mode over Mitsuba 3: at least 10x on six_spheres, "
+                 f"figure2 and figure3, 3x on the SPD teapot and balls): {met(target[0])}. {target[1]}.\n")
+    return f"""## Against a peer: Mitsuba 3 (issue 18)
+
+Each scene made diffuse (no highlight, mirror or glass; black background; every light
+casting shadows), rendered by conetrace (cone mode with default options; ray mode) and by
+Mitsuba 3 from `tools/bench/mitsuba_peer.py`'s translation (direct integrator, emitter
+samples only, each light alone and the images summed, so that it pays no light-selection
+noise), each against its own converged render; render time only, Mitsuba's after a warm-up
+render at the same spp (its JIT compile excluded). "speedup" is Mitsuba's time at cone
+mode's error, interpolated in log-log, over cone mode's time; "<=" where Mitsuba is below
+cone mode's error at its fewest spp (its time there is a bound).
+
+{tables_md(results, "peer", ["peer_equal_error", "peer_curves"])}{after}"""
+
+
 MEASURED_ONCE = """## Measured once
 
 Not repeated by `run_all.sh`; kept because the README or the code cites them. Each names
@@ -573,5 +619,6 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), shadows(results), secondary(results), python_overhead(results), MEASURED_ONCE]
+             warnock(results), shadows(results), secondary(results), python_overhead(results), peer(results, record),
+             MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)

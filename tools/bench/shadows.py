@@ -121,8 +121,14 @@ def figure2_table(a, d):
 
 def diffuse_teapot(d):
     """../shared/spd/teapot.nff with every `f` line's Ks 0 and a black background."""
+    return diffuse_nff(SHARED / "spd" / "teapot.nff", d)
+
+
+def diffuse_nff(source, d):
+    """An NFF scene with every `f` line's Ks 0 and a black background, as d/STEM_diffuse.nff
+    (peer_equal_error.py makes the SPD balls so too)."""
     out = []
-    for line in (SHARED / "spd" / "teapot.nff").read_text().splitlines():
+    for line in Path(source).read_text().splitlines():
         words = line.split()
         if words[:1] == ["f"]:
             words[5] = "0"  # f r g b Kd Ks shine T ior
@@ -130,7 +136,7 @@ def diffuse_teapot(d):
         elif words[:1] == ["b"]:
             line = "b 0 0 0"
         out.append(line)
-    path = Path(d) / "teapot_diffuse.nff"
+    path = Path(d) / f"{Path(source).stem}_diffuse.nff"
     path.write_text("\n".join(out) + "\n")
     return path
 
