@@ -81,6 +81,17 @@ def test_a_diffuse_scene_loses_its_highlights_mirrors_and_sky():
     conetrace.load(d)  # still a scene
 
 
+def test_mirrors_stay_where_asked():
+    # figure3's balls (peer_equal_error.py): mirrors and their spreads kept, highlights gone.
+    d = peer.diffuse(conetrace.load(ROOT / "scenes" / "figure3.json").to_dict(), keep_mirrors=True)
+    balls = [d["materials"][k] for k in ("mirror_left", "mirror_middle", "mirror_right")]
+    assert [m["reflect"] for m in balls] == [0.8] * 3
+    assert [m["reflect_spread"] for m in balls] == pytest.approx([0.0, 0.2, 0.4])
+    assert all(m["ks"] == 0 for m in d["materials"].values())
+    assert d["background"] == [0.0, 0.0, 0.0] and "ambient" not in d
+    conetrace.load(d)
+
+
 needs_mitsuba = pytest.mark.skipif(not HAS_MITSUBA, reason="mitsuba is not installed (.venv/bin/pip install mitsuba)")
 
 

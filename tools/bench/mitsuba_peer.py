@@ -465,13 +465,17 @@ def render_passes(scenes, spp, seed=0):
 # ---------------------------------------------------------------------------------------
 # Scene preparation shared with the equal-error benchmark
 
-def diffuse(d):
+def diffuse(d, keep_mirrors=False):
     """The dict made diffuse as tools/bench/shadows.py makes the teapot: no highlight, no
     mirror or glass, black background and no sky, every light casting shadows (so that both
-    renderers compute the same light paths: direct light on Lambertian surfaces)."""
+    renderers compute the same light paths: direct light on Lambertian surfaces). With
+    keep_mirrors, mirrors (reflect, reflect_spread) stay: the light paths are then the same
+    up to a path depth (Translation's bounces)."""
     d = json.loads(json.dumps(d))
     for m in d.get("materials", {}).values():
-        m.update(ks=0.0, reflect=0.0, reflect_spread=0.0, transmittance=0.0, transmit_spread=0.0)
+        m.update(ks=0.0, transmittance=0.0, transmit_spread=0.0)
+        if not keep_mirrors:
+            m.update(reflect=0.0, reflect_spread=0.0)
     d["background"] = [0.0, 0.0, 0.0]
     d.pop("ambient", None)
     # Mitsuba's lights all cast shadows: so do ours here (six_spheres' do not).

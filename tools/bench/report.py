@@ -51,7 +51,7 @@ STEPS = [
     ("python_overhead", ["python_overhead.py", "--res", "64", "--jobs", "200", "--cli-jobs", "40", "--repeat", "3"]),
     # Optional: needs mitsuba in .venv/ (skipped with a message where it is not); both
     # renderers' references and Mitsuba's curves take most of its time.
-    ("peer", ["peer_equal_error.py", "--res", "512", "--repeat", "3"]),
+    ("peer", ["peer_equal_error.py", "--res", "512", "--repeat", "3", "--plot", "docs/peer/equal_error.png"]),
 ]
 
 

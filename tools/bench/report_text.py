@@ -185,6 +185,8 @@ def targets(results):
     if pt:
         out.append(("#18", "equal-error speedup over Mitsuba 3 (10x six_spheres, figure2, figure3; 3x teapot, balls)",
                     pt[1], met(pt[0]), "peer"))
+        pr = peer_target(results, over_ray=True)
+        out.append(("#18", "equal-error speedup over our ray mode (10x on the same scenes)", pr[1], met(pr[0]), "peer"))
     lines = ["## Targets at a glance", "",
              "Each target of the issues measured here, with this run's figure (computed from the tables below). \"Load\" is "
              "the 1-minute load average before and after the step of a timed figure.", "",
@@ -535,20 +537,24 @@ time per job less it.
 {tables_md(results, "python_overhead", ["python_overhead"])}{after}"""
 
 
-# Issue 18's targets of the equal-error speedup over Mitsuba 3, per scene.
+# Issue 18's targets of the equal-error speedup over Mitsuba 3, per scene; over our ray mode
+# it is 10x on each.
 PEER_TARGETS = {"six_spheres": 10, "figure2": 10, "figure3": 10, "teapot": 3, "balls": 3}
 
 
-def peer_target(results):
-    """(met, figure) of issue 18's speedup over Mitsuba 3 on the scenes measured."""
+def peer_target(results, over_ray=False):
+    """(met, figure) of issue 18's speedup over Mitsuba 3 (over our ray mode) on the scenes
+    measured. A bound ("<=": the other renderer is below cone mode's error at its fewest
+    spp) never meets it."""
     r = rows(table(results, "peer", "peer_equal_error"))
     r = [x for x in r if x["scene"] in PEER_TARGETS]
     if not r:
         return None
-    ok = all(x["speedup"] is not None and x["speedup"] >= PEER_TARGETS[x["scene"]] and not x["note"].startswith("<=")
-             for x in r)
-    return ok, "; ".join(f"{x['scene']} " + ("-" if x["speedup"] is None else f"{x['speedup']:.1f}x") +
-                         f" (target {PEER_TARGETS[x['scene']]}x)" for x in r)
+    col, goal = ("over ray mode", lambda x: 10) if over_ray else ("speedup", lambda x: PEER_TARGETS[x["scene"]])
+    bound = lambda x: ("ray mode <=" in x["note"]) if over_ray else x["note"].startswith("<=")
+    ok = all(x[col] is not None and x[col] >= goal(x) and not bound(x) for x in r)
+    return ok, "; ".join(f"{x['scene']} " + ("-" if x[col] is None else f"{x[col]:.1f}x") + f" (target {goal(x)}x)"
+                         for x in r)
 
 
 def peer(results, record):
@@ -561,20 +567,26 @@ def peer(results, record):
     after = ""
     target = peer_target(results)
     if target:
+        ray = peer_target(results, over_ray=True)
         after = (f"\n**Target** (equal-error speedup of cone mode over Mitsuba 3: at least 10x on six_spheres, "
-                 f"figure2 and figure3, 3x on the SPD teapot and balls): {met(target[0])}. {target[1]}.\n")
+                 f"figure2 and figure3, 3x on the SPD teapot and balls): {met(target[0])}. {target[1]}. "
+                 f"Over our ray mode (10x on each): {met(ray[0])}. {ray[1]}.\n")
     return f"""## Against a peer: Mitsuba 3 (issue 18)
 
 Each scene made diffuse (no highlight, mirror or glass; black background; every light
-casting shadows), rendered by conetrace (cone mode with default options; ray mode) and by
-Mitsuba 3 from `tools/bench/mitsuba_peer.py`'s translation (direct integrator, emitter
-samples only, each light alone and the images summed, so that it pays no light-selection
-noise), each against its own converged render; render time only, Mitsuba's after a warm-up
+casting shadows; figure3's mirror balls keep their mirrors, one reflection followed: ours
+`--bounces 1`, Mitsuba's path integrator at max_depth 3), rendered by conetrace (cone mode
+with default options; ray mode) and by Mitsuba 3 from `tools/bench/mitsuba_peer.py`'s
+translation (direct integrator, emitter samples only, path on figure3, each light alone
+and the images summed, so that it pays no light-selection noise), each against its own
+converged render; render time only, Mitsuba's after a warm-up
 render at the same spp (its JIT compile excluded). "speedup" is Mitsuba's time at cone
 mode's error, interpolated in log-log, over cone mode's time; "<=" where Mitsuba is below
 cone mode's error at its fewest spp (its time there is a bound).
 
-{tables_md(results, "peer", ["peer_equal_error", "peer_curves"])}{after}"""
+{tables_md(results, "peer", ["peer_equal_error", "peer_curves"])}{after}
+![Error against time per scene: Mitsuba 3, our ray mode and cone mode](docs/peer/equal_error.png)
+"""
 
 
 MEASURED_ONCE = """## Measured once
