@@ -333,7 +333,9 @@ Both modes shade with one hard shadow ray per hit and light through Embree (cone
   candidate (`--no-occlusion-cull --no-surface-merge`: every facet a cone touches counts);
   **cand/touched** is the issue's tightness, **kept/touched** the same after the in/out test;
 - **cone/ray**: cone-mode render time over ray-mode render time, the issue's target;
-- **N_IT**: Havran's published intersection tests per ray, the best grid and the best
+- **ray tests/ray**: ray mode's exact primitive tests per ray, primary and shadow (those
+  Embree's BVH traversal asks of our primitives), beside
+  **N_IT**: Havran's published intersection tests per ray, the best grid and the best
   octree of all his configurations (`../shared/spd/havran_stats_*.txt`);
 - **build s**, **accel B/prim**: the accelerator's build time and memory per primitive
   (Embree's memory monitor plus our arrays): the cone BVH, the ray scene and, for fat rays,

@@ -60,7 +60,8 @@ def main():
     t = Table("spd", f"SPD scenes at {a.res}x{a.res}, threads {a.threads or 'all'}, best of {a.repeat}",
               [("scene", ""), ("accel", ""), ("cone s", "{:.3f}"), ("Mcones/s", "{:.2f}"), ("cand/cone", "{:.2f}"),
                ("cov/cone", "{:.2f}"), ("touched/cone", "{:.2f}"), ("cand/touched", "{:.2f}"),
-               ("kept/touched", "{:.2f}"), ("ray s", "{:.3f}"), ("cone/ray", "{:.2f}"), ("best grid N_IT", ""),
+               ("kept/touched", "{:.2f}"), ("ray s", "{:.3f}"), ("cone/ray", "{:.2f}"), ("ray tests/ray", "{:.2f}"),
+               ("best grid N_IT", ""),
                ("best octree N_IT", ""), ("build s", "{:.3f}"), ("accel B/prim", "{:.0f}")])
     havran = Table("havran", f"Primary rays that hit at {a.res}x{a.res} (ray mode, 1 spp) against UsedIntPrimRay",
                    [("scene", ""), ("hits", "{:,}"), ("published", "{:,}"), ("difference %", "{:+.4f}")])
@@ -74,6 +75,10 @@ def main():
                                                                   "--threads", a.threads, *args))
                                    for name, args in configs.items()})
         ray = timed["ray"]
+        # Ray mode's exact primitive tests (those Embree's traversal asks for) per ray,
+        # primary and shadow, as Havran counts N_IT over all rays.
+        rays = ray["counters"]["rays"]
+        tests_per_ray = rays["tests"] / max(rays["primary"] + rays["shadow"], 1)
         # Tightness from a run that tests every candidate (occlusion culling would stop
         # counting hits behind the list's end): candidates over the primitives cones touch.
         # Every facet counts, also the back facets of cylinders that the default skips as
@@ -89,7 +94,7 @@ def main():
             cand, hits = per_cone(touched[accel], "candidates"), per_cone(touched[accel], "hits")
             kept = per_cone(touched[accel], "coverage_evals")
             t.add(scene, accel, cone_s, s["throughput"]["cones_per_s"] / 1e6, cand, per_cone(s, "coverage_evals"),
-                  hits, cand / max(hits, 1e-9), kept / max(hits, 1e-9), ray_s, cone_s / ray_s,
+                  hits, cand / max(hits, 1e-9), kept / max(hits, 1e-9), ray_s, cone_s / ray_s, tests_per_ray,
                   grids.get(scene), octrees.get(scene), s["accel"]["build_s"],
                   s["accel"]["memory_bytes"] / max(prims(s), 1))
         if a.res == 513 and scene in published:
