@@ -9,6 +9,9 @@ endfunction()
 
 add_subdirectory(unit)
 
+# The extremes suite (ctest -R extremes or -L extremes: tests/extremes/CMakeLists.txt).
+add_subdirectory(extremes)
+
 # CLI tests: the binary end to end under pytest.
 add_test(NAME cli
   COMMAND python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli --conetrace $<TARGET_FILE:conetrace>)
