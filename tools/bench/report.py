@@ -4,7 +4,7 @@ records the commit, the machine and its load average before and after every step
 assembles the tables, the command that made each, and the targets of issues 2 to 4 as
 computed from this run's numbers. Build Release first (tools/test, or a build/ configured
 with -DCONETRACE_TESTS=ON -DCONETRACE_BENCHMARKS=ON: it needs conetrace, test_coverage,
-bench_coverage and bench_culling). About 17 minutes on an idle 2-core machine, without the
+test_extremes, bench_coverage and bench_culling). About 17 minutes on an idle 2-core machine, without the
 optional step `peer` (issue 18's Mitsuba 3 comparison, peer_equal_error.py: 38 minutes at
 256x256 on this machine shared with builds, load 8.7 to 14, most of it Mitsuba on the SPD
 balls; 512x512 not yet timed), which runs only where mitsuba is installed in .venv/ and is
@@ -32,6 +32,9 @@ BENCH = Path(__file__).resolve().parent
 # spelled out where a section's text depends on them.
 STEPS = [
     ("coverage_accuracy", ["coverage_accuracy.py"]),
+    # Seconds: the extremes suite's curve tests (tests/extremes), no plot (the report runs
+    # without matplotlib; docs/extremes/extremes.png is made by extremes.py --plot).
+    ("extremes", ["extremes.py"]),
     ("kernels", ["kernels.py", "--min-time", "0.5", "--repetitions", "3"]),
     ("default_scene", ["default_scene.py", "--res", "1024", "--repeat", "3"]),
     ("threads", ["threads.py", "--res", "1024", "--threads", "2", "--repeat", "5"]),
@@ -163,7 +166,7 @@ def main():
     if a.from_runs:
         record = json.loads((a.runs / "run.json").read_text())
     else:
-        missing = [b for b in ("conetrace", "test_coverage", "bench_coverage", "bench_culling")
+        missing = [b for b in ("conetrace", "test_coverage", "test_extremes", "bench_coverage", "bench_culling")
                    if not (BUILD_BIN / b).is_file()]
         if missing:
             sys.exit(f"missing in {BUILD_BIN}: {', '.join(missing)} (build Release with tests and benchmarks first)")

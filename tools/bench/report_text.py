@@ -241,6 +241,28 @@ def kernel_ratios(results):
              else "") + ".\n")
 
 
+def extremes(results):
+    after = ""
+    spread = rows(table(results, "extremes", "extremes_spread"))
+    if spread:
+        thin = min(spread, key=lambda r: r["spread a"])
+        exact_cols = [c for c in thin if c.endswith(" exact")]
+        approx_cols = [c for c in thin if c.endswith(" approx")]
+        wide = max(spread, key=lambda r: r["spread a"])
+        after = (f"\nThe exact kernels' worst is {max(thin[c] for c in exact_cols):.1e} at a = {thin['spread a']:g} "
+                 "(a coordinate's rounding over the spread), the same at every distance; approx reaches "
+                 f"{max(wide[c] for c in approx_cols):.2f} at a = {wide['spread a']:g}.\n")
+    return f"""## Stability at the extremes (issue 18)
+
+The extremes suite's curves (`tests/extremes`, docs/extremes.md): coverage against the
+long-double oracle over spreads 1e-9 .. 1.4 rad and distances 1e-4 .. 1e7 per primitive
+kind, and Embree's float triangles (`--ray-precision float`) against the double test at an
+edge two triangles share. The suite asserts their bounds; seeded, so every run gives these
+figures. The plot: `python3 tools/bench/extremes.py --plot docs/extremes/extremes.png`.
+
+{tables_md(results, "extremes", ["extremes_spread", "extremes_distance", "extremes_rayprec"])}{after}"""
+
+
 def kernels(results):
     return f"""## Coverage kernel throughput (issue #2)
 
@@ -681,7 +703,7 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 
 
 def report(record, results):
-    parts = [header(record), targets(results), coverage_accuracy(results), kernels(results), default_scene(results),
+    parts = [header(record), targets(results), coverage_accuracy(results), extremes(results), kernels(results), default_scene(results),
              threads(results), spd(results), culling(results), scaling(results), accuracy(results),
              warnock(results), shadows(results), secondary(results), python_overhead(results),
              sweep_overhead(results), batch_frames(results), peer(results, record), MEASURED_ONCE]
