@@ -19,6 +19,7 @@
 
 #include "accel/accel.h"
 #include "core/geometry/ray_intersect.h"
+#include "shading/integrator.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -128,6 +129,69 @@ TEST(RayPrecision, FloatAgreesWithExactAwayFromTheEdgeAndExactNeverLeaks) {
       }
     }
   }
+}
+
+// A 16 x 16 grid of abutting triangle pairs, 0.5 m across, gently curved, m from the origin,
+// seen from 2 m away at `elevation` over its plane (pi/2: straight down), with a point light.
+Scene grid_scene(double m, double elevation, int res) {
+  Scene s = test::empty_scene(res);
+  const Vec3 centre = Vec3{1, 0.5, 0.25} * m;
+  test::add_triangle_grid(s, 16, 0.25 * m, [&](double x, double y) { return 0.02 * (x * x + y * y) / m; });
+  for (Vec3& v : s.vertices) v = v + centre;
+  s.camera.at = centre;
+  s.camera.from = centre + Vec3{0, -std::cos(elevation), std::sin(elevation)} * (2 * m);
+  s.camera.up = {0, 0, 1};
+  s.camera.fov_deg = 15;
+  s.lights[0].position = centre + Vec3{0.3, -0.4, 1.2} * m;
+  s.finalize();
+  return s;
+}
+
+RenderResult render_rays(const Scene& scene, AccelKind kind, bool float_triangles, int res) {
+  RenderOptions o;
+  o.width = o.height = res;
+  o.mode = RenderMode::ray;
+  o.spp = 4;
+  const Camera camera = make_camera(scene, o);
+  const std::unique_ptr<Accel> accel = make_accel(kind, scene, {camera.eye(), camera.tan_spread(), float_triangles});
+  return render_pixels({scene, *accel, o}, nullptr);
+}
+
+TEST(RayPrecision, RenderedMeshesAtEveryMagnitude) {
+  // Ray mode (primary and shadow rays through Embree) on a triangle mesh at magnitudes
+  // 1e-4 .. 1e7, seen from above and at 0.3 rad: exact renders brute force's image bit for
+  // bit; float's pixels are all finite and in range and differ in at most 1% of the pixels
+  // (float picks the triangle, the double test then recomputes the hit: only rays within
+  // float roundings of an edge can differ; measured: none). Grazing rays are the test above's: a
+  // mesh seen at 1e-3 rad covers two pixels of a square image.
+  const int res = 32;
+  for (double elevation : {M_PI / 2, 0.3})
+    for (double m : kMagnitudes) {
+      const Scene s = grid_scene(m, elevation, res);
+      const RenderResult brute = render_rays(s, AccelKind::brute, false, res);
+      const RenderResult exact = render_rays(s, AccelKind::embree_box, false, res);
+      const RenderResult floats = render_rays(s, AccelKind::embree_box, true, res);
+      SCOPED_TRACE("elevation " + short_number(elevation) + " magnitude " + short_number(m));
+      int differ = 0, bad = 0, covered = 0;
+      for (int y = 0; y < res; ++y)
+        for (int x = 0; x < res; ++x) {
+          const float* b = brute.film.pixel(x, y);
+          const float* e = exact.film.pixel(x, y);
+          const float* f = floats.film.pixel(x, y);
+          for (int c = kR; c < kCandidates; ++c) EXPECT_EQ(e[c], b[c]) << "exact differs from brute force";
+          for (int c : {kR, kG, kB}) bad += !(std::isfinite(f[c]) && f[c] >= 0);
+          bad += !(f[kA] >= 0 && f[kA] <= 1) + !(std::isfinite(f[kDepth]) && f[kDepth] >= 0);
+          bool same = true;
+          for (int c = kR; c < kCandidates; ++c) same &= f[c] == e[c];
+          differ += !same;
+          covered += e[kA] > 0;
+        }
+      std::printf("float triangles, elevation %g, magnitude %g: %d of %d pixels differ from exact (%d covered)\n",
+                  elevation, m, differ, res * res, covered);
+      EXPECT_EQ(bad, 0);
+      EXPECT_GT(covered, res * res / 4);
+      EXPECT_LE(differ, res * res / 100);
+    }
 }
 
 }  // namespace
