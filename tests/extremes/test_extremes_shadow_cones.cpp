@@ -164,27 +164,30 @@ TEST(ShadowCones, VisibilityAgainstTheOracleOverSpreadAndScale) {
   // what the long-double coverage oracle integrates. Over the disk's offsets across the
   // penumbra (as above), the shadow cone's worst |error| per spread and scale is printed as
   // "extremes-shadow SPREAD SCALE ERROR" lines for tools/bench/extremes.py. Measured:
-  // 1e-16 .. 3e-16 from spread 1e-7 on; at 1e-9, 1.6e-13 .. 5e-13 (scales below 1) to 6.7e-12;
+  // 1e-16 .. 3e-16 from spread 1e-7 on, 6.7e-12 at 1e-9 (the unit world's oracle for every scale);
   // bounded at 1e-14 + 3e-20 / spread.
   double worst_all = 0;
-  for (double spread : {1e-9, 1e-7, 1e-5, 1e-3, 0.03, 0.3, 0.8})
+  for (double spread : {1e-9, 1e-7, 1e-5, 1e-3, 0.03, 0.3, 0.8}) {
+    const double rho = kDiskHeight * std::tan(spread);
+    const ConeFrame light_cone = testcfg::make_cone(spread, {0, 0, 0}, {0, 0, 1});
+    auto offset = [&](int i) { return kDiskRadius - 2 * rho + 4 * rho * i / 16; };
+    // The oracle in the unit world's coordinates, once per offset for every scale.
+    std::vector<double> ref;
+    for (int i = 0; i <= 16; ++i) {
+      const ScaledWorld unit(1, spread, {0, 0, kLightHeight}, offset(i));
+      ref.push_back(1 - static_cast<double>(oracle::polygon(light_cone, unit.scene.vertices.data(), 128).fraction));
+    }
     for (double s : kScales) {
-      const double rho = kDiskHeight * std::tan(spread);
-      const ConeFrame light_cone = testcfg::make_cone(spread, {0, 0, 0}, {0, 0, 1});
       double worst = 0;
       for (int i = 0; i <= 16; ++i) {
-        const double offset = kDiskRadius - 2 * rho + 4 * rho * i / 16;
-        ScaledWorld w(s, spread, {0, 0, kLightHeight}, offset);
-        const double v = w.visibility(0, 0);
-        std::vector<Vec3> unit_disk(w.scene.vertices.begin(), w.scene.vertices.begin() + 128);
-        for (Vec3& x : unit_disk) x = x / s;
-        const double ref = 1 - static_cast<double>(oracle::polygon(light_cone, unit_disk.data(), 128).fraction);
-        worst = std::max(worst, std::fabs(v - ref));
+        ScaledWorld w(s, spread, {0, 0, kLightHeight}, offset(i));
+        worst = std::max(worst, std::fabs(w.visibility(0, 0) - ref[i]));
       }
       std::printf("extremes-shadow %.3g %.3g %.6e\n", spread, s, worst);
       EXPECT_LE(worst, 1e-14 + 3e-20 / spread) << "spread " << spread << " s " << s;
       worst_all = std::max(worst_all, worst * spread);
     }
+  }
   std::printf("shadow cones against the oracle: worst |error| x spread %.2e\n", worst_all);
 }
 
