@@ -32,22 +32,21 @@ ConeFrame cone_at(double a, double d) {
   return make_cone(a, Vec3{0.3, -0.2, 0.1} * d, normalize(Vec3{0.3, -0.2, 0.9}));
 }
 
+// The worst |kernel - oracle| of each method over a few configurations.
 struct Errors {
   double exact = 0, approx = 0;
-};
-
-// The worst |kernel - oracle| over `cases` (each gives the kernel's fraction by method and
-// the oracle's), asserting that every answer is finite and in [0, 1].
-template <class Kernel>
-Errors worst(const Kernel& kernel, double oracle_fraction, Errors e, const char* what, double a, double d) {
-  for (CoverageMethod m : {CoverageMethod::exact, CoverageMethod::approx}) {
-    const double f = kernel(m);
-    EXPECT_TRUE(std::isfinite(f) && f >= 0 && f <= 1) << what << " a " << a << " d " << d << " " << f;
-    double& slot = m == CoverageMethod::exact ? e.exact : e.approx;
-    slot = std::max(slot, std::fabs(f - oracle_fraction));
+  // One configuration: `kernel(method)` gives the kernel's fraction, `oracle` the oracle's.
+  // Every answer must be finite and in [0, 1].
+  template <class Kernel>
+  void add(const Kernel& kernel, double oracle, const char* what, double a, double d) {
+    for (CoverageMethod m : {CoverageMethod::exact, CoverageMethod::approx}) {
+      const double f = kernel(m);
+      EXPECT_TRUE(std::isfinite(f) && f >= 0 && f <= 1) << what << " a " << a << " d " << d << " " << f;
+      double& worst = m == CoverageMethod::exact ? exact : approx;
+      worst = std::max(worst, std::fabs(f - oracle));
+    }
   }
-  return e;
-}
+};
 
 Errors sphere_errors(double a, double d) {
   const ConeFrame cone = cone_at(a, d);
@@ -59,7 +58,7 @@ Errors sphere_errors(double a, double d) {
     const Vec3 c = cone.apex + frame_direction(cone, gamma, 0.7) * d;
     const double r = d * std::sin(beta);
     const double ref = static_cast<double>(oracle::sphere(cone, c, r).fraction);
-    e = worst([&](CoverageMethod m) { return coverage_sphere(cone, c, r, m).fraction; }, ref, e, "sphere", a, d);
+    e.add([&](CoverageMethod m) { return coverage_sphere(cone, c, r, m).fraction; }, ref, "sphere", a, d);
   }
   return e;
 }
@@ -73,7 +72,7 @@ Errors plane_errors(double a, double d) {
     const Vec3 m = cone.frame.to_world({std::cos(h), 0, std::sin(h)});
     const Vec3 p = cone.apex + m * d;
     const double ref = static_cast<double>(oracle::plane(cone, p, m).fraction);
-    e = worst([&](CoverageMethod meth) { return coverage_plane(cone, p, m, meth).fraction; }, ref, e, "plane", a, d);
+    e.add([&](CoverageMethod meth) { return coverage_plane(cone, p, m, meth).fraction; }, ref, "plane", a, d);
   }
   return e;
 }
@@ -90,8 +89,7 @@ Errors polygon_errors(double a, double d) {
        tangent_point_at_depth(cone, 0.1, 3, 0.7 * d)}};
   for (const auto& t : tris) {
     const double ref = static_cast<double>(oracle::polygon(cone, t.data(), 3).fraction);
-    e = worst([&](CoverageMethod m) { return coverage_polygon(cone, t.data(), 3, m).fraction; }, ref, e, "polygon", a,
-              d);
+    e.add([&](CoverageMethod m) { return coverage_polygon(cone, t.data(), 3, m).fraction; }, ref, "polygon", a, d);
   }
   return e;
 }
