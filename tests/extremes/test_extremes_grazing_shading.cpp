@@ -128,20 +128,24 @@ TEST(GrazingShading, PlaneEdgeOnIsFiniteAndTendsToHalfThePixel) {
 
 TEST(GrazingShading, SphereAtGrazingIncidenceIsFiniteAndContinuous) {
   for (const Variant& v : variants()) {
-    std::vector<double> alphas;
+    std::vector<double> alphas, reds;
     for (double g : kAngles) {
       const RenderResult r = render(sphere_at(g), v.o);
       expect_valid(r.film, std::string("sphere ") + v.name + " g " + std::to_string(g));
       alphas.push_back(centre_alpha(r.film));
+      reds.push_back(r.film.pixel(kRes / 2, kRes / 2)[kR]);
     }
-    std::printf("sphere, %s: centre alpha at g = 0.1 .. 1e-7:", v.name);
-    for (double a : alphas) std::printf(" %.6f", a);
+    std::printf("sphere, %s: centre alpha, red at g = 0.1 .. 1e-7:", v.name);
+    for (size_t i = 0; i < alphas.size(); ++i) std::printf(" %.6f, %.6f;", alphas[i], reds[i]);
     std::printf("\n");
     // The silhouette lies 3 (1 - cos g) ~ 1.5 g^2 from the axis: below 1e-4 rad the
-    // pixel's coverage changes by less than 1e-6 per step (cones; rays step at most once).
+    // pixel's coverage, and what it sees, change by less than 1e-6 per step (cones; rays
+    // step at most once).
     const double tol = v.o.mode == RenderMode::ray ? 1.0 / 16 + 1e-6 : 1e-6;
-    for (size_t i = 4; i < alphas.size(); ++i)
+    for (size_t i = 4; i < alphas.size(); ++i) {
       EXPECT_NEAR(alphas[i], alphas[i - 1], tol) << v.name << " g " << kAngles[i];
+      EXPECT_NEAR(reds[i], reds[i - 1], tol) << v.name << " g " << kAngles[i];
+    }
   }
 }
 
