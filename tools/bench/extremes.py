@@ -9,7 +9,7 @@ grazing incidence, over scene magnitudes 1e-4 .. 1e7 (exact never misses). The n
 come from three tests of the extremes suite, which print them and assert their bounds
 (tests/extremes: test_extremes, built with -DCONETRACE_TESTS=ON); this script reads those
 lines, tabulates them, and plots them log-log (matplotlib; under python3 without it the
-script runs again under .venv/bin/python, where tools/test installs it). About 9 s.
+script runs again under .venv/bin/python, where tools/test installs it). 3-9 s.
 
     python3 tools/bench/extremes.py [--plot docs/extremes/extremes.png] [--json FILE]
 

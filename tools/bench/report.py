@@ -32,7 +32,7 @@ BENCH = Path(__file__).resolve().parent
 # spelled out where a section's text depends on them.
 STEPS = [
     ("coverage_accuracy", ["coverage_accuracy.py"]),
-    # About 9 s: three of the extremes suite's tests (tests/extremes), no plot (the report runs
+    # 3-9 s: three of the extremes suite's tests (tests/extremes), no plot (the report runs
     # without matplotlib; docs/extremes/extremes.png is made by extremes.py --plot).
     ("extremes", ["extremes.py"]),
     ("kernels", ["kernels.py", "--min-time", "0.5", "--repetitions", "3"]),

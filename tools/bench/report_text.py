@@ -256,10 +256,11 @@ def extremes(results):
 
 The extremes suite's curves (`tests/extremes`, docs/extremes.md): coverage against the
 long-double oracle over spreads 1e-9 .. 1.4 rad and distances 1e-4 .. 1e7 per primitive
-kind, shadow cones' visibility across a penumbra against the same oracle by the light's
-spread and the world's scale, and Embree's float triangles (`--ray-precision float`) against the double test at an
-edge two triangles share. The suite asserts their bounds; seeded, so every run gives these
-figures. The plot: `python3 tools/bench/extremes.py --plot docs/extremes/extremes.png`.
+kind; shadow cones' visibility across a penumbra against the same oracle, by the light's
+spread and the world's scale; Embree's float triangles (`--ray-precision float`) against
+the double test at an edge two triangles share. The suite asserts their bounds; it is
+seeded, so every run gives these figures. The plot:
+`python3 tools/bench/extremes.py --plot docs/extremes/extremes.png`.
 
 {tables_md(results, "extremes", ["extremes_spread", "extremes_distance", "extremes_shadow", "extremes_rayprec"])}{after}"""
 
