@@ -18,7 +18,10 @@ shadows.py renders it, the SPD teapot as it is, six_spheres), at --res:
   the floor under hybrid mode's error, which no --target-error lowers;
 - hybrid mode's error and time beside the pure modes': the pure front's time at the
   hybrid's error (the fastest cone or ray row as good, or ray mode interpolated log-log
-  between the bracketing rows, shadows.equal_error_of) and the hybrid's time over it.
+  between the bracketing rows, shadows.equal_error_of) and the hybrid's time over it:
+  "on" the front within a tenth either way (the timing noise of a shared machine),
+  "below" or "above" it; where every pure row has more error, "below" if one of them
+  also took longer, else "past the rows".
 Relative RMSE as shadows.py's: RMSE over R, G, B over the reference's mean R, G, B.
 --plot draws, per scene, the share of the cone's squared error against the share of
 pixels taken marked first (each indicator; in a random order within marked and
@@ -28,7 +31,7 @@ unmarked (the share of pixels by per-pixel RMS error over the image's mean, besi
 middle target).
 
     .venv/bin/python tools/bench/hybrid_indicators.py [--res 128] [--scenes figure2,figure2_plain,teapot,six_spheres]
-        [--ref-spp 1024] [--ref-shadow-rays 4] [--targets 0.02,0.01,0.005] [--spps 4,16,64,256]
+        [--ref-spp 4096] [--ref-shadow-rays 4] [--targets 0.02,0.01,0.005] [--spps 4,8,16,32,64,128,256]
         [--repeat 3] [--plot docs/hybrid/indicators.png] [--json FILE]
 
 Needs numpy and the conetrace package (conetrace.read_image) in .venv/, and matplotlib for
@@ -86,6 +89,8 @@ class Marks:
         self.bits = unsure.ravel().astype(np.uint32)
         self.mean = float(np.mean(ref))
         self.total = float(self.e.sum())
+        # The oracle's recall after n pixels, largest error first.
+        self.oracle = np.concatenate([[0], np.cumsum(np.sort(self.e)[::-1])]) / max(self.total, 1e-300)
 
     def marked(self, indicator):
         """Which pixels an indicator (a name, or "any") marks, as a boolean array."""
@@ -94,8 +99,7 @@ class Marks:
 
     def oracle_recall(self, share):
         """The share of the summed error in the `share` of pixels of largest error."""
-        n = int(round(share * self.e.size))
-        return float(np.sort(self.e)[::-1][:n].sum() / self.total) if self.total > 0 else 0.0
+        return float(self.oracle[int(round(share * self.e.size))])
 
     def row(self, indicator):
         """(share marked, recall, the oracle's recall at that share, relative RMSE left
@@ -141,7 +145,7 @@ def scene_runs(a, name, d):
         h = s["hybrid"]
         rows.append({"scene": name, "mode": "hybrid", "setting": e, "render s": s["time"]["render_s"],
                      "rays/px": h["rays"] / marks.e.size, "rel RMSE": rel_rmse(rgb(image(f"hybrid_{e}")), ref),
-                     "refined": h["refined"] / marks.e.size, "at max spp": h["at_max_spp"]})
+                     "refined": h["refined"] / marks.e.size, "at cap": h["at_max_spp"] / marks.e.size})
     ref_s = json.loads(Path(str(ref_path) + ".stats.json").read_text())["time"]["render_s"]
     facts = {"reference": [str(v) for v in ref_args], "reference_s": ref_s, "reference_mean": marks.mean,
              "hybrid_unmarked_equal_cone": agree}
@@ -162,8 +166,10 @@ def front(hybrid, pure):
 
 
 def verdict(hybrid, front_s, pure):
+    # Within a tenth of the front is on it: best-of-N times on a shared machine vary so much.
     if front_s is not None:
-        return "below" if hybrid["render s"] < front_s else "above"
+        ratio = hybrid["render s"] / front_s
+        return "on" if 0.9 <= ratio <= 1.1 else "below" if ratio < 1 else "above"
     # Every pure row has more error: below the front if one of them also took longer.
     return "below" if any(r["render s"] >= hybrid["render s"] for r in pure) else "past the rows"
 
@@ -185,18 +191,18 @@ def front_table(a, rows):
     t = Table("hybrid_front", f"Hybrid mode beside cone and ray mode, at {a.res}x{a.res}, same reference, "
               f"best of {a.repeat}; front s: the pure modes' time at the row's error",
               [("scene", ""), ("mode", ""), ("spp / target", ""), ("render s", "{:.3f}"), ("rays/px", "{:.1f}"),
-               ("refined", "{:.3f}"), ("rel RMSE", "{:.4f}"), ("floor", "{:.4f}"), ("front s", "{:.3f}"),
-               ("time / front", "{:.2f}"), ("vs front", "")])
+               ("refined", "{:.3f}"), ("at cap", "{:.3f}"), ("rel RMSE", "{:.4f}"), ("floor", "{:.4f}"),
+               ("front s", "{:.3f}"), ("time / front", "{:.2f}"), ("vs front", "")])
     for name, rs in rows.items():
         pure = [r for r in rs if r["mode"] != "hybrid"]
         for r in rs:
             if r["mode"] == "hybrid":
                 f = front(r, pure)
-                t.add(name, "hybrid", r["setting"], r["render s"], r["rays/px"], r["refined"], r["rel RMSE"],
-                      r["floor"], f, r["render s"] / f if f else None, verdict(r, f, pure))
+                t.add(name, "hybrid", r["setting"], r["render s"], r["rays/px"], r["refined"], r["at cap"],
+                      r["rel RMSE"], r["floor"], f, r["render s"] / f if f else None, verdict(r, f, pure))
             else:
-                t.add(name, r["mode"], r["setting"], r["render s"], r["rays/px"], None, r["rel RMSE"], None, None,
-                      None, "")
+                t.add(name, r["mode"], r["setting"], r["render s"], r["rays/px"], None, None, r["rel RMSE"], None,
+                      None, None, "")
     return t
 
 
@@ -205,25 +211,31 @@ def plot(marks, target, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, grid = plt.subplots(2, len(marks), figsize=(3.2 * len(marks), 6.4), dpi=60, squeeze=False)
+    fig, grid = plt.subplots(2, len(marks), figsize=(3.2 * len(marks), 6.4), dpi=72, squeeze=False)
     colours = dict(zip(INDICATORS, plt.get_cmap("tab10").colors))
     for col, (name, m) in enumerate(marks.items()):
         ax = grid[0][col]
-        oracle = np.concatenate([[0], np.cumsum(np.sort(m.e)[::-1]) / m.total])
-        ax.plot(np.linspace(0, 1, oracle.size), oracle, color="black", lw=1.5, label="oracle (true error)")
+        # Log shares: the oracle gathers most of the error in a few percent of the pixels.
+        x = np.logspace(np.log10(1 / m.e.size), 0, 300)
+        ax.plot(x, [m.oracle_recall(v) for v in x], color="black", lw=1.5, label="oracle (true error)")
         for indicator in [*INDICATORS, "any"]:
             share, recall, _, _ = m.row(indicator)
             if share == 0:
                 continue
+            # Marked pixels first, each group in a random order: the expected curve is
+            # straight (on linear axes) to (share, recall), then on to (1, 1).
+            y = np.where(x <= share, recall * x / share, recall + (1 - recall) * (x - share) / max(1 - share, 1e-12))
             style = dict(color="grey", lw=2.5, alpha=0.6) if indicator == "any" else dict(color=colours[indicator], lw=1)
-            ax.plot([0, share, 1], [0, recall, 1], marker="o", markersize=3, markevery=[1], label=indicator, **style)
-        ax.plot([0, 1], [0, 1], color="black", lw=0.5, ls=":")
+            ax.plot(x, y, label=indicator, **style)
+            ax.plot([share], [recall], marker="o", markersize=3, color=style["color"])
+        ax.plot(x, x, color="black", lw=0.5, ls=":")
+        ax.set_xscale("log")
         ax.set_title(name, fontsize=10)
         ax.set_xlabel("share of pixels, marked first", fontsize=8)
-        ax.set_xlim(0, 1)
+        ax.set_xlim(x[0], 1)
         ax.set_ylim(0, 1.01)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=6, loc="lower right")
+        ax.legend(fontsize=6, loc="upper left")
         ax = grid[1][col]
         # Per-pixel RMS error over the image's mean, as pixel counts: where the unmarked
         # pixels lie against the marked ones. Error-free pixels are drawn at the floor.
@@ -238,6 +250,7 @@ def plot(marks, target, path):
         # relative RMSE is the middle target.
         ax.axvline(target, color="black", lw=0.8, ls="--", label=f"target {target:g}")
         ax.set_xscale("log")
+        ax.set_yscale("log")
         ax.set_xlabel("pixel's RMS error / image mean", fontsize=8)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=6, loc="upper left")
@@ -256,11 +269,11 @@ def main():
     ints = lambda s: [int(v) for v in s.split(",") if v]
     p.add_argument("--res", type=int, default=128)
     p.add_argument("--scenes", type=lambda s: s.split(","), default=list(SCENES))
-    p.add_argument("--ref-spp", type=int, default=1024)
+    p.add_argument("--ref-spp", type=int, default=4096)
     p.add_argument("--ref-shadow-rays", type=int, default=4)
     p.add_argument("--targets", type=lambda s: [float(v) for v in s.split(",") if v], default=[0.02, 0.01, 0.005],
                    help="hybrid mode's --target-error rows")
-    p.add_argument("--spps", type=ints, default=[4, 16, 64, 256], help="ray mode's rows")
+    p.add_argument("--spps", type=ints, default=[4, 8, 16, 32, 64, 128, 256], help="ray mode's rows")
     p.add_argument("--repeat", type=int, default=3, help="best of N for every timed render")
     p.add_argument("--plot", type=Path, metavar="PNG", help="also plot the curves (e.g. docs/hybrid/indicators.png)")
     add_json_option(p)
