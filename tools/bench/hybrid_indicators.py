@@ -13,9 +13,10 @@ shadows.py renders it, the SPD teapot as it is, six_spheres), at --res:
 - per pixel, the cone image's squared error e (mean over R, G, B) against the reference;
   per indicator (and "any": the union, what the hybrid refines): the share of pixels it
   marks, the share of the cone's summed e in them (recall), the oracle's recall at the
-  same share (the pixels of largest e), and the error it leaves in the pixels it does not
-  mark as a relative RMSE (sqrt(sum e over them / P) / mean reference R, G, B): for "any",
-  the floor under hybrid mode's error, which no --target-error lowers;
+  same share (the pixels of largest e), the oracle's share of pixels for the same recall,
+  and the error it leaves in the pixels it does not mark as a relative RMSE
+  (sqrt(sum e over them / P) / mean reference R, G, B): for "any", the floor under hybrid
+  mode's error, which no --target-error lowers;
 - hybrid mode's error and time beside the pure modes': the pure front's time at the
   hybrid's error (the fastest cone or ray row as good, or ray mode interpolated log-log
   between the bracketing rows, shadows.equal_error_of) and the hybrid's time over it:
@@ -101,14 +102,18 @@ class Marks:
         """The share of the summed error in the `share` of pixels of largest error."""
         return float(self.oracle[int(round(share * self.e.size))])
 
+    def oracle_share(self, recall):
+        """The share of pixels, largest error first, that holds `recall` of the summed error."""
+        return float(np.searchsorted(self.oracle, recall * (1 - 1e-12)) / self.e.size)
+
     def row(self, indicator):
-        """(share marked, recall, the oracle's recall at that share, relative RMSE left
-        unmarked)."""
+        """(share marked, recall, the oracle's recall at that share, the oracle's share at
+        that recall, relative RMSE left unmarked)."""
         m = self.marked(indicator)
         share = float(m.mean())
         recall = float(self.e[m].sum() / self.total) if self.total > 0 else 0.0
         left = float(np.sqrt(self.e[~m].sum() / self.e.size) / self.mean)
-        return share, recall, self.oracle_recall(share), left
+        return share, recall, self.oracle_recall(share), self.oracle_share(recall), left
 
 
 def scene_runs(a, name, d):
@@ -178,12 +183,13 @@ def indicator_table(a, marks):
     t = Table("indicators", f"Cone pass's marks against cone mode's per-pixel squared error, at {a.res}x{a.res}, "
               f"reference ray mode at {a.ref_spp} spp x {a.ref_shadow_rays} shadow rays",
               [("scene", ""), ("indicator", ""), ("pixels marked", "{:.3f}"), ("error share (recall)", "{:.3f}"),
-               ("oracle at same share", "{:.3f}"), ("rel RMSE left unmarked", "{:.4f}")])
+               ("oracle at same share", "{:.3f}"), ("oracle's pixels, same recall", "{:.4f}"),
+               ("rel RMSE left unmarked", "{:.4f}")])
     for name, m in marks.items():
         for indicator in [*INDICATORS, "any"]:
-            share, recall, oracle, left = m.row(indicator)
+            share, recall, oracle, pixels, left = m.row(indicator)
             if share > 0 or indicator == "any":
-                t.add(name, indicator, share, recall, oracle, left)
+                t.add(name, indicator, share, recall, oracle, pixels, left)
     return t
 
 
@@ -219,7 +225,7 @@ def plot(marks, target, path):
         x = np.logspace(np.log10(1 / m.e.size), 0, 300)
         ax.plot(x, [m.oracle_recall(v) for v in x], color="black", lw=1.5, label="oracle (true error)")
         for indicator in [*INDICATORS, "any"]:
-            share, recall, _, _ = m.row(indicator)
+            share, recall = m.row(indicator)[:2]
             if share == 0:
                 continue
             # Marked pixels first, each group in a random order: the expected curve is
@@ -280,8 +286,9 @@ def main():
     a = p.parse_args()
     if a.plot:
         import matplotlib  # noqa: F401  (before any render: fail early)
+    load_before = load_average()
     print(f"machine: {machine()}\nresolution {a.res}x{a.res}, threads all, best of {a.repeat}, "
-          f"load {load_average()}\n", flush=True)
+          f"load {load_before}\n", flush=True)
     marks, rows, facts = {}, {}, {}
     with tempfile.TemporaryDirectory() as d:
         for name in a.scenes:
@@ -289,8 +296,9 @@ def main():
             marks[name], rows[name], facts[name] = scene_runs(a, name, d)
             for r in rows[name]:
                 if r["mode"] == "hybrid":
-                    r["floor"] = marks[name].row("any")[3]
-    emit(a, [indicator_table(a, marks), front_table(a, rows)], scenes=facts, load_after=load_average(),
+                    r["floor"] = marks[name].row("any")[4]
+    emit(a, [indicator_table(a, marks), front_table(a, rows)], scenes=facts, load_before=load_before,
+         load_after=load_average(),
          settings={"res": a.res, "ref_spp": a.ref_spp, "ref_shadow_rays": a.ref_shadow_rays, "targets": a.targets,
                    "spps": a.spps, "repeat": a.repeat})
     print(f"load average after: {load_average()}")
