@@ -18,10 +18,13 @@ CASES = [("partial", 0, 0, 0), ("in or out", 1, 0, 0), ("partial + mask", 0, 1, 
          ("partial, one spread", 0, 0, 1), ("partial + mask, one spread", 0, 1, 1)]
 
 
-def medians(min_time, repetitions):
-    """Items per second of each benchmark (its median), keyed by the run's name."""
+def medians(min_time, repetitions, only=None):
+    """Items per second of each benchmark (its median), keyed by the run's name; `only`, a
+    regular expression, runs just the benchmarks it matches (--benchmark_filter)."""
     cmd = [str(BENCH_COVERAGE), f"--benchmark_min_time={min_time}", f"--benchmark_repetitions={repetitions}",
            "--benchmark_report_aggregates_only=true", "--benchmark_format=json"]
+    if only:
+        cmd.append(f"--benchmark_filter={only}")
     out = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
     runs = {}
     for b in out["benchmarks"]:  # one repetition reports no aggregates
