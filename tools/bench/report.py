@@ -36,6 +36,9 @@ STEPS = [
     # without matplotlib; docs/extremes/extremes.png is made by extremes.py --plot).
     ("extremes", ["extremes.py"]),
     ("kernels", ["kernels.py", "--min-time", "0.5", "--repetitions", "3"]),
+    # approx against exact: bench_coverage's coverage kernels again beside test_coverage's
+    # error tables, and four renders at 256x256.
+    ("approx", ["approx_trade.py", "--res", "256", "--repeat", "3", "--min-time", "0.5", "--repetitions", "3"]),
     ("default_scene", ["default_scene.py", "--res", "1024", "--repeat", "3"]),
     ("threads", ["threads.py", "--res", "1024", "--threads", "2", "--repeat", "5"]),
     ("spd", ["spd_table.py", "--res", "513", "--repeat", "5"]),

@@ -280,6 +280,50 @@ are wholly in or out, and the quick test decides those. Debian's libbenchmark wa
 {tables_md(results, "kernels", ["kernels", "inout"])}{kernel_ratios(results)}"""
 
 
+def approx_summary(results):
+    kernels = rows(table(results, "approx", "approx_kernels"))
+    renders = rows(table(results, "approx", "approx_renders"))
+    if not kernels or not renders:
+        return ""
+    mix = [r for r in kernels if r["n"] is None]
+    return ("\nOver bench_coverage's mix, approx's speed-up on partial coverage with a mask is " +
+            ", ".join(f"{r['kind']} {r['speed-up, partial + mask']:.2f}" for r in mix) +
+            " for an error up to " + ", ".join(f"{r['approx worst']:.1e}" for r in mix) +
+            f" (the exact kernels': {max(r['exact worst'] for r in mix):.1e} at worst). In the renders approx is "
+            f"{span(renders, 'speed-up')} times as fast, at a relative RMSE of "
+            f"{span(renders, 'RGB rel RMSE', fmt='{:.1e}')} against exact; coverage evaluation is, by the "
+            f"estimate, between {min(r['coverage share, low'] for r in renders):.0%} and "
+            f"{max(r['coverage share, high'] for r in renders):.0%} of primary visibility's time, the most that "
+            "any faster kernel could save there.\n")
+
+
+def approx(results):
+    return f"""## Approx coverage: the speed gained and the error paid (issue 18)
+
+`--coverage approx` (the paper's polynomials) against `exact` (the closed forms), in two
+tables. **Kernels:** per primitive kind, the largest |kernel − oracle| by spread band from
+test_coverage's 4000 random configurations (the coverage accuracy section's figures; the
+test prints the largest per band, no mean), and approx's speed-up over exact in
+configurations per second from `bench_coverage`. bench_coverage draws every cone's
+spread log-uniform in [1e-4, 0.3] rad and no argument picks a band, so its speed-ups stand
+on a row of their own per kind ("bench mix"), beside the worst error of the test's bands
+that the mix reaches (a < 0.5; the lowest band reaches down to 1e-6). "In or out" is the
+early exit of a cone wholly inside or outside. **Renders:** each scene with default
+options but `--coverage`, the best of N runs with exact and approx taking turns (`--stats`
+render seconds); the approx image against the exact one: relative RMSE (the
+RMSE over R, G, B over the exact image's mean R, G, B), the largest absolute difference
+over R, G, B, and alpha alone. "cov/cone" is the coverage evaluations per primary cone.
+The counters count evaluations but do not time them, so coverage's share of primary
+visibility is an estimate: the primary cones' evaluations (from a one-thread
+`--no-shadows` run) times the exact kernel's time per configuration in bench_coverage,
+over that run's render time. Neither the kind evaluated nor whether its coverage was
+partial is counted, so it is a range: "low" takes every evaluation as an early exit of the
+cheapest kernel the scene holds, "high" as a partial one with a mask, at one spread, of the
+dearest.
+
+{tables_md(results, "approx", ["approx_kernels", "approx_renders"])}{approx_summary(results)}"""
+
+
 def default_scene(results):
     rs = rows(table(results, "default_scene", "default_scene"))
     after = ""
@@ -707,8 +751,8 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 
 
 def report(record, results):
-    parts = [header(record), targets(results), coverage_accuracy(results), extremes(results), kernels(results), default_scene(results),
-             threads(results), spd(results), culling(results), scaling(results), accuracy(results),
+    parts = [header(record), targets(results), coverage_accuracy(results), extremes(results), kernels(results),
+             approx(results), default_scene(results), threads(results), spd(results), culling(results), scaling(results), accuracy(results),
              warnock(results), shadows(results), secondary(results), python_overhead(results),
              sweep_overhead(results), batch_frames(results), peer(results, record), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
