@@ -19,8 +19,10 @@ against `exact` (the closed forms), at two levels (issue 18, item 6):
   --no-shadows. Neither the kind of primitive evaluated nor whether its coverage was
   partial is counted (a cone wholly inside a primitive is evaluated too, and the kernel
   exits early), so the share is a range: "low" takes every evaluation as an early exit of
-  the cheapest kernel the scene holds ("in or out"), "high" as a partial one with a mask of
-  the dearest (partial + mask at one spread, the render's case).
+  the cheapest kernel the scene holds ("in or out"), "high" takes the evaluations of the
+  pixels whose count AOVs show one evaluation, one hit and alpha 1 ("sure early exits")
+  as early exits of the dearest kernel and every other as a partial one with a mask
+  (partial + mask at one spread, the render's case).
 
     python3 tools/bench/approx_trade.py [--res 256] [--repeat 3] [--threads 0] [--min-time 0.5]
                                         [--repetitions 3] [--json FILE]
@@ -81,6 +83,23 @@ def image_errors(image, ref, d):
     return rmse / rgb_mean(ref), max(v["max_abs"] for v in rgb.values()), alpha["rmse"], alpha["max_abs"]
 
 
+def sure_early_exits(image, d):
+    """The pixels of a cone-mode EXR whose primary cone made one coverage evaluation, had
+    one hit and alpha 1: a cone wholly inside one primitive, whose kernel exits early. The
+    count AOVs through `oiiotool --dumpdata` (no Python image library needed)."""
+    counts = Path(d) / "counts.exr"
+    subprocess.run(["oiiotool", str(image), "--ch", "A,count.coverage_evals,count.hits", "-o", str(counts)],
+                   check=True, capture_output=True)
+    out = subprocess.run(["oiiotool", "--dumpdata", str(counts)], check=True, capture_output=True, text=True).stdout
+    n = 0
+    for line in out.splitlines():
+        if line.lstrip().startswith("Pixel ("):
+            alpha, evals, hits = map(float, line.split(":", 1)[1].split())
+            # Full coverage (kFullCoverage: within 1e-9 of 1) is 1 in the EXR's 32-bit floats.
+            n += evals == 1 and hits == 1 and alpha == 1
+    return n
+
+
 def kinds_in(stats):
     """The primitive kinds of a scene, by test_coverage's names."""
     s = stats["scene"]
@@ -93,8 +112,8 @@ def render_table(a, rates, d):
               "against exact", [("scene", ""), ("exact s", "{:.3f}"), ("approx s", "{:.3f}"),
                                 ("speed-up", "{:.2f}"), ("RGB rel RMSE", "{:.1e}"), ("RGB max abs", "{:.1e}"),
                                 ("alpha RMSE", "{:.1e}"), ("alpha max abs", "{:.1e}"), ("cov/cone", "{:.2f}"),
-                                ("1-thread s, no shadows", "{:.3f}"), ("coverage share, low", "{:.0%}"),
-                                ("coverage share, high", "{:.0%}")])
+                                ("1-thread s, no shadows", "{:.3f}"), ("sure early exits", "{:.0%}"),
+                                ("coverage share, low", "{:.0%}"), ("coverage share, high", "{:.0%}")])
     # Seconds per evaluation of the exact kernel: an early exit, and a render's partial case.
     early_s = {k: 1 / rates[bench_name(k, 0, 1, 0)] for k in KINDS}
     partial_s = {k: 1 / rates[bench_name(k, 0, 0, 1, 1)] for k in KINDS}
@@ -107,11 +126,14 @@ def render_table(a, rates, d):
         errors = image_errors(Path(d) / f"{scene}_approx.exr", Path(d) / f"{scene}_exact.exr", d)
         alone = render(path, Path(d) / f"{scene}_alone.exr", *res, "--threads", 1, "--no-shadows")
         evals = alone["counters"]["by_kind"]["primary"]["coverage_evals"]
+        early = sure_early_exits(Path(d) / f"{scene}_alone.exr", d)
         kinds, alone_s = kinds_in(alone), alone["time"]["render_s"]
+        low = evals * min(early_s[k] for k in kinds)
+        high = early * max(early_s[k] for k in kinds) + (evals - early) * max(partial_s[k] for k in kinds)
         exact_s, approx_s = best["exact"]["time"]["render_s"], best["approx"]["time"]["render_s"]
         t.add(scene, exact_s, approx_s, exact_s / approx_s, *errors,
-              best["exact"]["counters"]["per_primary_cone"]["coverage_evals"], alone["time"]["render_s"],
-              evals * min(early_s[k] for k in kinds) / alone_s, evals * max(partial_s[k] for k in kinds) / alone_s)
+              best["exact"]["counters"]["per_primary_cone"]["coverage_evals"], alone_s, early / max(evals, 1),
+              low / alone_s, high / alone_s)
     return t
 
 
