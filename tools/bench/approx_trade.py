@@ -16,7 +16,7 @@ against `exact` (the closed forms), at two levels (issue 18, item 6):
   share of primary visibility, estimated: the counters count coverage evaluations but do
   not time them, so the share is the primary cones' evaluations times the exact kernel's
   time per configuration (bench_coverage) over the render time of one thread with
-  --no-shadows. Neither the kind of primitive evaluated nor whether its coverage was
+  --no-shadows (best of --repeat too, taking turns with the others). Neither the kind of primitive evaluated nor whether its coverage was
   partial is counted (a cone wholly inside a primitive is evaluated too, and the kernel
   exits early), so the share is a range: "low" takes every evaluation as an early exit of
   the cheapest kernel the scene holds ("in or out"), "high" takes the evaluations of the
@@ -119,12 +119,16 @@ def render_table(a, rates, d):
     partial_s = {k: 1 / rates[bench_name(k, 0, 0, 1, 1)] for k in KINDS}
     for scene, path in SCENES.items():
         res = ["--res", f"{a.res}x{a.res}"]
-        runs = {m: (lambda m=m: render(path, Path(d) / f"{scene}_{m}.exr", *res, "--threads", a.threads,
-                                       "--coverage", m)) for m in ("exact", "approx")}
-        best = best_of(a.repeat, runs)
+        configs = {"exact": ["--threads", a.threads, "--coverage", "exact"],
+                   "approx": ["--threads", a.threads, "--coverage", "approx"],
+                   # Primary visibility alone (and shading), exact, for coverage's share.
+                   "alone": ["--threads", 1, "--no-shadows"]}
+        best = best_of(a.repeat, {name: (lambda name=name, args=args: render(path, Path(d) / f"{scene}_{name}.exr",
+                                                                             *res, *args))
+                                  for name, args in configs.items()})
         # The best runs' images are overwritten by later ones; every run's image is the same.
         errors = image_errors(Path(d) / f"{scene}_approx.exr", Path(d) / f"{scene}_exact.exr", d)
-        alone = render(path, Path(d) / f"{scene}_alone.exr", *res, "--threads", 1, "--no-shadows")
+        alone = best["alone"]
         evals = alone["counters"]["by_kind"]["primary"]["coverage_evals"]
         early = sure_early_exits(Path(d) / f"{scene}_alone.exr", d)
         kinds, alone_s = kinds_in(alone), alone["time"]["render_s"]
