@@ -291,10 +291,9 @@ def approx_summary(results):
             " for an error up to " + ", ".join(f"{r['approx worst']:.1e}" for r in mix) +
             f" (the exact kernels': {max(r['exact worst'] for r in mix):.1e} at worst). In the renders approx is "
             f"{span(renders, 'speed-up')} times as fast, at a relative RMSE of "
-            f"{span(renders, 'RGB rel RMSE', fmt='{:.1e}')} against exact; coverage evaluation is, by the "
-            f"estimate, between {min(r['coverage share, low'] for r in renders):.0%} and "
-            f"{max(r['coverage share, high'] for r in renders):.0%} of primary visibility's time, the most that "
-            "any faster kernel could save there.\n")
+            f"{span(renders, 'RGB rel RMSE', fmt='{:.1e}')} against exact. By the estimate, exact coverage takes "
+            f"at most {span(renders, 'coverage share, high', fmt='{:.0%}')} of primary visibility's time on one "
+            "thread: the most that a faster kernel could save there.\n")
 
 
 def approx(results):
@@ -310,16 +309,19 @@ on a row of their own per kind ("bench mix"), beside the worst error of the test
 that the mix reaches (a < 0.5; the lowest band reaches down to 1e-6). "In or out" is the
 early exit of a cone wholly inside or outside. **Renders:** each scene with default
 options but `--coverage`, the best of N runs with exact and approx taking turns (`--stats`
-render seconds); the approx image against the exact one: relative RMSE (the
-RMSE over R, G, B over the exact image's mean R, G, B), the largest absolute difference
-over R, G, B, and alpha alone. "cov/cone" is the coverage evaluations per primary cone.
-The counters count evaluations but do not time them, so coverage's share of primary
-visibility is an estimate: the primary cones' evaluations (from a one-thread
-`--no-shadows` run) times the exact kernel's time per configuration in bench_coverage,
-over that run's render time. Neither the kind evaluated nor whether its coverage was
-partial is counted, so it is a range: "low" takes every evaluation as an early exit of the
-cheapest kernel the scene holds, "high" as a partial one with a mask, at one spread, of the
-dearest.
+render seconds); the approx image against the exact one: relative RMSE (the RMSE over R,
+G, B over the exact image's mean R, G, B), the largest absolute difference over R, G, B,
+and alpha alone. Approx also gives the covered part's centroid, where a hit is shaded, so
+colour can move where alpha hardly does. "cov/cone" is the coverage evaluations per
+primary cone. The counters count evaluations but do not time them, so coverage's share of
+primary visibility is an estimate: the primary cones' evaluations (from one-thread
+`--no-shadows` runs, best of N beside the others) times the exact kernel's time per
+configuration in bench_coverage, over that run's render time. Neither the kind evaluated
+nor whether its coverage was partial is counted, so it is a range: "low" takes every
+evaluation as an early exit ("in or out") of the cheapest kernel the scene holds; "high"
+takes the "sure early exits" (pixels whose count AOVs show one evaluation, one hit and
+alpha 1: a cone wholly inside one primitive) as early exits of the dearest kernel and
+every other evaluation as a partial one with a mask, at one spread, of the dearest.
 
 {tables_md(results, "approx", ["approx_kernels", "approx_renders"])}{approx_summary(results)}"""
 
