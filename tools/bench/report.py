@@ -37,7 +37,7 @@ STEPS = [
     ("extremes", ["extremes.py"]),
     ("kernels", ["kernels.py", "--min-time", "0.5", "--repetitions", "3"]),
     # approx against exact: bench_coverage's coverage kernels again beside test_coverage's
-    # error tables, and four renders at 256x256.
+    # error tables, and four renders at 256x256 (1m30s to 2m at load 5.5 to 6.8).
     ("approx", ["approx_trade.py", "--res", "256", "--repeat", "3", "--min-time", "0.5", "--repetitions", "3"]),
     ("default_scene", ["default_scene.py", "--res", "1024", "--repeat", "3"]),
     ("threads", ["threads.py", "--res", "1024", "--threads", "2", "--repeat", "5"]),
