@@ -9,20 +9,20 @@ against `exact` (the closed forms), at two levels (issue 18, item 6):
   argument that picks a band, so its speed-ups are over that mix: a row of their own per
   kind, beside the worst error of the bands the mix reaches (a < 0.5). test_coverage
   prints the largest error per band only, no mean.
-- renders: six_spheres and figure2 (scenes/), the SPD teapot and balls, default options
-  but --coverage: render time (best of --repeat, exact and approx taking turns), the approx
+- renders: six_spheres and figure2 (scenes/), the SPD teapot and balls, default options but
+  --coverage: render time (best of --repeat, exact and approx taking turns), the approx
   image against the exact one (relative RMSE: the RMSE over R, G, B over the exact image's
   mean R, G, B; largest absolute difference over R, G, B; alpha alone), and coverage's
   share of primary visibility, estimated: the counters count coverage evaluations but do
   not time them, so the share is the primary cones' evaluations times the exact kernel's
   time per configuration (bench_coverage) over the render time of one thread with
-  --no-shadows (best of --repeat too, taking turns with the others). Neither the kind of primitive evaluated nor whether its coverage was
-  partial is counted (a cone wholly inside a primitive is evaluated too, and the kernel
-  exits early), so the share is a range: "low" takes every evaluation as an early exit of
-  the cheapest kernel the scene holds ("in or out"), "high" takes the evaluations of the
-  pixels whose count AOVs show one evaluation, one hit and alpha 1 ("sure early exits")
-  as early exits of the dearest kernel and every other as a partial one with a mask
-  (partial + mask at one spread, the render's case).
+  --no-shadows (best of --repeat too, taking turns with the others). Neither the kind of
+  primitive evaluated nor whether its coverage was partial is counted (a cone wholly inside
+  a primitive is evaluated too, and the kernel exits early), so the share is a range: "low"
+  takes every evaluation as an early exit of the cheapest kernel the scene holds ("in or
+  out"), "high" takes the evaluations of the pixels whose count AOVs show one evaluation,
+  one hit and alpha 1 ("sure early exits") as early exits of the dearest kernel and every
+  other as a partial one with a mask (partial + mask at one spread, the render's case).
 
     python3 tools/bench/approx_trade.py [--res 256] [--repeat 3] [--threads 0] [--min-time 0.5]
                                         [--repetitions 3] [--json FILE]
