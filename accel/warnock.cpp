@@ -83,11 +83,9 @@ void WarnockDriver::process(int x0, int y0, int x1, int y1, int depth, std::span
     leaf({x0, y0, x1, y1, depth, list});
     return;
   }
-  // Split the longer side (both when they are equal): children stay near square.
-  const int w = x1 - x0, h = y1 - y0;
-  const bool split_x = w > o_.min_block && w * 2 > h;
-  const bool split_y = h > o_.min_block && h * 2 > w;
-  const int xm = split_x ? x0 + w / 2 : x1, ym = split_y ? y0 + h / 2 : y1;
+  const Split sp = split(x0, y0, x1, y1);
+  const bool split_x = sp.x, split_y = sp.y;
+  const int xm = sp.xm, ym = sp.ym;
   const int xs[3] = {x0, xm, x1}, ys[3] = {y0, ym, y1};
   struct Child {
     int x0, y0, x1, y1;
@@ -109,6 +107,26 @@ void WarnockDriver::process(int x0, int y0, int x1, int y1, int depth, std::span
   } else {
     for (const Child& ch : children) process(ch.x0, ch.y0, ch.x1, ch.y1, depth + 1, list, unchanged, leaf, counters);
   }
+}
+
+WarnockDriver::Split WarnockDriver::split(int x0, int y0, int x1, int y1) const {
+  const int w = x1 - x0, h = y1 - y0;
+  Split s;
+  s.x = w > o_.min_block && w * 2 > h;
+  s.y = h > o_.min_block && h * 2 > w;
+  s.xm = s.x ? x0 + w / 2 : x1;
+  s.ym = s.y ? y0 + h / 2 : y1;
+  return s;
+}
+
+std::array<int, 4> WarnockDriver::leaf_block_of(int x, int y) const {
+  int x0 = 0, y0 = 0, x1 = camera_.width(), y1 = camera_.height();
+  while (x1 - x0 > o_.min_block || y1 - y0 > o_.min_block) {
+    const Split s = split(x0, y0, x1, y1);
+    if (s.x) (x < s.xm ? x1 : x0) = s.xm;
+    if (s.y) (y < s.ym ? y1 : y0) = s.ym;
+  }
+  return {x0, y0, x1, y1};
 }
 
 WarnockCounters WarnockDriver::run(const std::function<void(const WarnockBlock&)>& leaf) const {

@@ -10,6 +10,7 @@
 //    `stop_unchanged` levels in a row: its pixels are traced on the list.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -72,6 +73,11 @@ class WarnockDriver {
   // worker threads; blocks are disjoint). Returns the block-level counters.
   WarnockCounters run(const std::function<void(const WarnockBlock&)>& leaf) const;
 
+  // The leaf block that holds pixel (x, y) when the recursion runs down to --warnock-min-block
+  // (the early stops aside: background, an opaque cover, stop_unchanged), as [x0, y0, x1, y1).
+  // Geometry only: no test runs.
+  std::array<int, 4> leaf_block_of(int x, int y) const;
+
   // The list a block cone keeps of its parent's (exposed for the conservativeness tests).
   void filter(const ConeFrame& block, std::span<const uint32_t> parent, std::vector<uint32_t>& out,
               WarnockCounters& counters) const;
@@ -79,6 +85,13 @@ class WarnockDriver {
  private:
   void process(int x0, int y0, int x1, int y1, int depth, std::span<const uint32_t> parent, int unchanged,
                const std::function<void(const WarnockBlock&)>& leaf, WarnockCounters& counters) const;
+  // How a block splits: the longer side in two (both when they are near equal), so that
+  // children stay near square; neither once both sides are at most min_block.
+  struct Split {
+    bool x, y;
+    int xm, ym;  // where (x1, y1 along a side that does not split)
+  };
+  Split split(int x0, int y0, int x1, int y1) const;
   // The primitive that covers the whole cone in front of all others, or UINT32_MAX.
   uint32_t opaque_cover(const ConeFrame& block, std::span<const uint32_t> list, WarnockCounters& counters) const;
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -165,6 +166,37 @@ TEST(Warnock, BlockConesNeverLoseAPixelsCandidate) {
   std::printf("block cones: %d pixel hits checked, %d lost\n", checked, lost);
   EXPECT_GT(checked, 2000);
   EXPECT_EQ(lost, 0);
+}
+
+// leaf_block_of (what --driver auto samples) names the block the recursion hands each pixel
+// to, when no early stop ends it sooner: a plane fills the view (no background) and the
+// opaque cover is off, at sizes that split unevenly.
+TEST(Warnock, LeafBlockOfIsTheBlockThatRendersThePixel) {
+  for (const auto [w, h, min_block] : {std::array<int, 3>{37, 23, 4}, {64, 64, 4}, {50, 9, 1}, {17, 40, 8}}) {
+    Scene s = test::empty_scene(w);
+    s.camera.width = w;
+    s.camera.height = h;
+    test::add_plane(s, {0, 0, 0}, {0, 0, 1});
+    RenderOptions o;
+    o.width = w;
+    o.height = h;
+    const Camera cam = make_camera(s, o);
+    const std::unique_ptr<Accel> brute = make_brute_force_accel(s);
+    WarnockOptions wo;
+    wo.opaque_cover = false;
+    wo.min_block = min_block;
+    const WarnockDriver driver(s, *brute, cam, wo);
+    std::mutex m;
+    int pixels = 0, wrong = 0;
+    driver.run([&](const WarnockBlock& b) {
+      const std::array<int, 4> block{b.x0, b.y0, b.x1, b.y1};
+      std::lock_guard<std::mutex> lock(m);
+      for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x, ++pixels) wrong += driver.leaf_block_of(x, y) != block;
+    });
+    EXPECT_EQ(pixels, w * h) << w << "x" << h;
+    EXPECT_EQ(wrong, 0) << w << "x" << h << " min block " << min_block;
+  }
 }
 
 }  // namespace
