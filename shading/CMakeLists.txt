@@ -14,6 +14,7 @@ add_library(ct_shading STATIC
   cone_tracer.cpp
   tile_loop.cpp
   deep_samples.cpp
+  driver_choice.cpp
   integrator.cpp
   integrator_cone.cpp
   integrator_hybrid.cpp

@@ -7,6 +7,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "shading/driver_choice.h"
+#include "shading/hybrid.h"
 #include "shading/pixel_renderer.h"
 #include "shading/tile_loop.h"
 
@@ -43,6 +45,19 @@ RenderResult render_pixels(const RenderSetup& setup, Progress* progress) {
     });
   });
   return loop.finish();
+}
+
+RenderResult render_cone_pass(const RenderSetup& setup, Progress* progress) {
+  const DriverChoice choice = choose_driver(setup);
+  RenderResult r = choice.driver == Driver::warnock ? render_warnock(setup, progress)
+                                                    : render_pixels(setup, progress);
+  r.driver = choice;
+  return r;
+}
+
+RenderResult render(const RenderSetup& setup, Progress* progress) {
+  if (setup.options.mode == RenderMode::hybrid) return render_hybrid(setup, progress);
+  return render_cone_pass(setup, progress);
 }
 
 void trace_pixel(const RenderSetup& setup, int x, int y, std::ostream& out) {

@@ -1,7 +1,7 @@
 // The drivers: how a whole image, or one pixel, is rendered from a RenderSetup. Cone mode
 // (one cone per pixel, the paper) and ray mode (N rays over the same footprint: the
 // baseline and the reference) render per pixel; cone mode also through the Warnock
-// driver. The caller picks the driver. Tiles render in parallel with TBB; every pixel
+// driver; render() picks. Tiles render in parallel with TBB; every pixel
 // depends only on its own coordinates, so images are bit-identical for any thread count.
 #pragma once
 
@@ -22,7 +22,11 @@ RenderResult render_pixels(const RenderSetup& setup, Progress* progress);
 // may be null.
 RenderResult render_warnock(const RenderSetup& setup, Progress* progress);
 
-// The driver the options ask for: hybrid mode's (shading/hybrid.h), Warnock's, or per pixel.
+// Cone (or ray) mode through the driver the options ask for, Warnock's or per pixel, or
+// the one choose_driver picks (shading/driver_choice.h); RenderResult::driver says which.
+RenderResult render_cone_pass(const RenderSetup& setup, Progress* progress);
+
+// The whole render the options ask for: hybrid mode's (shading/hybrid.h) or render_cone_pass.
 RenderResult render(const RenderSetup& setup, Progress* progress);
 
 // Renders one pixel and describes how (the CLI's --pixel x,y).

@@ -143,7 +143,7 @@ void for_each_pixel(const RenderSetup& setup, size_t n, tbb::enumerable_thread_s
 }  // namespace
 
 RenderResult render_hybrid(const RenderSetup& setup, Progress* progress) {
-  RenderResult r = setup.options.warnock ? render_warnock(setup, progress) : render_pixels(setup, progress);
+  RenderResult r = render_cone_pass(setup, progress);
   const int width = r.film.width(), height = r.film.height();
   const uint64_t pixels = static_cast<uint64_t>(width) * height;
   if (r.pixels_done < pixels) return r;  // cancelled during the cone pass: its pixels stand
@@ -214,11 +214,6 @@ RenderResult render_hybrid(const RenderSetup& setup, Progress* progress) {
   h.refine_s = clock.seconds();
   r.render_s += h.refine_s;
   return r;
-}
-
-RenderResult render(const RenderSetup& setup, Progress* progress) {
-  if (setup.options.mode == RenderMode::hybrid) return render_hybrid(setup, progress);
-  return setup.options.warnock ? render_warnock(setup, progress) : render_pixels(setup, progress);
 }
 
 }  // namespace ct

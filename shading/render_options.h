@@ -28,6 +28,15 @@ inline constexpr EnumName<ShadowMethod> kShadowMethodNames[] = {
     {ShadowMethod::ray, "ray", "--shadow-rays rays per hit and light from the representative point"}};
 constexpr std::span<const EnumName<ShadowMethod>> enum_names(ShadowMethod) { return kShadowMethodNames; }
 
+// How cone mode visits the pixels. Both give the same image (test_warnock); only the time
+// differs, so `automatic` picks by scene statistics (shading/driver_choice.h).
+enum class Driver { automatic, pixels, warnock };
+inline constexpr EnumName<Driver> kDriverNames[] = {
+    {Driver::automatic, "auto", "one of them, chosen by how long the candidate lists each would hand a pixel are"},
+    {Driver::pixels, "pixel", "each pixel's cone culled on its own"},
+    {Driver::warnock, "warnock", "Warnock screen subdivision: block cones prune the candidate lists"}};
+constexpr std::span<const EnumName<Driver>> enum_names(Driver) { return kDriverNames; }
+
 // Ambient light (shading/ambient.h): the scene's "ambient" colour, reaching each point
 // unoccluded or through a few broad cones (ray mode: cosine-weighted rays).
 enum class AmbientMethod { off, constant, cones };
@@ -79,7 +88,7 @@ struct RenderOptions {
   // one hit, and back facets that only its own front could show are skipped.
   bool surface_merge = true;
   int tile_size = 16;
-  bool warnock = false;  // cone mode through the Warnock driver (the caller picks render_warnock)
+  Driver driver = Driver::automatic;  // cone and hybrid mode (ray mode renders per pixel)
   WarnockOptions warnock_options;
   // Keep every pixel's deep samples (RenderResult::deep): one per visible hit-list entry.
   // Cone mode only: ray mode keeps no hit list, its pixels would come out without samples.

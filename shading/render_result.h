@@ -10,6 +10,7 @@
 #include "core/deep_image.h"
 #include "core/film.h"
 #include "core/geometry/cone_hit.h"
+#include "shading/driver_choice.h"
 #include "shading/hybrid_counters.h"
 #include "shading/render_counters.h"
 
@@ -23,6 +24,7 @@ struct RenderResult {
   DeepImage deep;           // empty unless RenderOptions::deep
   double render_s = 0;
   uint64_t pixels_done = 0;  // width * height unless RenderOptions::cancel stopped it
+  DriverChoice driver;       // which driver rendered it (render_cone_pass), and why
 };
 
 // What one pixel produced (and, for --pixel, how).

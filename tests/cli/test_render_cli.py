@@ -34,9 +34,12 @@ def test_default_scene_renders_with_stats(run, tmp_path):
     for key in ["load_s", "build_s", "render_s"]:
         assert key in j["time"], key
     assert j["image"]["width"] == 64 and j["image"]["height"] == 64
-    assert j["counters"]["cones"] == 64 * 64
-    # brute force: every cone tests every primitive
-    assert j["counters"]["candidates"] == 64 * 64 * 6
+    # --driver auto renders six large spheres through Warnock: a pixel cone for every pixel
+    # but those of background blocks, each handed fewer candidates than brute force's six.
+    assert j["driver"]["chosen"] == "warnock", j["driver"]
+    primary = j["counters"]["by_kind"]["primary"]
+    assert primary["cones"] + j["warnock"]["background_pixels"] == 64 * 64
+    assert primary["candidates"] < primary["cones"] * 6
     assert "cones" in r.out  # the summary
     assert not [p for p in tmp_path.iterdir() if ".tmp-" in p.name]
 

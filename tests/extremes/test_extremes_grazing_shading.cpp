@@ -68,7 +68,7 @@ std::vector<Variant> variants() {
   approx.coverage = CoverageMethod::approx;
   v.push_back({"cone approx", approx});
   RenderOptions warnock = cone;
-  warnock.warnock = true;
+  warnock.driver = Driver::warnock;
   v.push_back({"cone warnock", warnock});
   RenderOptions ray = cone;
   ray.mode = RenderMode::ray;
@@ -78,7 +78,7 @@ std::vector<Variant> variants() {
 }
 
 RenderResult render(const Scene& scene, const RenderOptions& o) {
-  if (!o.warnock) return test::render_scene(scene, o, AccelKind::brute);
+  if (o.driver != Driver::warnock) return test::render_scene(scene, o, AccelKind::brute);
   const Camera camera = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(AccelKind::brute, scene,
                                                   {camera.eye(), camera.tan_spread(), false});

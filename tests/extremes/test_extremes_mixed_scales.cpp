@@ -59,7 +59,7 @@ std::vector<float> image_channels(const Film& film) {
 }
 
 RenderResult render(const Scene& scene, const RenderOptions& o, AccelKind kind) {
-  if (!o.warnock) return test::render_scene(scene, o, kind);
+  if (o.driver != Driver::warnock) return test::render_scene(scene, o, kind);
   const Camera camera = make_camera(scene, o);
   const std::unique_ptr<Accel> accel = make_accel(kind, scene, {camera.eye(), camera.tan_spread(), false});
   return render_warnock({scene, *accel, o}, nullptr);
@@ -69,16 +69,16 @@ TEST(MixedScales, EveryAcceleratorRendersBruteForcesImage) {
   RenderOptions cone;
   cone.width = cone.height = kRes;
   RenderOptions warnock = cone;
-  warnock.warnock = true;
+  warnock.driver = Driver::warnock;
   RenderOptions ray = cone;
   ray.mode = RenderMode::ray;
   ray.spp = 4;
   for (const Vec3& offset : {Vec3{0, 0, 0}, Vec3{1e3, -1e3, 1e3}}) {
     const Scene s = mixed_scales(offset);
     for (const RenderOptions& o : {cone, warnock, ray}) {
-      const std::string what = std::string(o.mode == RenderMode::ray ? "ray"
-                                           : o.warnock               ? "warnock"
-                                                                     : "cone") +
+      const std::string what = std::string(o.mode == RenderMode::ray     ? "ray"
+                                           : o.driver == Driver::warnock ? "warnock"
+                                                                         : "cone") +
                                " offset " + std::to_string(offset.x);
       const RenderResult ref = render(s, o, AccelKind::brute);
       // The scene is what it claims: the small things change many pixels of the huge

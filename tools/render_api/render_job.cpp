@@ -149,7 +149,8 @@ PreparedRender prepare_render(const Scene& scene, const RenderSettings& s, uint6
   check_ray_budget(o, scene, camera, s.max_rays);
   CullingHints hints{camera.eye(), camera.tan_spread(), s.ray_precision == RayPrecision::float_triangles};
   const AccelKind kind = s.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : s.accel;
-  check_render_memory(scene, kind, camera, film_needed, o.warnock, png, o.deep ? o.hitlist : 0, max_memory);
+  check_render_memory(scene, kind, camera, film_needed, o.driver != Driver::pixels, png, o.deep ? o.hitlist : 0,
+                      max_memory);
   Stopwatch build_clock;
   std::unique_ptr<Accel> accel = make_accel(s.accel, scene, hints);
   const double build_s = build_clock.seconds();

@@ -91,7 +91,7 @@ void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& va
 bool is_deep_path(const std::string& path);
 
 // Derives what depends on several options (ray mode's shadows, a deep output); refuses
-// --warnock outside cone mode (UsageError).
+// --driver warnock outside cone and hybrid mode (UsageError).
 void resolve(RenderSettings& s);
 // Refuses the options given for the other mode: --spp in cone mode, --shadow in ray mode, a
 // deep output in ray mode (UsageError). After resolve().

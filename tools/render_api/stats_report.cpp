@@ -62,12 +62,12 @@ nlohmann::json settings_json(const RunReport& r) {
                       {"surface_merge", o.surface_merge},
                       {"packets", o.packets},
                       {"ray_precision", name_of(r.ray_precision)},
-                      {"warnock", o.warnock}};
+                      {"driver_requested", name_of(o.driver)}};
   if (o.mode == RenderMode::hybrid) {
     j["target_error"] = o.target_error;
     j["hybrid_max_spp"] = o.hybrid_max_spp;
   }
-  if (o.warnock)
+  if (o.driver != Driver::pixels)
     j["warnock_options"] = {{"min_block", o.warnock_options.min_block},
                             {"stop_unchanged", o.warnock_options.stop_unchanged},
                             {"opaque_cover", o.warnock_options.opaque_cover}};
@@ -116,6 +116,20 @@ nlohmann::json hybrid_json(const RenderResult& result) {
           {"refine_s", h.refine_s}};
 }
 
+// Which driver rendered the pixels, and, when --driver auto chose it, the estimates it
+// compared (shading/driver_choice.h).
+nlohmann::json driver_json(const DriverChoice& d) {
+  nlohmann::json j = {{"chosen", name_of(d.driver)}, {"why", d.why}};
+  if (d.sampled_pixels > 0) {
+    j["warnock_candidates_per_pixel"] = d.warnock_candidates_per_pixel;
+    j["pixel_candidates_per_pixel"] = d.pixel_candidates_per_pixel;
+    j["sampled_pixels"] = d.sampled_pixels;
+    j["max_list_ratio"] = kWarnockMaxListRatio;
+    j["choice_s"] = d.seconds;
+  }
+  return j;
+}
+
 // The block level's work beside the pixel level's, and what it saved against brute force.
 nlohmann::json warnock_json(const Scene& scene, const RenderResult& result) {
   const WarnockCounters& w = result.warnock;
@@ -150,7 +164,12 @@ std::string stats_json_text(const RunReport& r, const Scene& scene, const Render
   j["image"] = {{"width", result.film.width()}, {"height", result.film.height()}, {"outputs", r.outputs}};
   if (!r.ocio.empty()) j["image"]["ocio"] = r.ocio;
   j["counters"] = all_counters_json(rc);
-  if (r.options.warnock) j["warnock"] = warnock_json(scene, result);
+  // The driver that rendered (settings.warnock: whether it was Warnock's, as before --driver).
+  const bool warnock = result.driver.driver == Driver::warnock;
+  j["settings"]["driver"] = name_of(result.driver.driver);
+  j["settings"]["warnock"] = warnock;
+  j["driver"] = driver_json(result.driver);
+  if (warnock) j["warnock"] = warnock_json(scene, result);
   if (r.options.mode == RenderMode::hybrid) j["hybrid"] = hybrid_json(result);
   j["time"] = {{"load_s", r.load_s},
                {"build_s", r.build_s},
@@ -201,7 +220,10 @@ void print_summary(std::ostream& out, const RunReport& r, const Scene& scene, co
     for (size_t i = 0; i < kConeWorkCounters.size(); ++i)
       out << (i ? ", " : "") << per(p.*kConeWorkCounters[i].member, p.cones) << " " << kConeWorkCounters[i].label;
     out << "\n";
-    if (o.warnock) {
+    const DriverChoice& d = result.driver;
+    out << "driver   " << name_of(d.driver) << " (" << (o.driver == Driver::automatic ? "auto: " : "") << d.why
+        << ")\n";
+    if (d.driver == Driver::warnock) {
       const WarnockCounters& w = result.warnock;
       const double pixels = double(result.film.width()) * result.film.height();
       out << "warnock  " << w.blocks << " blocks (" << w.background_blocks << " background, " << w.opaque_blocks

@@ -22,4 +22,5 @@ ct_test(test_render
   test_render_ambient.cpp
   test_render_reflections.cpp
   test_render_refractions.cpp
-  test_render_hybrid.cpp)
+  test_render_hybrid.cpp
+  test_driver_choice.cpp)

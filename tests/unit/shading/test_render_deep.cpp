@@ -142,7 +142,7 @@ TEST(RenderDeep, WarnockGivesTheSameSamples) {
   RenderOptions o = deep_options();
   o.width = o.height = 128;
   const RenderResult pixels = render_pixels({scene, *accel, o}, nullptr);
-  o.warnock = true;
+  o.driver = Driver::warnock;
   const RenderResult warnock = render_warnock({scene, *accel, o}, nullptr);
   ASSERT_EQ(warnock.deep.counts(), pixels.deep.counts());
   for (int y = 0; y < 128; ++y)
