@@ -35,7 +35,7 @@ def main():
     settings = [(coverage, accel, threads) for coverage in ("exact", "approx")
                 for accel in ("brute", "embree-fatray") for threads in (1, 2)]
     best = best_of(a.repeat, {s: (lambda s=s: render(scene, "--res", f"{a.res}x{a.res}", "--threads", s[2],
-                                                       "--coverage", s[0], "--accel", s[1])) for s in settings})
+                                                       "--coverage", s[0], "--accel", s[1], "--driver", "pixel")) for s in settings})
     for coverage, accel, threads in settings:
         s = best[(coverage, accel, threads)]
         tm = s["time"]

@@ -48,6 +48,8 @@ STEPS = [
     ("warnock", ["warnock_table.py", "--res", "256,512,1024", "--spd-res", "129"]),
     # SPD at 513x513 too: brute force per pixel makes it the longest step (~7 minutes).
     ("warnock_513", ["warnock_table.py", "--res", "", "--spd-res", "513", "--min-blocks", ""]),
+    # --driver auto against both drivers, default options (~6 minutes).
+    ("driver", ["driver_table.py", "--res", "129,257,513", "--repeat", "3"]),
     # The figure2 reference took 17 minutes beside other builds (cached in out/bench/shadow_refs/
     # per binary); ray mode's rows, best of 3 up to 1,024 spp, take about as long again.
     ("shadows", ["shadows.py", "--res", "512", "--repeat", "3"]),

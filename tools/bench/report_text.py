@@ -524,6 +524,38 @@ coherence covers primary cones only; for secondary cones it is still to come.
 """
 
 
+def driver(results):
+    rs = rows(table(results, "driver", "driver"))
+    summary = ""
+    if rs:
+        warnock = [r for r in rs if r["chosen"] == "warnock"]
+        pixel = [r for r in rs if r["chosen"] == "pixel"]
+        worst = max(rs, key=lambda r: r["auto / best"])
+        parts = []
+        if warnock:
+            parts.append(f"auto took Warnock in {len(warnock)} rows (list ratio "
+                         f"{min(r['list ratio'] for r in warnock):.2f} to {max(r['list ratio'] for r in warnock):.2f}; "
+                         f"Warnock / pixel {min(r['warnock / pixel'] for r in warnock):.2f} to "
+                         f"{max(r['warnock / pixel'] for r in warnock):.2f})")
+        if pixel:
+            parts.append(f"per pixel in {len(pixel)} (list ratio {min(r['list ratio'] for r in pixel):.2f} to "
+                         f"{max(r['list ratio'] for r in pixel):.2f}; Warnock / pixel "
+                         f"{min(r['warnock / pixel'] for r in pixel):.2f} to "
+                         f"{max(r['warnock / pixel'] for r in pixel):.2f})")
+        summary = (f"\n{'; '.join(parts)}. Auto over the faster of the two at worst "
+                   f"{worst['auto / best']:.2f} ({worst['scene']} at {worst['res']}², its estimate included: "
+                   f"{worst['estimate s']:.4f} s). Single rows within about 10% of 1 are noise on this machine.\n")
+    return f"""## Driver: per pixel or Warnock, chosen by `--driver auto` (issue 18)
+
+The default `--driver auto` (`shading/driver_choice.h`) renders cone mode through Warnock's
+screen subdivision where, on a sample of at most 1,024 pixels, the leaf blocks' lists are no
+longer than what per-pixel culling hands a pixel ("list ratio" at most 1), and per pixel
+otherwise; both give the same image. "auto s" includes the estimate ("estimate s"). Default
+options otherwise: shadow cones, whose share of the time is the same under both drivers.
+
+{tables_md(results, "driver", ["driver"])}{summary}"""
+
+
 def shadows(results):
     figure2 = table(results, "shadows", "figure2")
     teapot = table(results, "shadows", "teapot")
@@ -755,6 +787,6 @@ prisms save little (59 candidates per cone against 92). Hence the README's advic
 def report(record, results):
     parts = [header(record), targets(results), coverage_accuracy(results), extremes(results), kernels(results),
              approx(results), default_scene(results), threads(results), spd(results), culling(results), scaling(results), accuracy(results),
-             warnock(results), shadows(results), secondary(results), python_overhead(results),
+             warnock(results), driver(results), shadows(results), secondary(results), python_overhead(results),
              sweep_overhead(results), batch_frames(results), peer(results, record), MEASURED_ONCE]
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)

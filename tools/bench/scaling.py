@@ -73,7 +73,8 @@ def main():
             for depth, scene in enumerate(scenes, 1):
                 px = median_sphere_pixels(scene, res)
                 for accel in a.accels.split(","):
-                    s = best_render(a.repeat, scene, "--res", f"{res}x{res}", "--accel", accel, "--threads", a.threads)
+                    s = best_render(a.repeat, scene, "--res", f"{res}x{res}", "--accel", accel, "--driver", "pixel",
+                                    "--threads", a.threads)
                     prims = s["scene"]["spheres"] + s["scene"]["polygons"]
                     cones = s["counters"]["by_kind"]["primary"]["cones"]
                     us = s["time"]["render_s"] / cones * 1e6

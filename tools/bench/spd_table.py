@@ -70,7 +70,7 @@ def main():
         configs = {"ray": ["--mode", "ray", "--accel", "embree-box"]}
         # Both modes shade alike, with one hard shadow ray per hit and light: the issue's
         # measure is primary visibility (shadow cones have their own section, shadows.py).
-        configs.update({acc: ["--accel", acc, "--shadow", "ray"] for acc in accels})
+        configs.update({acc: ["--accel", acc, "--driver", "pixel", "--shadow", "ray"] for acc in accels})
         timed = best_of(a.repeat, {name: (lambda args=args: render(path, "--res", f"{a.res}x{a.res}",
                                                                   "--threads", a.threads, *args))
                                    for name, args in configs.items()})
@@ -83,7 +83,7 @@ def main():
         # counting hits behind the list's end): candidates over the primitives cones touch.
         # Every facet counts, also the back facets of cylinders that the default skips as
         # hidden (--no-surface-merge): what a cone touches does not depend on shading.
-        touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--no-occlusion-cull",
+        touched = {acc: render(path, "--res", f"{a.res}x{a.res}", "--accel", acc, "--driver", "pixel", "--no-occlusion-cull",
                                "--no-surface-merge", "--no-shadows", "--threads", a.threads)
                    for acc in accels}
         for accel in accels:

@@ -25,7 +25,7 @@ def main():
               [("scene", ""), ("mode", ""), ("1 thread s", "{:.3f}"), (f"{a.threads} threads s", "{:.3f}"),
                ("speed-up", "{:.2f}")])
     for scene in scenes:
-        for mode in (["--accel", "embree-fatray"], ["--mode", "ray", "--accel", "embree-box"]):
+        for mode in (["--accel", "embree-fatray", "--driver", "pixel"], ["--mode", "ray", "--accel", "embree-box"]):
             best = best_of(a.repeat, {n: (lambda n=n: render(scene, "--res", f"{a.res}x{a.res}", "--threads", n, *mode))
                                       for n in (1, a.threads)})
             one, many = best[1]["time"]["render_s"], best[a.threads]["time"]["render_s"]

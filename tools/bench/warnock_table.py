@@ -23,9 +23,9 @@ def compare(scene, res, extra=()):
     Against the best per-pixel culling: Embree fat rays per pixel against the Warnock driver
     over an Embree root, both with their defaults."""
     r = ["--res", f"{res}x{res}", *extra]
-    brute = render(scene, *r, "--accel", "brute", "--no-occlusion-cull")
+    brute = render(scene, *r, "--accel", "brute", "--driver", "pixel", "--no-occlusion-cull")
     w_brute = render(scene, *r, "--accel", "brute", "--warnock", "--no-occlusion-cull")
-    embree = render(scene, *r, "--accel", "embree-fatray")
+    embree = render(scene, *r, "--accel", "embree-fatray", "--driver", "pixel")
     w_embree = render(scene, *r, "--accel", "embree-box", "--warnock")
     return brute, w_brute, embree, w_embree
 
@@ -51,7 +51,8 @@ def min_block_table(scenes, min_blocks):
                ("pixel tests/px", "{:.3f}"), ("brute / warnock", "{:.1f}"), ("warnock s", "{:.3f}")])
     min_blocks = list(min_blocks)
     for scene in scenes:
-        brute = render(scene, "--res", "512x512", "--accel", "brute", "--no-occlusion-cull", "--no-shadows")
+        brute = render(scene, "--res", "512x512", "--accel", "brute", "--driver", "pixel", "--no-occlusion-cull",
+                       "--no-shadows")
         for mb in min_blocks:
             w = render(scene, "--res", "512x512", "--accel", "brute", "--warnock", "--warnock-min-block", mb,
                        "--no-occlusion-cull", "--no-shadows")
