@@ -50,13 +50,14 @@ ListEstimate estimate_lists(const RenderSetup& setup) {
       accel.cone_candidates(ConeFrame::from(camera.primary_cone(x, y)), ConeKind::primary, CandidateSink(count_pixel),
                             counters);
       const std::array<int, 4> leaf = warnock.leaf_block_of(x, y);
-      auto [it, fresh] = leaf_lists.try_emplace(leaf, 0);
-      if (fresh) {
+      const auto inserted = leaf_lists.try_emplace(leaf, 0);
+      uint64_t& leaf_list = inserted.first->second;
+      if (inserted.second) {
         const ConeFrame block = ConeFrame::from(camera.block_cone(leaf[0], leaf[1], leaf[2], leaf[3]));
-        auto count_leaf = [&](uint32_t p) { it->second += cone_may_touch(scene, block, p) ? 1 : 0; };
+        auto count_leaf = [&](uint32_t p) { leaf_list += cone_may_touch(scene, block, p) ? 1 : 0; };
         accel.cone_candidates(block, ConeKind::block, CandidateSink(count_leaf), counters);
       }
-      warnock_total += it->second;
+      warnock_total += leaf_list;
       ++n;
     }
   ListEstimate e;

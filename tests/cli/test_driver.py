@@ -39,9 +39,11 @@ def test_a_named_driver_is_kept(run, tmp_path):
 
 
 def test_driver_options_that_cannot_apply_are_refused(run, tmp_path):
-    for args, words in [(["--warnock", "--driver", "pixel"], "--warnock is --driver warnock: give one of them"),
+    for args, words in [(["--warnock", "--driver", "pixel"], "--warnock is --driver warnock, not --driver pixel"),
+                        (["--warnock", "--driver", "auto"], "--warnock is --driver warnock, not --driver auto"),
                         (["--mode", "ray", "--warnock"], "--warnock applies to --mode cone and hybrid only"),
-                        (["--mode", "ray", "--driver", "warnock"], "--driver applies to --mode cone and hybrid only"),
+                        (["--mode", "ray", "--driver", "warnock"],
+                         "--driver warnock applies to --mode cone and hybrid only"),
                         (["--driver", "tiles"], "--driver")]:
         r = run("render", SIX_SPHERES, "--res", "16x16", *args, "-o", tmp_path / "x.exr")
         assert r.code == 2, (args, r)

@@ -30,6 +30,7 @@ def assert_same_channels(read, image):
 @pytest.mark.parametrize("scene,extra", [
     ("six_spheres.json", {}),
     ("six_spheres.json", {"warnock": True}),
+    ("six_spheres.json", {"driver": "pixel"}),
     ("figure2.json", {}),
     ("figure2.json", {"mode": "ray", "spp": 4}),
 ])

@@ -148,7 +148,11 @@ def test_a_sweep_records_every_job_and_a_rerun_skips_them(tmp_path):
         params = json.loads(r["params"])
         counters = json.loads(r["counters"])
         assert r["status"] == "done" and r["error"] is None
-        assert counters["cones"] == 256 == r["cones"] and r["hits"] == counters["hits"] > 0
+        # A cone per pixel but those of Warnock's background blocks (--driver auto: six spheres).
+        stats = json.loads(r["stats"])
+        background = stats["warnock"]["background_pixels"] if stats["driver"]["chosen"] == "warnock" else 0
+        assert stats["counters"]["by_kind"]["primary"]["cones"] + background == 256
+        assert counters["cones"] == r["cones"] and r["hits"] == counters["hits"] > 0
         assert 0 < r["rel_rmse"] < 1 and 0 < r["mean_abs_error"] < 1
         assert Path(r["image"]).name == f"six_spheres_{params['footprint']}_{params['coverage']}_0.png"
         assert Path(r["image"]).exists()

@@ -100,18 +100,6 @@ constexpr OptionScope kRender = OptionScope::render;
 constexpr OptionScope kLoad = OptionScope::load;
 constexpr OptionScope kCli = OptionScope::cli;
 
-// --warnock: --driver warnock, kept for the scripts that predate --driver (false, as the
-// Python package may pass it: --driver pixel).
-OptionSpec warnock_flag() {
-  OptionSpec o = base("--warnock", kAcceleration, OptionScope::render, OptionType::flag,
-                      "Same as --driver warnock: Warnock screen subdivision, block cones prune candidate lists");
-  o.set = [](RenderSettings& s, const OptionValue& v) {
-    s.options.driver = std::get<bool>(v) ? Driver::warnock : Driver::pixels;
-  };
-  o.get = [](const RenderSettings& s) -> OptionValue { return s.options.driver == Driver::warnock; };
-  return o;
-}
-
 std::vector<OptionSpec> make_table() {
   std::vector<OptionSpec> t;
   // Scene and output.
@@ -219,7 +207,10 @@ std::vector<OptionSpec> make_table() {
                       "Worker threads (0: every core)"));
   t.push_back(choice("--driver", kAcceleration, CT_FIELD(Driver, options.driver),
                      "How cone and hybrid mode visit the pixels (the same image)"));
-  t.push_back(warnock_flag());
+  // Kept for the scripts that predate --driver; resolve() turns it into the driver (false,
+  // as the Python package may pass it with every default: --driver as given).
+  t.push_back(flag("--warnock", kAcceleration, kRender, CT_FIELD(bool, warnock), false,
+                   "Same as --driver warnock: Warnock screen subdivision, block cones prune candidate lists"));
   t.push_back(integer("--warnock-min-block", kAcceleration, kRender, CT_FIELD(int, options.warnock_options.min_block),
                       1, kMaxWarnockMinBlock, "Blocks this wide and high or smaller trace their pixels"));
   t.push_back(integer("--warnock-stop-unchanged", kAcceleration, kRender,
@@ -335,11 +326,14 @@ void resolve(RenderSettings& s) {
   RenderOptions& o = s.options;
   o.shadow_method = o.mode == RenderMode::ray ? ShadowMethod::ray : s.shadow;
   o.deep = s.deep || std::any_of(s.outputs.begin(), s.outputs.end(), is_deep_path);
-  if (s.given.count("driver") && s.given.count("warnock"))
-    throw UsageError("--warnock is --driver warnock: give one of them");
-  for (const char* name : {"driver", "warnock"})
-    if (s.given.count(name) && o.mode == RenderMode::ray && o.driver == Driver::warnock)
-      throw UsageError(find_option(name)->long_flag() + " applies to --mode cone and hybrid only");
+  if (s.warnock) {
+    if (s.given.count("driver") && o.driver != Driver::warnock)
+      throw UsageError(std::string("--warnock is --driver warnock, not --driver ") + name_of(o.driver));
+    o.driver = Driver::warnock;
+  }
+  if (o.mode == RenderMode::ray && o.driver == Driver::warnock)
+    throw UsageError(std::string(s.warnock ? "--warnock" : "--driver warnock") +
+                     " applies to --mode cone and hybrid only");
 }
 
 void check_mode_options(const RenderSettings& s) {

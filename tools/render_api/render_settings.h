@@ -34,6 +34,7 @@ struct RenderSettings {
   AccelKind accel = AccelKind::automatic;
   RayPrecision ray_precision = RayPrecision::exact;
   ShadowMethod shadow = ShadowMethod::cone;  // --shadow as given (ray mode always traces rays)
+  bool warnock = false;                      // --warnock: --driver warnock (resolve())
   std::string res;                           // WIDTHxHEIGHT; "" = the scene's
   long long max_rays = kDefaultMaxRays;
   // Loading the scene.

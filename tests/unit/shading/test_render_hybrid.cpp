@@ -46,7 +46,8 @@ TEST(HybridMode, UnmarkedPixelsAreConeModesAndMarkedOnesKeepItOrTakeRays) {
   const std::unique_ptr<Accel> accel = make_brute_force_accel(scene);
   RenderOptions o;
   o.width = o.height = 48;
-  const RenderResult cone = render_pixels({scene, *accel, o}, nullptr);
+  // Through render(), as hybrid mode's cone pass: the same driver (--driver auto) for both.
+  const RenderResult cone = render({scene, *accel, o}, nullptr);
   o.mode = RenderMode::hybrid;
   const RenderResult hybrid = render({scene, *accel, o}, nullptr);
   const int unsure = channel(hybrid.film, "hybrid.unsure"), rays = channel(hybrid.film, "hybrid.rays");
