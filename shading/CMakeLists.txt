@@ -7,6 +7,7 @@ add_library(ct_shading STATIC
   texture.cpp
   light_sample.cpp
   shadow_rays.cpp
+  strata_pairing.cpp
   shadow_cones.cpp
   ambient.cpp
   ambient_cones.cpp

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
 #include "core/geometry/cone_optics.h"
 #include "shading/ambient.h"
@@ -17,32 +16,30 @@
 #include "shading/pixel_renderer.h"
 #include "shading/secondary_paths.h"
 #include "shading/shadow_rays.h"
+#include "shading/strata_pairing.h"
 #include "shading/texture.h"
 
 namespace ct {
 
 namespace {
 
-// A per-pixel rotation of the sample spiral (deterministic: a hash of the pixel), so
-// neighbouring pixels do not share one sampling pattern's structured error.
-double pixel_rotation(int x, int y) {
+// A hash of the pixel (deterministic): the seed of its spiral's rotation and of its rays'
+// pairing with the light's and the hemisphere's strata (shading/strata_pairing.h).
+uint64_t pixel_hash(int x, int y) {
   uint64_t h = static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<uint64_t>(y) + 0x632BE59BD9B4E019ull);
   h ^= h >> 33;
   h *= 0xFF51AFD7ED558CCDull;
   h ^= h >> 33;
-  return (h >> 11) * (1.0 / 9007199254740992.0) * 2.0 * M_PI;
+  return h;
 }
 
-// The pixel's k-th ray of n takes the light's (and the hemisphere's) stratum k m mod n,
-// with m coprime to n near n / phi: both spirals lay their sample k at radius sqrt(k / n)
-// and angle k golden angles, so taking stratum k itself would pair the pixel's rim with
-// the light's rim and its centre with the light's centre, which biases a penumbra (by
-// about 0.02 in figure 2's at 256 rays against 1,024 x 4).
-int coprime_stride(int n) {
-  int m = std::max(1, static_cast<int>(std::lround(n * 0.6180339887498949)));
-  while (std::gcd(m, n) != 1) ++m;
-  return m;
-}
+// A per-pixel rotation of the sample spiral, so that neighbouring pixels do not share one
+// sampling pattern's structured error.
+double pixel_rotation(uint64_t hash) { return (hash >> 11) * (1.0 / 9007199254740992.0) * 2.0 * M_PI; }
+
+// Which samples a stratum pairing is for (strata_seed's `which`): the light's and the
+// hemisphere's strata are each paired with the rays by a permutation of their own.
+constexpr uint64_t kShadowStrata = 1, kAmbientStrata = 2;
 
 class RayRenderer final : public PixelRenderer, public RaySampler {
  public:
@@ -76,9 +73,11 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
     const ConeFrame frame = ConeFrame::from(cone);
     const int n = std::max(1, spp);
     Vec3 halves[2];
-    const int stride = coprime_stride(n);
+    const uint64_t hash = pixel_hash(x, y);
+    const uint64_t shadow_seed = strata_seed(hash, batch, kShadowStrata);
+    const uint64_t ambient_seed = strata_seed(hash, batch, kAmbientStrata);
     const double golden = M_PI * (3.0 - std::sqrt(5.0));
-    const double rot = std::fmod(pixel_rotation(x, y) + batch * golden, 2.0 * M_PI);
+    const double rot = std::fmod(pixel_rotation(hash) + batch * golden, 2.0 * M_PI);
     PixelResult px;
     int hits = 0;
     double depth_sum = 0;
@@ -104,9 +103,10 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
       ++hits;
       depth_sum += hit.t;
       const int per_hit = std::max(1, o_.shadow_rays);
-      const int stratum = static_cast<int>(static_cast<int64_t>(k) * stride % n);
-      const Vec3 c = shade(hit, dir, {stratum * per_hit, per_hit, n * per_hit, rot},
-                           {stratum * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{},
+      const int light = shuffled_stratum(k, n, shadow_seed);
+      const int hemisphere = shuffled_stratum(k, n, ambient_seed);
+      const Vec3 c = shade(hit, dir, {light * per_hit, per_hit, n * per_hit, rot},
+                           {hemisphere * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{},
                            counters);
       px.rgb += c;
       halves[k & 1] += c;
@@ -185,8 +185,8 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
   }
 
   // What the hit reflects of the ambient light (shading/ambient.h): the k-th primary ray of
-  // N takes ambient rays [k n, (k + 1) n) of N n, so the pixel's rays cover the hemisphere
-  // stratified.
+  // N takes ambient rays [s n, (s + 1) n) of N n, s its stratum (a permutation of its own,
+  // shading/strata_pairing.h), so the pixel's rays cover the hemisphere stratified.
   Vec3 ambient(const Material& m, const Vec3& base, const RayHit& hit, const AmbientSamples& samples,
                RenderCounters& counters) const {
     if (!ambient_enabled_ || !(m.kd > 0)) return {};

@@ -25,8 +25,8 @@ inline double shadow_ray_offset(const Vec3& p) {
 
 // Which of a pixel's shadow samples one hit takes: rays [first, first + count) of `total`
 // spread over the light, the spiral turned by `rotation` radians. Ray mode's k-th primary
-// ray of N takes [k count, (k + 1) count) of N count, so that the pixel's rays together
-// cover the light stratified.
+// ray of N takes [s count, (s + 1) count) of N count, s its stratum (shuffled_stratum,
+// shading/strata_pairing.h), so that the pixel's rays together cover the light stratified.
 struct ShadowSamples {
   int first = 0, count = 1, total = 1;
   double rotation = 0;

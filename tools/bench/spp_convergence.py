@@ -10,10 +10,12 @@ shadows' sampling is measured) at --res, ray mode at each of --spps with each of
 in out/bench/shadow_refs/). Per row: the relative RMSE (shadows.py's: RMSE over R, G, B
 over the reference's mean R, G, B), its ratio to the previous spp's (above 1: the error
 rose), and the share of the squared error in the penumbra pixels (those hybrid mode's cone
-pass marks with the penumbra bit, hybrid.unsure bit 2).
+pass marks with the penumbra bit, hybrid.unsure bit 2). --ref-bin renders the reference with
+another binary, so that two builds' sweeps can be measured against one reference (a
+reference shares the sampling pattern of the binary that renders it).
 
     .venv/bin/python tools/bench/spp_convergence.py [--res 128] [--spps 8,16,32,64,128,256]
-        [--shadow-rays 1,4] [--ref-spp 4096] [--ref-shadow-rays 4] [--json FILE]
+        [--shadow-rays 1,4] [--ref-spp 4096] [--ref-shadow-rays 4] [--ref-bin BIN] [--json FILE]
 
 Needs numpy and the conetrace package (conetrace.read_image) in .venv/; run with python3,
 it runs itself again under .venv/bin/python.
@@ -47,6 +49,16 @@ def channels(path, names):
     return np.stack([pixels[:, :, have.index(n)] for n in names], axis=2).astype(np.float64)
 
 
+def reference(binary, *args):
+    """shadows.reference rendered (and cached, keyed by its hash) by `binary`."""
+    saved = shadows.BIN
+    shadows.BIN = binary
+    try:
+        return shadows.reference(*args)
+    finally:
+        shadows.BIN = saved
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--res", type=int, default=128)
@@ -54,16 +66,18 @@ def main():
     p.add_argument("--shadow-rays", default="1,4")
     p.add_argument("--ref-spp", type=int, default=4096)
     p.add_argument("--ref-shadow-rays", type=int, default=4)
+    p.add_argument("--ref-bin", type=Path, default=BIN, help="the binary that renders the reference (default: CONETRACE_BIN's)")
     add_json_option(p)
     a = p.parse_args()
     spps = [int(v) for v in a.spps.split(",")]
     counts = [int(v) for v in a.shadow_rays.split(",")]
     res = f"{a.res}x{a.res}"
     ref_args = [*BOARD, "--mode", "ray", "--spp", a.ref_spp, "--shadow-rays", a.ref_shadow_rays]
-    ref = channels(shadows.reference(shadows.FIGURE2, res, *ref_args), ["R", "G", "B"])
+    ref = channels(reference(a.ref_bin, shadows.FIGURE2, res, *ref_args), ["R", "G", "B"])
     mean = float(np.mean(ref))
     t = Table("spp_convergence", f"figure2, board plain {shadows.PLAIN}, at {res}: ray mode against ray mode at "
-              f"{a.ref_spp} spp x {a.ref_shadow_rays} shadow rays",
+              f"{a.ref_spp} spp x {a.ref_shadow_rays} shadow rays" +
+              ("" if a.ref_bin == BIN else f" rendered by {a.ref_bin}"),
               [("shadow rays", ""), ("spp", ""), ("rel RMSE", "{:.4f}"), ("/ previous spp", "{:.2f}"),
                ("penumbra share", "{:.2f}")])
     with tempfile.TemporaryDirectory() as d:
@@ -81,7 +95,8 @@ def main():
                 t.add(rays, spp, rel, rel / previous if previous else None, float(e[penumbra].sum() / e.sum()))
                 previous = rel
     emit(a, [t], reference=[str(v) for v in ref_args], reference_mean=mean, penumbra_pixels=int(penumbra.sum()),
-         binary=str(BIN), binary_hash=binary_hash(BIN), machine=machine(), load=load_average())
+         binary=str(BIN), binary_hash=binary_hash(BIN), reference_binary=str(a.ref_bin),
+         reference_binary_hash=binary_hash(a.ref_bin), machine=machine(), load=load_average())
 
 
 if __name__ == "__main__":

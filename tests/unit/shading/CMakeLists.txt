@@ -1,5 +1,5 @@
 # shading/: hit lists, compositing, the list's end, textures, lights and shadow cones
-# against closed forms (test_shading), and whole
+# against closed forms, ray mode's strata pairing (test_shading), and whole
 # renders (test_render: alpha, determinism, surface merges, the list's end, numeric
 # extremes, materials, shadows and reflections against closed forms and ray mode, deep
 # output).
@@ -9,7 +9,8 @@ ct_test(test_shading
   test_list_end.cpp
   test_texture.cpp
   test_light_sample.cpp
-  test_shadow_cones.cpp)
+  test_shadow_cones.cpp
+  test_strata_pairing.cpp)
 ct_test(test_render
   test_render_alpha.cpp
   test_render_determinism.cpp

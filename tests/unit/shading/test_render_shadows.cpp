@@ -1,11 +1,12 @@
 // Render tests of shadows: cone mode's footprint-widened shadow cones against ray mode at
 // high spp over the same footprint, where a hard shadow edge crosses pixels (each pixel's
-// value is its lit fraction) and in a penumbra, and on the paper's figure 2; and pixel
-// values against closed forms.
+// value is its lit fraction) and in a penumbra, and on the paper's figure 2; pixel values
+// against closed forms; and ray mode's own error in a penumbra falling with its rays.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "accel/accel.h"
@@ -50,8 +51,8 @@ FloorError floor_error(const Scene& scene, RenderOptions cone_opts, int spp, int
 // Looking straight down at a floor; a half-plane occluder above the eye (the camera does
 // not see it) casts an edge tilted 10 degrees across the image from a point light far above,
 // so that the edge crosses pixels at every fraction.
-Scene edge_scene(const Light& light) {
-  Scene s = test::empty_scene(24, 10, 30);
+Scene edge_scene(const Light& light, int res = 24) {
+  Scene s = test::empty_scene(res, 10, 30);
   s.background = {0, 0, 0};
   s.lights = {light};
   const double c = std::cos(0.17), sn = std::sin(0.17);
@@ -136,6 +137,65 @@ TEST(RenderShadows, PenumbraOfASphereLightAgainstManyShadowRays) {
   std::printf("penumbra: shadow cones against 256 x 16 rays: mean %.5f, max %.4f\n", e.mean, e.max);
   EXPECT_LE(e.mean, 0.01);
   EXPECT_LE(e.max, 0.05);
+}
+
+// Ray mode's RMS error in red over the image against `reference`, relative to the lit
+// floor's value `lit`.
+double ray_mode_error(const Scene& scene, const Accel& accel, const RenderOptions& o, const Film& reference,
+                      double lit) {
+  const RenderResult r = render_pixels({scene, accel, o}, nullptr);
+  double sum = 0;
+  for (int y = 0; y < reference.height(); ++y)
+    for (int x = 0; x < reference.width(); ++x)
+      sum += std::pow((r.film.pixel(x, y)[kR] - reference.pixel(x, y)[kR]) / lit, 2);
+  return std::sqrt(sum / (reference.width() * reference.height()));
+}
+
+TEST(RenderShadows, RayModeErrorFallsWithSppInAPenumbra) {
+  // The baseline every benchmark measures against must gain from every doubling of its rays.
+  // A penumbra about five pixels wide, so that both where a ray lands in its pixel and where
+  // its shadow ray lands on the light matter: a pairing of the pixel's rays with the light's
+  // strata that aliases at some spp raises the error there above the error at half the rays.
+  // The former pairing (stratum k m mod n) did at 64 spp x 1 shadow ray: 0.0199 against
+  // 0.0169 at 32; a pairing drawn per pixel gives 0.0240, 0.0165, 0.0108, 0.0080 at 16 to
+  // 128 spp, and 0.0109, 0.0073, 0.0053, 0.0038 with 4 shadow rays.
+  Light ball;
+  ball.type = LightType::sphere;
+  ball.position = {0, 0, 1e3};
+  ball.radius = 20;
+  ball.color = Vec3{1, 1, 1} / (M_PI * 0.02 * 0.02);  // facing it: an irradiance of ~1
+  const Scene s = edge_scene(ball, 32);
+  const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
+  const double lit = 0.8 * 0.9;
+  RenderOptions o;
+  o.mode = RenderMode::ray;
+  o.spp = 2048;
+  o.shadow_rays = 8;
+  const RenderResult reference = render_pixels({s, *accel, o}, nullptr);
+  for (int shadow_rays : {1, 4}) {
+    double previous = INFINITY;
+    for (int spp : {16, 32, 64, 128}) {
+      o.spp = spp;
+      o.shadow_rays = shadow_rays;
+      const double e = ray_mode_error(s, *accel, o, reference.film, lit);
+      std::printf("penumbra, ray mode %d spp x %d shadow rays: RMS error %.5f of the lit floor\n", spp, shadow_rays,
+                  e);
+      EXPECT_LT(e, previous) << spp << " spp x " << shadow_rays << " shadow rays";
+      previous = e;
+    }
+  }
+  // The pairing is drawn from the pixel's coordinates alone: any thread count and tile
+  // size give the same bits.
+  o.spp = 64;
+  o.shadow_rays = 1;
+  o.threads = 1;
+  o.tile_size = 16;
+  const RenderResult one = render_pixels({s, *accel, o}, nullptr);
+  o.threads = 2;
+  o.tile_size = 7;
+  const RenderResult two = render_pixels({s, *accel, o}, nullptr);
+  ASSERT_EQ(one.film.data().size(), two.film.data().size());
+  EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(), one.film.data().size() * sizeof(float)));
 }
 
 TEST(RenderShadows, PixelValuesMatchClosedForms) {
