@@ -37,7 +37,7 @@ uint64_t pixel_hash(int x, int y) {
 // sampling pattern's structured error.
 double pixel_rotation(uint64_t hash) { return (hash >> 11) * (1.0 / 9007199254740992.0) * 2.0 * M_PI; }
 
-// Which samples a stratum pairing is for (strata_seed's `which`): the light's and the
+// Which samples a strata shuffle is for (strata_seed's `which`): the light's and the
 // hemisphere's strata are each paired with the rays by a permutation of their own.
 constexpr uint64_t kShadowStrata = 1, kAmbientStrata = 2;
 
@@ -47,6 +47,7 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
       : scene_(setup.scene), accel_(setup.accel), camera_(setup.camera), o_(setup.options),
         ambient_enabled_(ambient_enabled(setup.scene, setup.options)),
         ambient_distance_(ambient_distance(setup.scene, setup.options)),
+        ambient_by_rays_(ambient_enabled_ && setup.options.ambient == AmbientMethod::cones),
         see_through_(setup.scene.any_transmissive() ? &setup.scene : nullptr) {}
 
   // Every ray is culled on its own: nothing passes from pixel to pixel, and Warnock lists
@@ -74,8 +75,8 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
     const int n = std::max(1, spp);
     Vec3 halves[2];
     const uint64_t hash = pixel_hash(x, y);
-    const uint64_t shadow_seed = strata_seed(hash, batch, kShadowStrata);
-    const uint64_t ambient_seed = strata_seed(hash, batch, kAmbientStrata);
+    const StrataShuffle light_strata(n, strata_seed(hash, batch, kShadowStrata));
+    const StrataShuffle hemisphere_strata(n, strata_seed(hash, batch, kAmbientStrata));
     const double golden = M_PI * (3.0 - std::sqrt(5.0));
     const double rot = std::fmod(pixel_rotation(hash) + batch * golden, 2.0 * M_PI);
     PixelResult px;
@@ -103,8 +104,9 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
       ++hits;
       depth_sum += hit.t;
       const int per_hit = std::max(1, o_.shadow_rays);
-      const int light = shuffled_stratum(k, n, shadow_seed);
-      const int hemisphere = shuffled_stratum(k, n, ambient_seed);
+      const int light = light_strata(k);
+      // Only ambient rays use the hemisphere's strata: no hash for them otherwise.
+      const int hemisphere = ambient_by_rays_ ? hemisphere_strata(k) : 0;
       const Vec3 c = shade(hit, dir, {light * per_hit, per_hit, n * per_hit, rot},
                            {hemisphere * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{},
                            counters);
@@ -201,6 +203,7 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
   const RenderOptions& o_;
   bool ambient_enabled_;      // ambient_enabled()
   double ambient_distance_;   // ambient_distance()
+  bool ambient_by_rays_;      // ambient_enabled() with rays over the hemisphere (AmbientMethod::cones)
   const Scene* see_through_;  // the scene when shadow rays must attenuate (ShadowRays)
 };
 

@@ -25,7 +25,7 @@ inline double shadow_ray_offset(const Vec3& p) {
 
 // Which of a pixel's shadow samples one hit takes: rays [first, first + count) of `total`
 // spread over the light, the spiral turned by `rotation` radians. Ray mode's k-th primary
-// ray of N takes [s count, (s + 1) count) of N count, s its stratum (shuffled_stratum,
+// ray of N takes [s count, (s + 1) count) of N count, s its stratum (StrataShuffle,
 // shading/strata_pairing.h), so that the pixel's rays together cover the light stratified.
 struct ShadowSamples {
   int first = 0, count = 1, total = 1;

@@ -15,14 +15,24 @@
 
 namespace ct {
 
-// Stratum of ray k of n under the permutation of [0, n) that `seed` picks: a Feistel network
-// on the fewest bits that hold n - 1 (a permutation of [0, 2^bits) for any round function),
-// walked round its cycle until it lands below n. Deterministic; about two rounds of four
-// hashes per call.
-int shuffled_stratum(int k, int n, uint64_t seed);
+// The permutation of [0, n) that `seed` picks: ray k (0 <= k < n) takes stratum (*this)(k).
+// A Feistel network on the fewest bits that hold n - 1 (a permutation of [0, 2^bits) for any
+// round function), walked round its cycle until it lands below n. Deterministic; set up
+// once per pixel, then four multiplications per pass through the network and fewer than
+// two passes a ray on average (one for a power of two).
+class StrataShuffle {
+ public:
+  StrataShuffle(int n, uint64_t seed);
+  int operator()(int k) const;
 
-// A seed for shuffled_stratum from a pixel's hash, the batch (hybrid mode's successive sets
-// of a pixel's rays) and which samples the strata are of, so that each gets its own.
+ private:
+  uint64_t n_, low_mask_, high_mask_;
+  int low_bits_;
+  uint64_t keys_[4];  // one per round, from the seed
+};
+
+// A seed for StrataShuffle from a pixel's hash, the batch (hybrid mode's successive sets of
+// a pixel's rays) and which samples the strata are of, so that each gets its own.
 uint64_t strata_seed(uint64_t pixel_hash, int batch, uint64_t which);
 
 }  // namespace ct

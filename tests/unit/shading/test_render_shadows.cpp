@@ -157,8 +157,8 @@ TEST(RenderShadows, RayModeErrorFallsWithSppInAPenumbra) {
   // its shadow ray lands on the light matter: a pairing of the pixel's rays with the light's
   // strata that aliases at some spp raises the error there above the error at half the rays.
   // The former pairing (stratum k m mod n) did at 64 spp x 1 shadow ray: 0.0199 against
-  // 0.0169 at 32; a pairing drawn per pixel gives 0.0240, 0.0165, 0.0108, 0.0080 at 16 to
-  // 128 spp, and 0.0109, 0.0073, 0.0053, 0.0038 with 4 shadow rays.
+  // 0.0169 at 32; a pairing drawn per pixel gives 0.0241, 0.0143, 0.0108, 0.0082 at 16 to
+  // 128 spp, and 0.0099, 0.0066, 0.0046, 0.0036 with 4 shadow rays.
   Light ball;
   ball.type = LightType::sphere;
   ball.position = {0, 0, 1e3};

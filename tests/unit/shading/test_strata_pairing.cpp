@@ -15,8 +15,9 @@ TEST(StrataPairing, APermutationOfTheStrataForEveryCount) {
   for (int n = 1; n <= 300; ++n)
     for (uint64_t seed : {0ull, 1ull, 0x9E3779B97F4A7C15ull, ~0ull}) {
       std::vector<int> taken(n, 0);
+      const StrataShuffle shuffle(n, seed);
       for (int k = 0; k < n; ++k) {
-        const int s = shuffled_stratum(k, n, seed);
+        const int s = shuffle(k);
         ASSERT_GE(s, 0) << n;
         ASSERT_LT(s, n) << n;
         ++taken[s];
@@ -34,8 +35,8 @@ TEST(StrataPairing, OverPixelsEachRayTakesEachStratumAlike) {
     const int pixels = 4096;
     std::vector<int> count(n * n, 0);
     for (int p = 0; p < pixels; ++p) {
-      const uint64_t seed = strata_seed(static_cast<uint64_t>(p) * 0x632BE59BD9B4E019ull, 0, 1);
-      for (int k = 0; k < n; ++k) ++count[k * n + shuffled_stratum(k, n, seed)];
+      const StrataShuffle shuffle(n, strata_seed(static_cast<uint64_t>(p) * 0x632BE59BD9B4E019ull, 0, 1));
+      for (int k = 0; k < n; ++k) ++count[k * n + shuffle(k)];
     }
     const double expected = static_cast<double>(pixels) / n;
     double chi2 = 0;
@@ -50,8 +51,9 @@ TEST(StrataPairing, EachSeedItsOwnPairing) {
   const uint64_t pixel = 0x1234567887654321ull;
   const int n = 64;
   auto same = [&](uint64_t a, uint64_t b) {
+    const StrataShuffle first(n, a), second(n, b);
     for (int k = 0; k < n; ++k)
-      if (shuffled_stratum(k, n, a) != shuffled_stratum(k, n, b)) return false;
+      if (first(k) != second(k)) return false;
     return true;
   };
   EXPECT_FALSE(same(strata_seed(pixel, 0, 1), strata_seed(pixel, 0, 2)));
