@@ -12,10 +12,10 @@
 
 namespace ct {
 
-// Measured with defaults (shadow cones, --accel auto) at 129x129 to 513x513 (BENCHMARKS.md,
-// "Driver"): where Warnock's lists were a fraction of per-pixel culling's (scenes of a few
-// large primitives under brute force: 0.05-0.23), Warnock took 0.5-0.9 of the time; on SPD's
-// meshes (2.1-5.4) it took 0.9-1.2, shadow cones' share of the time the same on both.
+// Measured with defaults (shadow cones, --accel auto) at 129x129 to 513x513 (driver_table.py
+// in tools/bench): where Warnock's lists were a fraction of per-pixel culling's (scenes of a few
+// large primitives under brute force: 0.05-0.23), Warnock took 0.49-1.07 of the time; on
+// SPD's meshes (2.1-5.5) 0.82-1.15, shadow cones' share of the time the same on both.
 const double kWarnockMaxListRatio = 1.0;
 
 namespace {
