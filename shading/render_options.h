@@ -53,7 +53,10 @@ struct RenderOptions {
   CoverageMethod coverage = CoverageMethod::exact;
   CompositeMethod composite = CompositeMethod::mask;
   Footprint footprint = Footprint::paper;
-  int hitlist = 8;  // K closest hits kept per cone
+  // K closest hits kept per cone. 32: on the seven SPD scenes at 128x128 against ray mode at
+  // 1,024 spp, K = 8 left 1.4 to 16 times the error of K = 32 (mount 0.255 against 0.016,
+  // teapot 0.093 against 0.0125, tree 0.117 against 0.050) for 0.61 to 0.96 of its time.
+  int hitlist = 32;
   // K for shadow and ambient cones, which shade none of their hits: only their transmittance
   // counts, and occluders dropped past K would let light through.
   int shadow_hitlist = 32;

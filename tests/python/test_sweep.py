@@ -121,15 +121,15 @@ def test_a_bad_spec_fails_before_any_job_runs(tmp_path):
 
 def test_ranges_and_defaults_expand_to_distinct_jobs(tmp_path):
     spec = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  warnock_min_block: {from: 1, to: 16, factor: 2}\n"
-                      "  hitlist: [8, 8, 16]\nrepeats: 2\n")
+                      "  hitlist: [32, 32, 16]\nrepeats: 2\n")
     s, jobs, _ = driver.plan(str(spec))
     assert dict(s.axes)["warnock_min_block"] == [1, 2, 4, 8, 16]
-    assert len(jobs) == 5 * 2 * 2  # hitlist 8 listed twice is one job
+    assert len(jobs) == 5 * 2 * 2  # hitlist 32 listed twice is one job
     # Naming an option at its default is the same job as leaving it out.
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
     plain = write_spec(tmp_path / "a", "scenes: [six_spheres.json]\n")
-    explicit = write_spec(tmp_path / "b", "scenes: [six_spheres.json]\noptions: {hitlist: 8, spp: 1}\n")
+    explicit = write_spec(tmp_path / "b", "scenes: [six_spheres.json]\noptions: {hitlist: 32, spp: 1}\n")
     keys_plain = [j.key for j in driver.plan(str(plain))[1]]
     assert keys_plain == [j.key for j in driver.plan(str(explicit))[1]]
 
