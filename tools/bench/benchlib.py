@@ -19,6 +19,17 @@ BUILD_BIN = ROOT / "build" / "bin"
 SPD_SCENES = ["balls", "gears", "mount", "rings", "teapot", "tetra", "tree"]
 
 
+def rerun_under_venv():
+    """Runs this script again under the project's .venv/bin/python, where ./tools/test
+    installs numpy, matplotlib and the conetrace package, unless this already is that Python
+    (by sys.prefix, not the interpreter's path: a venv's python is a link to the system's).
+    Returns only when it cannot: the caller then says what is missing."""
+    venv = ROOT / ".venv"
+    venv_python = venv / "bin" / "python"
+    if venv_python.is_file() and Path(sys.prefix).resolve() != venv.resolve():
+        os.execv(str(venv_python), [str(venv_python), *sys.argv])
+
+
 def _first_field(path, key):
     try:
         for line in open(path):

@@ -23,7 +23,7 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-from benchlib import BUILD_BIN, ROOT, Table, add_json_option, emit
+from benchlib import BUILD_BIN, ROOT, Table, add_json_option, emit, rerun_under_venv
 
 TEST_EXTREMES = BUILD_BIN / "test_extremes"
 FILTER = ("CoverageCurves.ErrorAgainstTheOracleOverSpreadAndDistance:"
@@ -97,9 +97,7 @@ def ensure_matplotlib():
     try:
         import matplotlib  # noqa: F401
     except ImportError:
-        venv_python = ROOT / ".venv" / "bin" / "python"
-        if venv_python.is_file() and Path(sys.executable).resolve() != venv_python.resolve():
-            os.execv(str(venv_python), [str(venv_python), *sys.argv])
+        rerun_under_venv()
         sys.exit("extremes.py: --plot needs matplotlib (./tools/test installs it into .venv/)")
 
 

@@ -44,21 +44,18 @@ with a message saying how to install what is missing.
 """
 import argparse
 import json
-import os
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+from benchlib import rerun_under_venv
+
 try:
     import conetrace
     import mitsuba  # noqa: F401
 except ImportError:
-    venv_python = HERE.parents[1] / ".venv" / "bin" / "python"
-    # sys.prefix, not the executable: a venv's python may be a link to this one.
-    if venv_python.is_file() and Path(sys.prefix).resolve() != venv_python.parents[1].resolve():
-        os.execv(str(venv_python), [str(venv_python), *sys.argv])
+    rerun_under_venv()
     try:
         import conetrace  # noqa: F401
     except ImportError:

@@ -13,21 +13,18 @@ which then runs this script again under .venv/bin/python.
 """
 import argparse
 import json
-import os
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from benchlib import rerun_under_venv
+
 try:
     import conetrace
 except ImportError:
-    venv = Path(__file__).resolve().parents[2] / ".venv"
-    venv_python = venv / "bin" / "python"
-    # By sys.prefix, not the interpreter's path: the venv's python is a link to the same one.
-    if venv_python.is_file() and Path(sys.prefix).resolve() != venv.resolve():
-        os.execv(str(venv_python), [str(venv_python), *sys.argv])
+    rerun_under_venv()
     sys.exit("python_overhead.py: the conetrace package is not installed (./tools/test installs it into .venv/)")
 
 from benchlib import BIN, ROOT, Table, add_json_option, emit, machine  # noqa: E402

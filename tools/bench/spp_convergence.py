@@ -21,20 +21,17 @@ Needs numpy and the conetrace package (conetrace.read_image) in .venv/; run with
 it runs itself again under .venv/bin/python.
 """
 import argparse
-import os
 import sys
 import tempfile
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+from benchlib import rerun_under_venv
+
 try:
     import conetrace
     import numpy as np
 except ImportError:
-    venv_python = HERE.parents[1] / ".venv" / "bin" / "python"
-    # sys.prefix, not the executable: a venv's python may be a link to this one.
-    if venv_python.is_file() and Path(sys.prefix).resolve() != venv_python.parents[1].resolve():
-        os.execv(str(venv_python), [str(venv_python), *sys.argv])
+    rerun_under_venv()
     sys.exit("spp_convergence.py: needs numpy and the conetrace package (./tools/test installs them into .venv/)")
 
 import shadows  # noqa: E402
