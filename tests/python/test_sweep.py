@@ -5,6 +5,7 @@ the local backend and a two-worker Dask LocalCluster, export and plot. Renders a
 or 32x32 of six_spheres, so that the whole file takes seconds; no assertion times."""
 import json
 import os
+import re
 import signal
 import sqlite3
 import subprocess
@@ -271,12 +272,33 @@ def test_killing_a_worker_fails_its_job_alone(tmp_path):
     failed = [r for r in rows(db) if r["status"] == "failed"]
     assert len(failed) <= 1  # the job it was running, if it was in one
     for r in failed:
-        assert "died (killed by SIGKILL)" in r["error"]
+        # in its job, or while it was starting for one (the runner restarts a worker per job
+        # after a death; a busy machine can keep one starting while the other has done two)
+        assert re.search(r"died( while starting)? \(killed by SIGKILL\)", r["error"]), r["error"]
     assert p.returncode == (1 if failed else 0)
     r = sweep("run", spec, "--retry-failed", "--no-progress")
     assert r.returncode == 0, r.stderr
     assert_every_job_once(spec, db)
     assert all(row["status"] == "done" for row in rows(db))
+
+
+def test_a_worker_killed_while_starting_fails_its_job_naming_the_kill(monkeypatch):
+    # The kill lands between the worker's start and its hello, which a busy machine makes
+    # a wide window (the race the test above can hit); the job fails and says why.
+    from conetrace.sweep import runner as runner_module
+    r = runner_module.Runner(threads=1)
+    real_select = runner_module.select.select
+
+    def kill_then_wait(*args):
+        if r.proc is not None and r.jobs_run == 0:
+            r.proc.kill()
+        return real_select(*args)
+
+    monkeypatch.setattr(runner_module.select, "select", kill_then_wait)
+    result = r.run({"never": "sent"}, time_limit=WAIT_S)
+    r.stop()
+    assert result["status"] == "failed"
+    assert result["error"] == "a worker died while starting (killed by SIGKILL)"
 
 
 def test_two_drivers_on_one_database_record_each_job_once(tmp_path):

@@ -55,7 +55,9 @@ class Runner:
         except (EOFError, OSError):
             code = self.proc.wait()
             self.proc = None
-            raise WorkerGone(f"a worker failed to start ({_how_it_ended(code)})") from None
+            # A signal here is a kill from outside (the OOM killer, a user), like a death in a job
+            verb = "died while starting" if code is not None and code < 0 else "failed to start"
+            raise WorkerGone(f"a worker {verb} ({_how_it_ended(code)})") from None
         self.jobs_run = 0
 
     def stop(self):
