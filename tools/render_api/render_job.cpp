@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/film.h"
 #include "core/image_io/deep_exr.h"
 #include "core/limits.h"
 #include "core/util/resource_limits.h"
@@ -13,16 +14,17 @@ namespace ct::api {
 namespace {
 
 // What the render needs at its peak, estimated before the accelerator and the film are
-// built: the scene (already loaded), the accelerator, the film with its AOVs (twice: the
-// EXR writer's copy; one more channel set while Warnock adds its own), the PNG's display
+// built: the scene (already loaded), the accelerator, the film with its AOVs and the
+// `extra_channels` a render adds (twice: the EXR writer's copy, larger than the old and
+// the new film side by side while Film::add_channel grows it), the PNG's display
 // encoding, the deep samples at their most (`deep_samples` a pixel; twice: the deep
 // writer's encoding), and what the libraries map at start-up.
-void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed, bool warnock,
-                         bool png, int deep_samples, uint64_t limit) {
+void check_render_memory(const Scene& scene, AccelKind kind, const Camera& camera, bool film_needed,
+                         int extra_channels, bool png, int deep_samples, uint64_t limit) {
   constexpr uint64_t kLibraries = uint64_t{160} << 20;
   const uint64_t pixels = film_needed ? static_cast<uint64_t>(camera.width()) * static_cast<uint64_t>(camera.height())
                                       : 0;
-  const uint64_t channels = 9 + (warnock ? 10 : 0);
+  const uint64_t channels = uint64_t{kBaseChannels} + static_cast<uint64_t>(extra_channels);
   const uint64_t film = pixels * (2 * channels * sizeof(float) + (png ? 3 * sizeof(float) + 3 : 0)) +
                         (deep_samples > 0 ? 2 * deep_image_bytes_bound(pixels, deep_samples) : 0);
   const uint64_t accel = accel_memory_estimate(kind, scene);
@@ -149,8 +151,9 @@ PreparedRender prepare_render(const Scene& scene, const RenderSettings& s, uint6
   check_ray_budget(o, scene, camera, s.max_rays);
   CullingHints hints{camera.eye(), camera.tan_spread(), s.ray_precision == RayPrecision::float_triangles};
   const AccelKind kind = s.accel == AccelKind::automatic ? choose_accel(scene, hints).kind : s.accel;
-  check_render_memory(scene, kind, camera, film_needed, o.driver != Driver::pixels, png, o.deep ? o.hitlist : 0,
-                      max_memory);
+  // warnock.depth where Warnock is asked for by name; hybrid.unsure and hybrid.rays.
+  const int extra_channels = (o.driver == Driver::warnock ? 1 : 0) + (o.mode == RenderMode::hybrid ? 2 : 0);
+  check_render_memory(scene, kind, camera, film_needed, extra_channels, png, o.deep ? o.hitlist : 0, max_memory);
   Stopwatch build_clock;
   std::unique_ptr<Accel> accel = make_accel(s.accel, scene, hints);
   const double build_s = build_clock.seconds();
