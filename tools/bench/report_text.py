@@ -568,7 +568,7 @@ def shadows(results):
                   f"{shadow_bench.equal_error_line(e)}\n")
     if teapot:
         ok, line = shadow_bench.teapot_target(teapot)
-        after += f"\n**Target** (relative RMSE ≤ 0.012 at ≤ 1.5x the `--shadow ray` time): {met(ok)}. {line}\n"
+        after += f"\n**Target** (relative RMSE ≤ 0.012 at ≤ 1.5x the time of `--shadow ray --hitlist 8`, the issue's today): {met(ok)}. {line}\n"
     counts_intro = {"shadow_counts": """
 Per scene: shadow cones per primary cone (by_kind.shadow.cones, matched re-traces included),
 candidates culling hands each shadow cone, the fractions of shadow cones that were clear (no

@@ -7,7 +7,7 @@
   with many rays over the pixel and many shadow rays per hit (--ref-spp x --ref-shadow-rays);
 - the SPD teapot made diffuse (every `f` line's Ks 0, background black, written into a
   temporary directory) against ray mode at --teapot-ref-spp: --shadow ray and --shadow cone,
-  each with the default hit list and with --hitlist 32;
+  each at --hitlist 8 (the default when the issue was filed: its "today") and 32 (now the default);
 - per scene, what shadow cones do (counters.by_kind.shadow, counters.shadows) and the cost
   of a shadow cone over a shadow ray, from render times less the --no-shadows time.
 
@@ -146,10 +146,11 @@ def teapot_table(a, d):
     res = f"{a.res}x{a.res}"
     ref = reference(scene, res, "--mode", "ray", "--spp", a.teapot_ref_spp)
     ref_mean = rgb_mean(ref)
-    rows = [(shadows, k) for shadows in ("ray", "cone") for k in (None, 32)]
-    configs = {f"teapot_{s}_{k}": ["--res", res, "--shadow", s, *(["--hitlist", k] if k else [])] for s, k in rows}
+    # The issue's "today" is --shadow ray at the hit list it was filed with, 8 (now 32).
+    rows = [(shadows, k) for shadows in ("ray", "cone") for k in (8, 32)]
+    configs = {f"teapot_{s}_{k}": ["--res", res, "--shadow", s, "--hitlist", k] for s, k in rows}
     best = timed_renders(a.repeat, scene, d, configs)
-    today = render_s(best["teapot_ray_None"])
+    today = render_s(best["teapot_ray_8"])
     t = Table("teapot", f"SPD teapot made diffuse (Ks 0, black background) at {a.res}x{a.res} against ray mode at "
               f"{a.teapot_ref_spp} spp, best of {a.repeat}",
               [("shadows", ""), ("--hitlist", ""), ("render s", "{:.3f}"), ("time / --shadow ray", "{:.2f}"),
@@ -157,7 +158,7 @@ def teapot_table(a, d):
     for s, k in rows:
         name = f"teapot_{s}_{k}"
         rel, mean_abs = errors(Path(d) / f"{name}.exr", ref, ref_mean, d)
-        t.add(s, k or 8, render_s(best[name]), render_s(best[name]) / today, rel, mean_abs)
+        t.add(s, k, render_s(best[name]), render_s(best[name]) / today, rel, mean_abs)
     return t
 
 
