@@ -390,3 +390,83 @@ def test_a_bad_generated_scene_is_an_error_at_its_line(tmp_path, scene, axes, wh
         driver.plan(str(spec))
     assert str(e.value).startswith(f"{spec}:{where}"), str(e.value)
     assert message in str(e.value)
+
+
+# --- errors against the reference ------------------------------------------------------
+
+
+def test_errors_per_channel_against_known_images():
+    import numpy as np
+
+    from conetrace.sweep.worker import errors_against
+
+    ref = np.full((8, 8, 4), 0.5, dtype=np.float32)
+    image = ref.copy()
+    image[:, :, 0] += 0.1  # R off by 0.1 everywhere
+    image[:4, :, 3] = 0.0  # alpha off by 0.5 in half the pixels
+    e = errors_against(image, ref)
+    assert e["rel_rmse_r"] == pytest.approx(0.2) and e["mean_abs_error_r"] == pytest.approx(0.1)
+    assert e["rel_rmse_g"] == e["rel_rmse_b"] == 0 == e["mean_abs_error_g"]
+    assert e["rel_rmse_a"] == pytest.approx(np.sqrt(0.5 * 0.25) / 0.5) and e["mean_abs_error_a"] == pytest.approx(0.25)
+    # The RGB columns as before: alpha plays no part in them.
+    assert e["rel_rmse"] == pytest.approx(np.sqrt(0.01 / 3) / 0.5) and e["mean_abs_error"] == pytest.approx(0.1 / 3)
+    legacy = errors_against(image, ref[:, :, :3])  # a reference cached with R, G, B only
+    assert legacy["rel_rmse_a"] is None and legacy["rel_rmse_r"] == pytest.approx(0.2)
+
+
+def test_flip_is_zero_for_the_reference_itself_and_grows_with_the_difference():
+    pytest.importorskip("flip_evaluator", reason="pip install flip-evaluator")
+    import numpy as np
+
+    from conetrace.sweep.worker import flip_errors
+
+    rng = np.random.default_rng(1)
+    ref = rng.uniform(0, 1, (32, 32, 4)).astype(np.float32)
+    assert flip_errors(ref, ref)["flip"] == 0
+    near, far = ref.copy(), ref.copy()
+    near[:, :, :3] += 0.02
+    far[:, :, :3] += 0.2
+    assert 0 < flip_errors(near, ref)["flip"] < flip_errors(far, ref)["flip"] <= 1
+    bright = ref * 4  # beyond 1: clamped, as an LDR display shows it
+    assert flip_errors(np.clip(bright, 0, 1), ref)["flip"] == pytest.approx(flip_errors(bright, ref)["flip"])
+
+
+def test_a_sweep_with_a_reference_records_errors_per_channel_and_flip(tmp_path, monkeypatch):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16, accel: brute}\n"
+                      "axes:\n  coverage: [exact, approx]\nreference: {mode: ray, spp: 16, coverage: exact}\n")
+    run_local(spec)
+    got = rows(tmp_path / "spec.sqlite")
+    assert len(got) == 2
+    try:
+        import flip_evaluator  # noqa: F401
+        has_flip = True
+    except ImportError:
+        has_flip = False
+    for r in got:
+        assert r["mean_abs_error"] == pytest.approx(
+            (r["mean_abs_error_r"] + r["mean_abs_error_g"] + r["mean_abs_error_b"]) / 3)
+        assert 0 < r["rel_rmse_a"] < 1  # cone mode's coverage against ray mode's 16 samples: the edges differ
+        assert (0 < r["flip"] < 1) if has_flip else r["flip"] is None
+    # A database made before these columns were added gets them, its old rows NULL there.
+    old = tmp_path / "old.sqlite"
+    with sqlite3.connect(old) as c:
+        c.execute("CREATE TABLE jobs (key TEXT PRIMARY KEY, status TEXT, rel_rmse REAL)")
+        c.execute("INSERT INTO jobs VALUES ('k', 'done', 0.5)")
+    from conetrace.sweep.database import Database
+    Database(str(old)).close()
+    (r,) = rows(old)
+    assert r["rel_rmse"] == 0.5 and r["flip"] is None and "mean_abs_error_a" in r
+
+
+def test_the_sweep_says_once_how_to_get_flip_when_flip_evaluator_is_missing(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16, accel: brute}\n"
+                      "axes:\n  coverage: [exact, approx]\nreference: {mode: ray, spp: 4, coverage: exact}\n")
+    # A module path where flip_evaluator cannot be imported, ahead of the rest.
+    blocker = tmp_path / "block"
+    blocker.mkdir()
+    (blocker / "flip_evaluator.py").write_text("raise ImportError('blocked by the test')\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]))
+    r = sweep("run", spec, "--jobs", "1", env=env)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr.count("pip install flip-evaluator") == 1, r.stderr
+    assert all(row["flip"] is None and row["rel_rmse"] > 0 for row in rows(tmp_path / "spec.sqlite"))

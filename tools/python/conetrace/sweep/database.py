@@ -28,6 +28,8 @@ COLUMNS = [
     ("job_s", "REAL"),  # the whole job in its worker: load, render, reference, image
     ("rel_rmse", "REAL"),
     ("mean_abs_error", "REAL"),
+    *[(f"{m}_{c}", "REAL") for c in "rgba" for m in ("rel_rmse", "mean_abs_error")],  # per channel
+    ("flip", "REAL"),  # mean LDR-FLIP over the image (worker.flip_errors)
     ("cones", "INTEGER"),
     ("candidates", "INTEGER"),
     ("hits", "INTEGER"),
@@ -40,6 +42,7 @@ COLUMNS = [
     ("stats", "TEXT"),  # JSON: the whole stats dict, as `conetrace render --stats` writes it
 ]
 NAMES = [n for n, _ in COLUMNS]
+ERROR_COLUMNS = [n for n in NAMES if n.startswith(("rel_rmse_", "mean_abs_error_"))] + ["flip"]
 
 
 class Database:
@@ -57,6 +60,15 @@ class Database:
         # rows, which a re-run renders again): no fsync per row, which cost more than a small job.
         self.db.execute("PRAGMA synchronous=NORMAL")
         self.db.execute(f"CREATE TABLE IF NOT EXISTS jobs ({', '.join(f'{n} {t}' for n, t in COLUMNS)})")
+        # A database made before a column was added gets it, NULL in its old rows.
+        have = {r[1] for r in self.db.execute("PRAGMA table_info(jobs)")}
+        for n, t in COLUMNS:
+            if n not in have:
+                try:
+                    self.db.execute(f"ALTER TABLE jobs ADD COLUMN {n} {t}")
+                except sqlite3.OperationalError as e:
+                    if "duplicate column" not in str(e):  # another driver added it meanwhile
+                        raise
 
     def _retrying(self, work):
         """Runs `work` until it is not refused for a lock (the busy timeout waits first)."""
@@ -98,6 +110,7 @@ class Database:
             "render_s": (stats.get("time") or {}).get("render_s"), "load_s": result.get("load_s"),
             "job_s": result.get("job_s"), "rel_rmse": result.get("rel_rmse"),
             "mean_abs_error": result.get("mean_abs_error"),
+            **{n: result.get(n) for n in ERROR_COLUMNS},
             "cones": counters.get("cones"), "candidates": counters.get("candidates"), "hits": counters.get("hits"),
             "image": job.image if result["status"] == "done" else None, "worker": result.get("worker"),
             "code_version": code_version,

@@ -131,6 +131,7 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
                     runnable.append(job)
             tasks = frame_chunks(runnable, spec.frames.chunk) if spec.frames else runnable
             started = time.perf_counter()
+            said = set()  # what a worker said once of the jobs' errors (flip_evaluator missing)
             # A job another driver on this database finished meanwhile is not run again.
             for task, task_result in backend.results(tasks, skip=lambda task: _all_done(db, task)):
                 for job, result in _per_job(task, task_result):
@@ -139,6 +140,10 @@ def run(spec_path, backend, db_path=None, retry_failed=False, time_limit=None, s
                         continue
                     db.record(job, result, version)
                     bar.finished(result["status"])
+                    note = result.get("flip_unavailable")
+                    if note and note not in said:
+                        said.add(note)
+                        bar.write(note)
                     if result["status"] != "done":
                         bar.write(f"failed: job {job.index} ({_describe(job)}): {result.get('error')}")
             wall = time.perf_counter() - started

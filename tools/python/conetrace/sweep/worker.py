@@ -62,7 +62,9 @@ class JobRunner:
             options["threads"] = self.threads
         return scene.render(**options)
 
-    def _reference_rgb(self, payload):
+    def _reference_rgba(self, payload):
+        """The job's reference image, R, G, B and A (a cache file written before the alpha
+        was kept holds R, G, B only: its alpha errors are NULL)."""
         ref = payload["reference"]
 
         def make():
@@ -70,10 +72,10 @@ class JobRunner:
             if path and os.path.exists(path):
                 return wire.load_array(path)
             scene, _ = self._scene(dict(ref, scene_path=payload["scene_path"]))
-            rgb = self._render(scene, ref["options"]).rgba[:, :, :3].copy()
+            rgba = self._render(scene, ref["options"]).rgba.copy()
             if path:
-                wire.save_array(path, rgb)
-            return rgb
+                wire.save_array(path, rgba)
+            return rgba
         return self.references.get_or_make(ref["key"], make)[0]
 
     def _run_frames(self, payload, started):
@@ -121,7 +123,7 @@ class JobRunner:
             if payload.get("frames") is not None:
                 return self._run_frames(payload, started)
             if payload.get("reference_only"):
-                self._reference_rgb(payload)
+                self._reference_rgba(payload)
                 return {"status": "done", "job_s": time.perf_counter() - started}
             scene, loaded = self._scene(payload)
             load_s = time.perf_counter() - started if loaded else 0.0
@@ -130,7 +132,7 @@ class JobRunner:
             result = {"status": "done", "stats": image.stats, "load_s": load_s,
                       "render_wall_s": time.perf_counter() - t, "scene_cached": not loaded}
             if payload.get("reference"):
-                result.update(errors_against(image.rgba[:, :, :3], self._reference_rgb(payload)))
+                result.update(errors_against(image.rgba, self._reference_rgba(payload)))
             if payload.get("image"):
                 write_atomically(image, payload["image"])
             result["job_s"] = time.perf_counter() - started
@@ -142,18 +144,56 @@ class JobRunner:
             return {"status": "failed", "error": message, "job_s": time.perf_counter() - started}
 
 
-def errors_against(rgb, ref):
-    """Relative RMSE (the RMSE over R, G, B over the reference's mean R, G, B, as the
-    benchmarks compute it) and mean absolute error over R, G, B."""
+CHANNELS = "rgba"
+FLIP_INSTALL = "NVIDIA's FLIP; to install it: .venv/bin/pip install flip-evaluator"
+
+
+def errors_against(image, ref):
+    """The image's errors against its reference (both H x W x 3 or 4, R, G, B[, A]):
+    rel_rmse (the RMSE over R, G, B over the reference's mean R, G, B, as the benchmarks
+    compute it) and mean_abs_error over R, G, B; per channel c of r, g, b, a, rel_rmse_c
+    (the channel's RMSE over the reference's mean of it) and mean_abs_error_c, None for
+    alpha where either image has none; flip, the mean LDR-FLIP (flip_errors), None with
+    `flip_unavailable` saying why when flip_evaluator is missing."""
     import numpy as np
 
-    if rgb.shape != ref.shape:
-        raise ValueError(f"the image is {rgb.shape[1]}x{rgb.shape[0]} but its reference "
+    if image.shape[:2] != ref.shape[:2]:
+        raise ValueError(f"the image is {image.shape[1]}x{image.shape[0]} but its reference "
                          f"{ref.shape[1]}x{ref.shape[0]}: the reference must not change the resolution")
-    d = rgb.astype(np.float64) - ref
-    rmse = float(np.sqrt(np.mean(d * d)))
-    mean = float(np.mean(ref))
-    return {"rel_rmse": rmse / mean if mean > 0 else float("inf"), "mean_abs_error": float(np.mean(np.abs(d)))}
+    channels = min(image.shape[2], ref.shape[2])
+    d = image[:, :, :channels].astype(np.float64) - ref[:, :, :channels]
+    rgb = d[:, :, :3]
+    rmse = float(np.sqrt(np.mean(rgb * rgb)))
+    mean = float(np.mean(ref[:, :, :3]))
+    out = {"rel_rmse": rmse / mean if mean > 0 else float("inf"), "mean_abs_error": float(np.mean(np.abs(rgb)))}
+    for i, c in enumerate(CHANNELS):
+        if i >= channels:
+            out[f"rel_rmse_{c}"] = out[f"mean_abs_error_{c}"] = None
+            continue
+        c_rmse = float(np.sqrt(np.mean(d[:, :, i] ** 2)))
+        c_mean = float(np.mean(ref[:, :, i]))
+        out[f"rel_rmse_{c}"] = c_rmse / c_mean if c_mean > 0 else (0.0 if c_rmse == 0 else float("inf"))
+        out[f"mean_abs_error_{c}"] = float(np.mean(np.abs(d[:, :, i])))
+    out.update(flip_errors(image, ref))
+    return out
+
+
+def flip_errors(image, ref):
+    """{"flip": the mean LDR-FLIP of the image against the reference}: R, G, B clamped to
+    [0, 1] as linear values (flip_evaluator encodes them as sRGB, inputsRGB=False), at
+    FLIP's default 67 pixels per degree. {"flip": None, "flip_unavailable": why} when the
+    flip_evaluator package is not installed."""
+    import numpy as np
+
+    try:
+        import flip_evaluator
+    except ImportError:
+        return {"flip": None, "flip_unavailable": f"the flip column is NULL: the flip_evaluator module is missing ({FLIP_INSTALL})"}
+
+    def ldr(x):
+        return np.ascontiguousarray(np.clip(x[:, :, :3], 0.0, 1.0), dtype=np.float32)
+    _, mean, _ = flip_evaluator.evaluate(ldr(ref), ldr(image), "LDR", inputsRGB=False, applyMagma=False)
+    return {"flip": float(mean)}
 
 
 def write_atomically(image, path):
