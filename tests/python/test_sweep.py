@@ -470,3 +470,26 @@ def test_the_sweep_says_once_how_to_get_flip_when_flip_evaluator_is_missing(tmp_
     assert r.returncode == 0, r.stderr
     assert r.stderr.count("pip install flip-evaluator") == 1, r.stderr
     assert all(row["flip"] is None and row["rel_rmse"] > 0 for row in rows(tmp_path / "spec.sqlite"))
+
+
+def test_axes_as_a_list_of_groups_are_the_union_of_their_products(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16}\naxes:\n"
+                      "  - {coverage: [exact, approx], hitlist: [8, 32]}\n"
+                      "  - {mode: [ray], spp: {from: 1, to: 16, factor: 4}}\n"
+                      "  - {coverage: [exact]}\n"  # the default: a job of the first group already
+                      "images: img/{scene}_{mode}_{coverage}_{hitlist}_{spp}.png\n")
+    s, jobs, _ = driver.plan(str(spec))
+    assert [len(g) for g in s.groups] == [2, 2, 1]
+    assert len(jobs) == 4 + 3
+    assert [j.params.get("spp") for j in jobs] == [None] * 4 + [1, 4, 16]
+    # An axis of another group takes its default in the image's name.
+    assert Path(jobs[0].image).name == "six_spheres_cone_exact_8_1.png"
+    assert Path(jobs[-1].image).name == "six_spheres_ray_exact_32_16.png"
+    assert len({j.image for j in jobs}) == len(jobs)
+    bad = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  - {coverage: [exact]}\n  - [spp, 4]\n")
+    with pytest.raises(SpecError, match=r"spec.yaml:4:5: a group of 'axes' must be a mapping"):
+        driver.plan(str(bad))
+    clash = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  - {spp: [1, 2]}\n"
+                       "images: img/{scene}.png\n")
+    with pytest.raises(SpecError, match=r"needs \{key\} or \{spp\}"):
+        driver.plan(str(clash))

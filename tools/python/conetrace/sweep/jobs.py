@@ -20,6 +20,7 @@ import conetrace
 from .scene_generators import GENERATOR_PREFIX, Generator
 from .spec import DEFINE_PREFIX, _LOAD, _RENDER
 
+_FIELD_NAME = re.compile(r"\{([^{}:]*)[^{}]*\}")
 KEY_LENGTH = 20  # hex digits of SHA-256 kept: 80 bits, no collision in any sweep
 
 
@@ -189,6 +190,9 @@ def image_path(pattern, job):
     """The pattern's {fields} replaced by the job's values (made safe for a file name)."""
     values = dict(job.params, scene=os.path.splitext(os.path.basename(job.scene_label))[0], repeat=job.repeat,
                   key=job.key, index=job.index)
+    for name in _FIELD_NAME.findall(pattern):  # an axis of another group: this job has its default
+        if name not in values and name in _RENDER:
+            values[name] = _RENDER[name]["default"]
 
     def one(m):
         name, _, fmt = m.group(1).partition(":")

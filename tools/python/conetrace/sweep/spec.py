@@ -46,11 +46,14 @@ class Setting:
 class Spec:
     """A checked spec: see docs/sweeps.md for its fields."""
 
-    def __init__(self, path, scenes, fixed, axes, repeats, reference, images, time_limit, frames=None):
+    def __init__(self, path, scenes, fixed, axes, repeats, reference, images, time_limit, frames=None, groups=None):
         self.path = path  # absolute
         self.scenes = scenes  # [(as written, absolute path)]
         self.fixed = fixed  # {name: value}, the options and defines of every job
-        self.axes = axes  # [(name, [values])], in the spec's order
+        self.axes = axes  # [(name, [values])], in the spec's order (of every group, their values merged)
+        # [[(name, [values])]]: the jobs are each group's product in turn (axes written as a
+        # list of mappings); one group, the axes, when written as one mapping
+        self.groups = groups if groups is not None else [axes]
         self.repeats = repeats
         self.reference = reference  # {name: value} or None
         self.images = images  # path pattern (absolute) or None
@@ -63,11 +66,14 @@ class Spec:
 
     def combinations(self):
         """Every (scene as written, scene path, {name: value} of the axes, repeat index), in
-        the order the jobs run: scenes, then the axes as nested loops, then repeats."""
-        names = [n for n, _ in self.axes]
-        for (label, scene), values in itertools.product(self.scenes, itertools.product(*[v for _, v in self.axes])):
-            for repeat in range(self.repeats):
-                yield label, scene, dict(zip(names, values)), repeat
+        the order the jobs run: scenes, then each group of axes in turn, its axes as nested
+        loops, then repeats."""
+        for label, scene in self.scenes:
+            for group in self.groups:
+                names = [n for n, _ in group]
+                for values in itertools.product(*[v for _, v in group]):
+                    for repeat in range(self.repeats):
+                        yield label, scene, dict(zip(names, values)), repeat
 
 
 class FramesSpec:
@@ -411,13 +417,29 @@ def parse_spec(text, path):
         given, d = settings(top["options"], "'options'")
         define_nodes += d
         fixed = {n: check_value(s, v) for n, (s, v) in given.items()}
+    groups = [[]]
     if "axes" in top:
-        given, d = settings(top["axes"], "'axes'")
-        define_nodes += d
-        for n, (s, v) in given.items():
-            if n in fixed:
-                raise v.error(f"{n} is both an option and an axis")
-            axes.append((n, _axis_values(s, v)))
+        # One mapping, or a list of mappings (groups): the jobs are each group's product.
+        listed = isinstance(top["axes"].value, list)
+        group_nodes = top["axes"].value if listed else [top["axes"]]
+        if not group_nodes:
+            raise top["axes"].error("'axes' lists no group: a mapping (name: values), or a list of them")
+        groups = []
+        for g in group_nodes:
+            given, d = settings(g, "a group of 'axes'" if listed else "'axes'")
+            define_nodes += d
+            group = []
+            for n, (s, v) in given.items():
+                if n in fixed:
+                    raise v.error(f"{n} is both an option and an axis")
+                group.append((n, _axis_values(s, v)))
+            groups.append(group)
+        merged = {}
+        for group in groups:
+            for n, values in group:
+                merged.setdefault(n, [])
+                merged[n] += [x for x in values if x not in merged[n]]
+        axes = list(merged.items())
     if "reference" in top:
         given, d = settings(top["reference"], "'reference'")
         define_nodes += d
@@ -433,10 +455,12 @@ def parse_spec(text, path):
         raise top["frames"].error("a spec with frames has no reference (render the path, then compare its frames)")
     images = None
     if "images" in top:
-        varying = [n for n, v in axes if len(v) > 1] + ["scene"] * (len(scenes) > 1) + ["repeat"] * (repeats > 1)
+        # An axis of some groups but not all varies too (a job of the others has its default).
+        varying = [n for n, v in axes if len(v) > 1 or any(n not in dict(g) for g in groups)]
+        varying += ["scene"] * (len(scenes) > 1) + ["repeat"] * (repeats > 1)
         varying += ["frame"] * (frames is not None and len(frames.cameras) > 1)
         images = _image_pattern(top["images"], folder, varying, [n for n, _ in axes] + ["frame"] * (frames is not None))
-    return Spec(os.path.abspath(path), scenes, fixed, axes, repeats, reference, images, time_limit, frames)
+    return Spec(os.path.abspath(path), scenes, fixed, axes, repeats, reference, images, time_limit, frames, groups)
 
 
 def load_spec(path):
