@@ -493,3 +493,68 @@ def test_axes_as_a_list_of_groups_are_the_union_of_their_products(tmp_path):
                        "images: img/{scene}.png\n")
     with pytest.raises(SpecError, match=r"needs \{key\} or \{spp\}"):
         driver.plan(str(clash))
+
+
+# --- the trade: Pareto front, equal-error speedup, the suite's specs -------------------
+
+
+def test_the_pareto_front_of_known_points():
+    from conetrace.sweep.trade import pareto_front
+
+    points = [(1.0, 0.5), (2.0, 0.2), (2.0, 0.3), (3.0, 0.2), (0.5, 0.9), (4.0, 0.05), (5.0, 0.05), (2.0, 0.2)]
+    # (2, 0.3) is beaten by (2, 0.2); (3, 0.2) and (5, 0.05) are as wrong and slower; the
+    # second (2, 0.2) is the first one again.
+    assert pareto_front(points) == [4, 0, 1, 5]
+    assert pareto_front([]) == [] and pareto_front([(1.0, 1.0)]) == [0]
+
+
+def test_the_equal_error_interpolation_on_a_synthetic_curve():
+    from conetrace.sweep.trade import ray_time_at_error, speedups
+
+    # error = 0.4 / sqrt(spp), time = 0.01 * spp: straight lines in log-log.
+    rays = [{"spp": s, "error": 0.4 / s ** 0.5, "time": 0.01 * s} for s in (1, 4, 16, 64)]
+    at = ray_time_at_error(rays, 0.1)  # reached at 16 spp exactly
+    assert at["where"] == "between" and at["spp"] == pytest.approx(16) and at["time"] == pytest.approx(0.16)
+    at = ray_time_at_error(rays, 0.4 / 8 ** 0.5)  # between 4 and 16, at 8
+    assert at["spp"] == pytest.approx(8) and at["time"] == pytest.approx(0.08)
+    assert ray_time_at_error(rays, 0.5)["where"] == "below"
+    assert ray_time_at_error(rays, 0.01)["where"] == "above"
+    configs = [dict(c, ray=True, name=f"mode=ray spp={c['spp']}") for c in rays] + [
+        {"name": "default", "ray": False, "spp": 1, "time": 0.02, "error": 0.1},
+        {"name": "coverage=approx", "ray": False, "spp": 1, "time": 0.01, "error": 0.5},
+        {"name": "hitlist=64", "ray": False, "spp": 1, "time": 0.04, "error": 0.001}]
+    rows = {r["name"]: r for r in speedups(configs)}
+    assert [r["name"] for r in speedups(configs)] == ["coverage=approx", "default", "hitlist=64"]  # by time
+    assert rows["default"]["speedup"] == pytest.approx(0.16 / 0.02) and rows["default"]["bound"] is None
+    # Ray mode is better at its fewest spp: at most its time at 1 spp over cone mode's.
+    assert rows["coverage=approx"]["bound"] == "at most" and rows["coverage=approx"]["speedup"] == pytest.approx(1)
+    assert rows["hitlist=64"]["bound"] == "at least" and rows["hitlist=64"]["speedup"] == pytest.approx(0.64 / 0.04)
+
+
+def test_configurations_are_named_by_their_settings_away_from_the_defaults():
+    from conetrace.sweep.trade import config_name, scene_name
+
+    assert config_name({"scene": "a.json", "repeat": 0, "res": "8x8", "coverage": "exact", "hitlist": 32}) == "default"
+    assert config_name({"spp": 64, "mode": "ray", "bounces": 4, "D.light_squares": [1, 1, 1]}) == \
+        "mode=ray spp=64 bounces=4"
+    assert scene_name("../six_spheres.json") == "six_spheres"
+    assert scene_name("../../tools/bench/diffuse_spd.py teapot") == "diffuse_spd_teapot"
+
+
+def test_plot_pareto_and_speedup_of_a_tiny_trade(tmp_path, capsys):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16}\naxes:\n"
+                      "  - {coverage: [exact, approx]}\n  - {mode: [ray], spp: [1, 4, 16]}\n"
+                      "reference: {mode: ray, spp: 64, coverage: exact}\n")
+    s = run_local(spec)
+    assert s["done"] == 5
+    for ext in ("png", "svg"):
+        assert main(["plot", str(spec), "--pareto", "-o", str(tmp_path / f"p.{ext}")]) == 0
+        assert (tmp_path / f"p.{ext}").stat().st_size > 1000
+    capsys.readouterr()
+    assert main(["speedup", str(spec), "-o", str(tmp_path / "s.md")]) == 0
+    out = capsys.readouterr().out
+    assert "### six_spheres" in out and "| default |" in out and "| coverage=approx |" in out
+    assert "ray mode: 1 spp" in out and "16 spp" in out
+    assert (tmp_path / "s.md").read_text().strip() == out.strip()
+    with pytest.raises(SystemExit, match="give --x COL and --y COL"):
+        main(["plot", str(spec), "-o", str(tmp_path / "q.png")])

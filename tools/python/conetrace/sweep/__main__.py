@@ -1,4 +1,4 @@
-"""python -m conetrace.sweep {run,status,export,plot} SPEC: see docs/sweeps.md."""
+"""python -m conetrace.sweep {run,status,export,plot,speedup} SPEC: see docs/sweeps.md."""
 import argparse
 import os
 import sys
@@ -60,14 +60,24 @@ def _parser():
     e.add_argument("--parquet", metavar="FILE", help="write Parquet")
     e.add_argument("--all", action="store_true", help="every row of the database, not only the spec's jobs")
 
-    pl = command("plot", "Plot one column of the table against another (done jobs, repeats averaged).")
-    pl.add_argument("--x", required=True, metavar="COL", help="the column on the x axis")
-    pl.add_argument("--y", required=True, metavar="COL", help="the column on the y axis")
+    pl = command("plot", "Plot one column of the table against another (done jobs, repeats averaged); with "
+                 "--pareto, error against time per scene with the Pareto front.")
+    pl.add_argument("--x", metavar="COL", help="the column on the x axis (--pareto: time, default render_s)")
+    pl.add_argument("--y", metavar="COL", help="the column on the y axis (--pareto: error, default rel_rmse)")
+    pl.add_argument("--pareto", action="store_true", help="error (--y) against time (--x), log-log, a panel per "
+                    "scene: each configuration's repeats averaged, ray mode's spp as a line, the Pareto front "
+                    "(lower time and lower error) drawn and its points ringed")
     pl.add_argument("--hue", metavar="COL", help="one line per value of this column")
     pl.add_argument("--logx", action="store_true", help="logarithmic x axis")
     pl.add_argument("--logy", action="store_true", help="logarithmic y axis")
     pl.add_argument("--title", help="the plot's title")
     pl.add_argument("-o", "--output", required=True, metavar="FILE", help="the plot (.png or .svg)")
+
+    sp = command("speedup", "Equal-error speedup per scene as a markdown table: each cone-mode configuration's "
+                 "time against ray mode's time at its error (log-log between the bracketing spps).")
+    sp.add_argument("--error", default="rel_rmse", metavar="COL",
+                    help="the error column (default rel_rmse; also mean_abs_error, flip, rel_rmse_a, ...)")
+    sp.add_argument("-o", "--output", metavar="FILE", help="write the table to FILE too")
     return p
 
 
@@ -96,6 +106,15 @@ def _table(a):
         return flat_table(db.rows(None if getattr(a, "all", False) else [j.key for j in jobs]))
     finally:
         db.close()
+
+
+def _check_columns(frame, columns):
+    for col in filter(None, columns):
+        if col not in frame.columns:
+            import difflib
+            close = difflib.get_close_matches(col, list(frame.columns), n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise SystemExit(f"error: no column '{col}'{hint}; `export --csv` lists them")
 
 
 def main(argv=None):
@@ -130,16 +149,32 @@ def main(argv=None):
         if a.command == "plot":
             if os.path.splitext(a.output)[1].lower() not in (".png", ".svg"):
                 raise SystemExit("error: the plot must end in .png or .svg")
+            if a.pareto:
+                a.x, a.y = a.x or "render_s", a.y or "rel_rmse"
+            elif not a.x or not a.y:
+                raise SystemExit("error: give --x COL and --y COL (or --pareto)")
             frame = _table(a)
-            for col in filter(None, (a.x, a.y, a.hue)):
-                if col not in frame.columns:
-                    import difflib
-                    close = difflib.get_close_matches(col, list(frame.columns), n=1)
-                    hint = f" (did you mean '{close[0]}'?)" if close else ""
-                    raise SystemExit(f"error: no column '{col}'{hint}; `export --csv` lists them")
+            _check_columns(frame, (a.x, a.y, a.hue))
+            if a.pareto:
+                from .plot import plot_pareto
+                from .trade import configurations
+                plot_pareto(configurations(frame, error=a.y, time=a.x), a.output, x_label=a.x, y_label=a.y,
+                            title=a.title)
+                print(f"{a.output}: {a.y} against {a.x} per scene, with the Pareto front")
+                return 0
             from .plot import plot_table
             plot_table(frame, a.x, a.y, a.output, hue=a.hue, logx=a.logx, logy=a.logy, title=a.title)
             print(f"{a.output}: {a.y} against {a.x}" + (f" by {a.hue}" if a.hue else ""))
+            return 0
+        if a.command == "speedup":
+            frame = _table(a)
+            _check_columns(frame, (a.error,))
+            from .trade import configurations, speedup_markdown
+            text = speedup_markdown(configurations(frame, error=a.error), error=a.error)
+            print(text)
+            if a.output:
+                with open(a.output, "w", encoding="utf-8") as f:
+                    f.write(text + "\n")
             return 0
     except SpecError as e:
         print(f"error: {e}", file=sys.stderr)
