@@ -541,6 +541,20 @@ def test_configurations_are_named_by_their_settings_away_from_the_defaults():
     assert scene_name("../../tools/bench/diffuse_spd.py teapot") == "diffuse_spd_teapot"
 
 
+@pytest.mark.parametrize("name", ["trade.yaml", "trade_boards.yaml"])
+def test_the_trade_suites_specs_pass_the_checker_with_one_reference_per_scene(name):
+    spec, jobs, _ = driver.plan(str(ROOT / "scenes" / "sweeps" / name))
+    assert len(spec.scenes) == 3
+    by_scene = {}
+    for j in jobs:
+        by_scene.setdefault(j.scene_label, []).append(j)
+    for label, js in by_scene.items():
+        assert len({j.reference["key"] for j in js}) == 1, label  # every axis named in the reference
+        modes = [j.options.get("mode", "cone") for j in js]
+        assert [j.options["spp"] for j in js if j.options.get("mode") == "ray"] == [2 ** i for i in range(11)]
+        assert modes.count("cone") > 20 and all(j.reference["options"]["spp"] > 1024 for j in js)
+
+
 def test_plot_pareto_and_speedup_of_a_tiny_trade(tmp_path, capsys):
     spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16}\naxes:\n"
                       "  - {coverage: [exact, approx]}\n  - {mode: [ray], spp: [1, 4, 16]}\n"
