@@ -7,8 +7,8 @@ import pandas as pd
 from .database import ERROR_COLUMNS, NAMES
 
 _FIRST = ["key", "status", "scene", "repeat"]
-_AFTER_PARAMS = ["rel_rmse", "mean_abs_error", *ERROR_COLUMNS, "render_s", "load_s", "job_s", "cones", "candidates", "hits",
-                 "error", "image", "worker", "code_version", "finished_at", "spec_index"]
+_AFTER_PARAMS = ["rel_rmse", "mean_abs_error", *ERROR_COLUMNS, "render_s", "load_s", "job_s", "cones", "candidates",
+                 "hits", "error", "image", "worker", "code_version", "finished_at", "spec_index"]
 
 
 def _cell(value):

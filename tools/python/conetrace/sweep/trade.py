@@ -36,7 +36,9 @@ def config_name(params):
 
 
 def _text(v):
-    return json.dumps(v) if isinstance(v, (list, dict)) else ("true" if v is True else "false" if v is False else str(v))
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return json.dumps(v) if isinstance(v, (list, dict)) else str(v)
 
 
 def is_ray_mode(params):
@@ -75,7 +77,7 @@ def _params_of(row, columns):
     params = {}
     for name in names[first:last]:
         v = row[name]
-        if isinstance(v, float) and math.isnan(v):
+        if v is None or (isinstance(v, float) and math.isnan(v)):  # an axis of another group
             continue
         if hasattr(v, "item"):  # numpy scalars from pandas
             v = v.item()

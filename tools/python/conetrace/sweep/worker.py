@@ -188,7 +188,8 @@ def flip_errors(image, ref):
     try:
         import flip_evaluator
     except ImportError:
-        return {"flip": None, "flip_unavailable": f"the flip column is NULL: the flip_evaluator module is missing ({FLIP_INSTALL})"}
+        return {"flip": None,
+                "flip_unavailable": f"the flip column is NULL: the flip_evaluator module is missing ({FLIP_INSTALL})"}
 
     def ldr(x):
         return np.ascontiguousarray(np.clip(x[:, :, :3], 0.0, 1.0), dtype=np.float32)
