@@ -390,3 +390,185 @@ def test_a_bad_generated_scene_is_an_error_at_its_line(tmp_path, scene, axes, wh
         driver.plan(str(spec))
     assert str(e.value).startswith(f"{spec}:{where}"), str(e.value)
     assert message in str(e.value)
+
+
+# --- errors against the reference ------------------------------------------------------
+
+
+def test_errors_per_channel_against_known_images():
+    import numpy as np
+
+    from conetrace.sweep.worker import errors_against
+
+    ref = np.full((8, 8, 4), 0.5, dtype=np.float32)
+    image = ref.copy()
+    image[:, :, 0] += 0.1  # R off by 0.1 everywhere
+    image[:4, :, 3] = 0.0  # alpha off by 0.5 in half the pixels
+    e = errors_against(image, ref)
+    assert e["rel_rmse_r"] == pytest.approx(0.2) and e["mean_abs_error_r"] == pytest.approx(0.1)
+    assert e["rel_rmse_g"] == e["rel_rmse_b"] == 0 == e["mean_abs_error_g"]
+    assert e["rel_rmse_a"] == pytest.approx(np.sqrt(0.5 * 0.25) / 0.5) and e["mean_abs_error_a"] == pytest.approx(0.25)
+    # The RGB columns as before: alpha plays no part in them.
+    assert e["rel_rmse"] == pytest.approx(np.sqrt(0.01 / 3) / 0.5) and e["mean_abs_error"] == pytest.approx(0.1 / 3)
+    legacy = errors_against(image, ref[:, :, :3])  # a reference cached with R, G, B only
+    assert legacy["rel_rmse_a"] is None and legacy["rel_rmse_r"] == pytest.approx(0.2)
+
+
+def test_flip_is_zero_for_the_reference_itself_and_grows_with_the_difference():
+    pytest.importorskip("flip_evaluator", reason="pip install flip-evaluator")
+    import numpy as np
+
+    from conetrace.sweep.worker import flip_errors
+
+    rng = np.random.default_rng(1)
+    ref = rng.uniform(0, 1, (32, 32, 4)).astype(np.float32)
+    assert flip_errors(ref, ref)["flip"] == 0
+    near, far = ref.copy(), ref.copy()
+    near[:, :, :3] += 0.02
+    far[:, :, :3] += 0.2
+    assert 0 < flip_errors(near, ref)["flip"] < flip_errors(far, ref)["flip"] <= 1
+    bright = ref * 4  # beyond 1: clamped, as an LDR display shows it
+    assert flip_errors(np.clip(bright, 0, 1), ref)["flip"] == pytest.approx(flip_errors(bright, ref)["flip"])
+
+
+def test_a_sweep_with_a_reference_records_errors_per_channel_and_flip(tmp_path, monkeypatch):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16, accel: brute}\n"
+                      "axes:\n  coverage: [exact, approx]\nreference: {mode: ray, spp: 16, coverage: exact}\n")
+    run_local(spec)
+    got = rows(tmp_path / "spec.sqlite")
+    assert len(got) == 2
+    try:
+        import flip_evaluator  # noqa: F401
+        has_flip = True
+    except ImportError:
+        has_flip = False
+    for r in got:
+        assert r["mean_abs_error"] == pytest.approx(
+            (r["mean_abs_error_r"] + r["mean_abs_error_g"] + r["mean_abs_error_b"]) / 3)
+        assert 0 < r["rel_rmse_a"] < 1  # cone mode's coverage against ray mode's 16 samples: the edges differ
+        assert (0 < r["flip"] < 1) if has_flip else r["flip"] is None
+    # A database made before these columns were added gets them, its old rows NULL there.
+    old = tmp_path / "old.sqlite"
+    with sqlite3.connect(old) as c:
+        c.execute("CREATE TABLE jobs (key TEXT PRIMARY KEY, status TEXT, rel_rmse REAL)")
+        c.execute("INSERT INTO jobs VALUES ('k', 'done', 0.5)")
+    from conetrace.sweep.database import Database
+    Database(str(old)).close()
+    (r,) = rows(old)
+    assert r["rel_rmse"] == 0.5 and r["flip"] is None and "mean_abs_error_a" in r
+
+
+def test_the_sweep_says_once_how_to_get_flip_when_flip_evaluator_is_missing(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16, accel: brute}\n"
+                      "axes:\n  coverage: [exact, approx]\nreference: {mode: ray, spp: 4, coverage: exact}\n")
+    # A module path where flip_evaluator cannot be imported, ahead of the rest.
+    blocker = tmp_path / "block"
+    blocker.mkdir()
+    (blocker / "flip_evaluator.py").write_text("raise ImportError('blocked by the test')\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]))
+    r = sweep("run", spec, "--jobs", "1", env=env)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr.count("pip install flip-evaluator") == 1, r.stderr
+    assert all(row["flip"] is None and row["rel_rmse"] > 0 for row in rows(tmp_path / "spec.sqlite"))
+
+
+def test_axes_as_a_list_of_groups_are_the_union_of_their_products(tmp_path):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16}\naxes:\n"
+                      "  - {coverage: [exact, approx], hitlist: [8, 32]}\n"
+                      "  - {mode: [ray], spp: {from: 1, to: 16, factor: 4}}\n"
+                      "  - {coverage: [exact]}\n"  # the default: a job of the first group already
+                      "images: img/{scene}_{mode}_{coverage}_{hitlist}_{spp}.png\n")
+    s, jobs, _ = driver.plan(str(spec))
+    assert [len(g) for g in s.groups] == [2, 2, 1]
+    assert len(jobs) == 4 + 3
+    assert [j.params.get("spp") for j in jobs] == [None] * 4 + [1, 4, 16]
+    # An axis of another group takes its default in the image's name.
+    assert Path(jobs[0].image).name == "six_spheres_cone_exact_8_1.png"
+    assert Path(jobs[-1].image).name == "six_spheres_ray_exact_32_16.png"
+    assert len({j.image for j in jobs}) == len(jobs)
+    bad = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  - {coverage: [exact]}\n  - [spp, 4]\n")
+    with pytest.raises(SpecError, match=r"spec.yaml:4:5: a group of 'axes' must be a mapping"):
+        driver.plan(str(bad))
+    clash = write_spec(tmp_path, "scenes: [six_spheres.json]\naxes:\n  - {spp: [1, 2]}\n"
+                       "images: img/{scene}.png\n")
+    with pytest.raises(SpecError, match=r"needs \{key\} or \{spp\}"):
+        driver.plan(str(clash))
+
+
+# --- the trade: Pareto front, equal-error speedup, the suite's specs -------------------
+
+
+def test_the_pareto_front_of_known_points():
+    from conetrace.sweep.trade import pareto_front
+
+    points = [(1.0, 0.5), (2.0, 0.2), (2.0, 0.3), (3.0, 0.2), (0.5, 0.9), (4.0, 0.05), (5.0, 0.05), (2.0, 0.2)]
+    # (2, 0.3) is beaten by (2, 0.2); (3, 0.2) and (5, 0.05) are as wrong and slower; the
+    # second (2, 0.2) is the first one again.
+    assert pareto_front(points) == [4, 0, 1, 5]
+    assert pareto_front([]) == [] and pareto_front([(1.0, 1.0)]) == [0]
+
+
+def test_the_equal_error_interpolation_on_a_synthetic_curve():
+    from conetrace.sweep.trade import ray_time_at_error, speedups
+
+    # error = 0.4 / sqrt(spp), time = 0.01 * spp: straight lines in log-log.
+    rays = [{"spp": s, "error": 0.4 / s ** 0.5, "time": 0.01 * s} for s in (1, 4, 16, 64)]
+    at = ray_time_at_error(rays, 0.1)  # reached at 16 spp exactly
+    assert at["where"] == "between" and at["spp"] == pytest.approx(16) and at["time"] == pytest.approx(0.16)
+    at = ray_time_at_error(rays, 0.4 / 8 ** 0.5)  # between 4 and 16, at 8
+    assert at["spp"] == pytest.approx(8) and at["time"] == pytest.approx(0.08)
+    assert ray_time_at_error(rays, 0.5)["where"] == "below"
+    assert ray_time_at_error(rays, 0.01)["where"] == "above"
+    configs = [dict(c, ray=True, name=f"mode=ray spp={c['spp']}") for c in rays] + [
+        {"name": "default", "ray": False, "spp": 1, "time": 0.02, "error": 0.1},
+        {"name": "coverage=approx", "ray": False, "spp": 1, "time": 0.01, "error": 0.5},
+        {"name": "hitlist=64", "ray": False, "spp": 1, "time": 0.04, "error": 0.001}]
+    rows = {r["name"]: r for r in speedups(configs)}
+    assert [r["name"] for r in speedups(configs)] == ["coverage=approx", "default", "hitlist=64"]  # by time
+    assert rows["default"]["speedup"] == pytest.approx(0.16 / 0.02) and rows["default"]["bound"] is None
+    # Ray mode is better at its fewest spp: at most its time at 1 spp over cone mode's.
+    assert rows["coverage=approx"]["bound"] == "at most" and rows["coverage=approx"]["speedup"] == pytest.approx(1)
+    assert rows["hitlist=64"]["bound"] == "at least" and rows["hitlist=64"]["speedup"] == pytest.approx(0.64 / 0.04)
+
+
+def test_configurations_are_named_by_their_settings_away_from_the_defaults():
+    from conetrace.sweep.trade import config_name, scene_name
+
+    assert config_name({"scene": "a.json", "repeat": 0, "res": "8x8", "coverage": "exact", "hitlist": 32}) == "default"
+    assert config_name({"spp": 64, "mode": "ray", "bounces": 4, "D.light_squares": [1, 1, 1]}) == \
+        "mode=ray spp=64 bounces=4"
+    assert scene_name("../six_spheres.json") == "six_spheres"
+    assert scene_name("../../tools/bench/diffuse_spd.py teapot") == "diffuse_spd_teapot"
+
+
+@pytest.mark.parametrize("name", ["trade.yaml", "trade_boards.yaml"])
+def test_the_trade_suites_specs_pass_the_checker_with_one_reference_per_scene(name):
+    spec, jobs, _ = driver.plan(str(ROOT / "scenes" / "sweeps" / name))
+    assert len(spec.scenes) == 3
+    by_scene = {}
+    for j in jobs:
+        by_scene.setdefault(j.scene_label, []).append(j)
+    for label, js in by_scene.items():
+        assert len({j.reference["key"] for j in js}) == 1, label  # every axis named in the reference
+        modes = [j.options.get("mode", "cone") for j in js]
+        assert [j.options["spp"] for j in js if j.options.get("mode") == "ray"] == [2 ** i for i in range(11)]
+        assert modes.count("cone") > 20 and all(j.reference["options"]["spp"] > 1024 for j in js)
+
+
+def test_plot_pareto_and_speedup_of_a_tiny_trade(tmp_path, capsys):
+    spec = write_spec(tmp_path, "scenes: [six_spheres.json]\noptions: {res: 16x16}\naxes:\n"
+                      "  - {coverage: [exact, approx]}\n  - {mode: [ray], spp: [1, 4, 16]}\n"
+                      "reference: {mode: ray, spp: 64, coverage: exact}\n")
+    s = run_local(spec)
+    assert s["done"] == 5
+    for ext in ("png", "svg"):
+        assert main(["plot", str(spec), "--pareto", "-o", str(tmp_path / f"p.{ext}")]) == 0
+        assert (tmp_path / f"p.{ext}").stat().st_size > 1000
+    capsys.readouterr()
+    assert main(["speedup", str(spec), "-o", str(tmp_path / "s.md")]) == 0
+    out = capsys.readouterr().out
+    assert "### six_spheres" in out and "| default |" in out and "| coverage=approx |" in out
+    assert "ray mode: 1 spp" in out and "16 spp" in out
+    assert (tmp_path / "s.md").read_text().strip() == out.strip()
+    with pytest.raises(SystemExit, match="give --x COL and --y COL"):
+        main(["plot", str(spec), "-o", str(tmp_path / "q.png")])
