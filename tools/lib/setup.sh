@@ -60,13 +60,15 @@ python_module_of() {
   case "$1" in
     pyyaml) echo yaml ;;
     "dask[distributed]") echo distributed ;;
+    flip-evaluator) echo flip_evaluator ;;
     *) echo "${1%%[<>=\[]*}" ;;
   esac
 }
 
 # What tools/test installs into .venv/ beside the package: pytest, and what conetrace.sweep
-# uses (YAML specs, progress bars, the Dask backend, export to CSV and Parquet, plots).
-VENV_TEST_PACKAGES=(pytest pyyaml tqdm "dask[distributed]" pandas pyarrow matplotlib)
+# uses (YAML specs, progress bars, the Dask backend, export to CSV and Parquet, plots, FLIP
+# against a reference: optional for users, installed here so that its test runs).
+VENV_TEST_PACKAGES=(pytest pyyaml tqdm "dask[distributed]" pandas pyarrow matplotlib flip-evaluator)
 
 # install_python_package [PIP_PACKAGE...]: the conetrace package (pyproject.toml,
 # tools/python/) into the project's virtual environment .venv/, with the given packages
