@@ -56,7 +56,7 @@ void TileLoop::keep_deep_samples(Worker& w, int y, int x0, int x1) {
 }
 
 RenderResult TileLoop::finish() {
-  RenderResult result{std::move(film_), {}, {}, {}, std::move(deep_), render_s_, pixels_done_};
+  RenderResult result{std::move(film_), {}, {}, {}, std::move(deep_), render_s_, pixels_done_, {}};
   for (Worker& w : workers_) {
     result.counters += w.counters;
     const size_t bytes = w.deep.bytes();
