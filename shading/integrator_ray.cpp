@@ -2,9 +2,9 @@
 // shaded at its exact hit point and averaged. The baseline for speed and, at high N, the
 // reference for what cones compute: sample directions are uniform in solid angle over the
 // same cap the coverage kernels measure. A hit on a mirror follows the mirror ray, or
-// --bounce-rays rays spread over the half angle a dull reflection adds: cone mode's
-// reflected cone sampled; a hit on glass its reflected and refracted rays likewise, split
-// by the same rule (shading/secondary_paths.h).
+// --bounce-rays rays per hit (its share of the pixel's stratified set) spread over the half
+// angle a dull reflection adds: cone mode's reflected cone sampled; a hit on glass its
+// reflected and refracted rays likewise, split by the same rule (shading/secondary_paths.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -39,7 +39,11 @@ double pixel_rotation(uint64_t hash) { return (hash >> 11) * (1.0 / 900719925474
 
 // Which samples a strata shuffle is for (strata_seed's `which`): the light's and the
 // hemisphere's strata are each paired with the rays by a permutation of their own.
-constexpr uint64_t kShadowStrata = 1, kAmbientStrata = 2;
+constexpr uint64_t kShadowStrata = 1, kAmbientStrata = 2, kBounceStrata = 3;
+
+// Which of a pixel's bounce samples one hit takes over the cap a dull reflection (or
+// translucency) adds: the same share as ShadowSamples over a light's cap.
+using BounceSamples = ShadowSamples;
 
 class RayRenderer final : public PixelRenderer, public RaySampler {
  public:
@@ -77,6 +81,7 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
     const uint64_t hash = pixel_hash(x, y);
     const StrataShuffle light_strata(n, strata_seed(hash, batch, kShadowStrata));
     const StrataShuffle hemisphere_strata(n, strata_seed(hash, batch, kAmbientStrata));
+    const StrataShuffle bounce_strata(n, strata_seed(hash, batch, kBounceStrata));
     const double golden = M_PI * (3.0 - std::sqrt(5.0));
     const double rot = std::fmod(pixel_rotation(hash) + batch * golden, 2.0 * M_PI);
     PixelResult px;
@@ -107,9 +112,12 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
       const int light = light_strata(k);
       // Only ambient rays use the hemisphere's strata: no hash for them otherwise.
       const int hemisphere = ambient_by_rays_ ? hemisphere_strata(k) : 0;
+      // Nor bounce rays, without --bounces.
+      const int per_bounce = std::max(1, o_.bounce_rays);
+      const int bounce = o_.bounces > 0 ? bounce_strata(k) : 0;
       const Vec3 c = shade(hit, dir, {light * per_hit, per_hit, n * per_hit, rot},
-                           {hemisphere * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot}, PathState{},
-                           counters);
+                           {hemisphere * o_.ambient_rays, o_.ambient_rays, n * o_.ambient_rays, rot},
+                           {bounce * per_bounce, per_bounce, n * per_bounce, rot}, PathState{}, counters);
       px.rgb += c;
       halves[k & 1] += c;
     }
@@ -129,50 +137,53 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
   }
 
   // The colour a ray along `dir` brings back from its hit, at `path` along its path;
-  // `shadow` and `ambient` the hit's share of the pixel's samples.
+  // `shadow`, `ambient` and `bounce` the hit's share of the pixel's samples.
   Vec3 shade(const RayHit& hit, const Vec3& dir, const ShadowSamples& shadow, const AmbientSamples& ambient_samples,
-             const PathState& path, RenderCounters& counters) const {
+             const BounceSamples& bounce, const PathState& path, RenderCounters& counters) const {
     const Material& m = scene_.materials[scene_.material_of(hit.prim)];
     const ShadowRays shadows(accel_, hit.point, hit.prim, o_.shadows, shadow, counters, see_through_);
     const Vec3 base = albedo(scene_, m, hit.prim, hit.point);
-    return m.emission + ambient(m, base, hit, ambient_samples, counters) + secondary(hit, m, dir, path, counters) +
+    return m.emission + ambient(m, base, hit, ambient_samples, counters) +
+           secondary(hit, m, dir, bounce, path, counters) +
            shade_phong(scene_, m, base, hit.point, hit.normal, -dir, m.shine, shadows);
   }
 
   // What the hit's mirror reflection and refraction add, as cone mode's secondary()
-  // decides which to follow: the mirror (refracted) ray, or bounce_rays rays uniform over
-  // the cap of reflect_spread (transmit_spread) around it. Each of their hits takes the
-  // shadow and ambient rays of a whole hit.
-  Vec3 secondary(const RayHit& hit, const Material& m, const Vec3& dir, const PathState& path,
-                 RenderCounters& counters) const {
+  // decides which to follow: the mirror (refracted) ray, or the hit's `bounce` share of
+  // rays uniform over the cap of reflect_spread (transmit_spread) around it. Each of their
+  // hits takes the shadow, ambient and bounce rays of a whole hit.
+  Vec3 secondary(const RayHit& hit, const Material& m, const Vec3& dir, const BounceSamples& bounce,
+                 const PathState& path, RenderCounters& counters) const {
     const SecondaryPaths p = secondary_paths(m, scene_.material_of(hit.prim), std::fabs(dot(hit.normal, dir)), path,
                                              o_, counters);
     if (p.count() == 0) return {};
     const Vec3 n = dot(hit.normal, dir) < 0 ? hit.normal : -hit.normal;
     Vec3 out;
     if (p.reflected > 0)
-      out += follow(hit, normalize(reflect_dir(dir, n)), m.reflect_spread, {path.depth + 1, p.reflected, path.medium},
-                    counters) *
+      out += follow(hit, normalize(reflect_dir(dir, n)), m.reflect_spread, bounce,
+                    {path.depth + 1, p.reflected, path.medium}, counters) *
              p.split.reflect;
     if (p.refracted > 0) {
       if (const std::optional<Beam> b = refract_beam({hit.point, dir, 0, 0}, n, 0, p.split.n_in, p.split.n_out))
-        out += follow(hit, b->dir, m.transmit_spread, {path.depth + 1, p.refracted, p.split.beyond}, counters) *
+        out += follow(hit, b->dir, m.transmit_spread, bounce, {path.depth + 1, p.refracted, p.split.beyond},
+                      counters) *
                p.split.transmit;
     }
     return out;
   }
 
-  // The mean of what rays from the hit along `axis`, spread over the cap of half angle
-  // `spread` around it, bring back.
-  Vec3 follow(const RayHit& hit, const Vec3& axis, double spread, const PathState& next,
+  // The mean of what rays from the hit along `axis` bring back: the axis alone, or with a
+  // `spread`, the hit's `share` of the samples over the cap of that half angle around it
+  // (one ray per hit is one sample of the cap too, so that a pixel's rays together cover it).
+  Vec3 follow(const RayHit& hit, const Vec3& axis, double spread, const BounceSamples& share, const PathState& next,
               RenderCounters& counters) const {
-    const int count = spread > 0 ? std::max(1, o_.bounce_rays) : 1;
+    const int count = spread > 0 ? share.count : 1;
     const double sin_a = std::sin(std::min(spread, std::atan(kMaxBeamRate)));
-    const double rotation = point_rotation(hit.point);
     const int per_hit = std::max(1, o_.shadow_rays);
+    const int per_bounce = std::max(1, o_.bounce_rays);
     Vec3 sum;
     for (int i = 0; i < count; ++i) {
-      const Vec3 d = count > 1 ? cap_sample(axis, sin_a, i, count, rotation) : axis;
+      const Vec3 d = spread > 0 ? cap_sample(axis, sin_a, share.first + i, share.total, share.rotation) : axis;
       const Ray ray{hit.point, d, shadow_ray_offset(hit.point), INFINITY};
       ++counters.bounce_rays;
       RayHit seen;
@@ -181,7 +192,8 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
         continue;
       }
       const double at = point_rotation(seen.point);
-      sum += shade(seen, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at}, next, counters);
+      sum += shade(seen, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at},
+                   {0, per_bounce, per_bounce, at}, next, counters);
     }
     return sum / count;
   }

@@ -101,6 +101,60 @@ TEST(RenderReflections, ADullMirrorMatchesRayModeOverItsSpread) {
   EXPECT_LT(err, sharp_err);
 }
 
+// A dull mirror seen head-on under an emitting half-plane whose edge lies half the spread
+// off the mirror direction: the centre pixel shows the part of the spread's cap that sees
+// the emitter (integrated here over the cap, uniform in solid angle: not the renderer's
+// code). The sharp mirror sees none of it; ray mode's one bounce ray per hit is one sample
+// of the cap, the pixel's rays covering it together, as shadow rays cover a light.
+TEST(RenderReflections, ADullMirrorShowsThePartOfItsSpreadThatSeesAnEmitter) {
+  constexpr int kRes = 9;
+  constexpr double kSpread = 0.3, kHeight = 5, kEdgeAngle = 0.15;
+  Scene s = test::empty_scene(kRes, 10, 5);
+  s.lights.clear();
+  s.background = {0, 0, 0};
+  Material glow;
+  glow.name = "glow";
+  glow.kd = 0;
+  glow.emission = {1, 1, 1};
+  s.materials.push_back(glow);
+  const uint32_t glowing = static_cast<uint32_t>(s.materials.size() - 1);
+  const double edge = kHeight * std::tan(kEdgeAngle);
+  test::add_polygon(s, {{edge, -100, kHeight}, {100, -100, kHeight}, {100, 100, kHeight}, {edge, 100, kHeight}},
+                    glowing);
+  test::add_plane(s, {0, 0, 0}, {0, 0, 1}, add_mirror(s, 1, kSpread));
+  s.finalize();
+  // The oracle: over the cap of half angle kSpread around +z, the share of solid angle
+  // whose direction reaches the emitter (x / z at least tan(kEdgeAngle)).
+  constexpr int kRings = 2000, kSectors = 2000;
+  double seen = 0, all = 0;
+  for (int i = 0; i < kRings; ++i) {
+    const double theta = (i + 0.5) / kRings * kSpread;
+    for (int j = 0; j < kSectors; ++j) {
+      const double phi = (j + 0.5) / kSectors * 2 * M_PI;
+      const double w = std::sin(theta);
+      all += w;
+      if (std::tan(theta) * std::cos(phi) >= std::tan(kEdgeAngle)) seen += w;
+    }
+  }
+  const double expected = seen / all;
+  const int c = kRes / 2;
+  const double one = render(s, options(RenderMode::ray, 1, 4096, 1)).film.pixel(c, c)[kR];
+  const double many = render(s, options(RenderMode::ray, 1, 64, 64)).film.pixel(c, c)[kR];
+  const double cone = render(s, options(RenderMode::cone, 1)).film.pixel(c, c)[kR];
+  Scene sharp = s;
+  sharp.materials.back().reflect_spread = 0;
+  const double sharp_px = render(sharp, options(RenderMode::ray, 1, 64, 1)).film.pixel(c, c)[kR];
+  std::printf(
+      "dull mirror (%.1f rad) under a half-plane emitter: cap share %.4f, ray mode 4096 x 1 %.4f, 64 x 64 "
+      "%.4f, cone mode %.4f, sharp mirror %.4f\n",
+      kSpread, expected, one, many, cone, sharp_px);
+  EXPECT_GT(expected, 0.1);
+  EXPECT_NEAR(one, expected, 0.01);
+  EXPECT_NEAR(many, expected, 0.01);
+  EXPECT_NEAR(cone, expected, 0.03);
+  EXPECT_EQ(sharp_px, 0.0);
+}
+
 TEST(RenderReflections, FacingMirrorsStopAtTheLimitsAndStayFinite) {
   // The camera between two parallel mirrors, looking along them at a slant: every path
   // bounces until a limit stops it.
