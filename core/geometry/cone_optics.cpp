@@ -18,12 +18,17 @@ double bend(double width, double curvature, double factor) {
   return std::isfinite(b) ? b : std::copysign(INFINITY, curvature);
 }
 
-// The rate grown by `extra` radians of half angle and kept within +-kMaxBeamRate.
+// The rate grown by `extra` radians of half angle and kept within +-kMaxBeamRate. The
+// sight lines of a diverging beam spread by `extra` each (ray mode's rays over the cap)
+// fill the convolution of the two disks of directions, whose radius by its second moment
+// is their root sum of squares, not their sum (as shadow cones' matched start radius); a
+// converging beam's half angle simply grows.
 double spread_rate(double rate, double extra) {
   if (!(rate == rate)) rate = kMaxBeamRate;  // NaN from inf - inf: as wide as allowed
   rate = std::clamp(rate, -kMaxBeamRate, kMaxBeamRate);
   if (extra > 0) {
-    const double half = std::atan(rate) + extra;
+    const double a = std::atan(rate);
+    const double half = a > 0 ? std::hypot(a, extra) : a + extra;
     rate = half < std::atan(kMaxBeamRate) ? std::tan(half) : kMaxBeamRate;
   }
   return std::clamp(rate, -kMaxBeamRate, kMaxBeamRate);

@@ -52,7 +52,8 @@ Vec3 reflect_dir(const Vec3& dir, const Vec3& normal);
 
 // The beam `in` reflected at a surface of unit normal `normal` (either side) and curvature
 // `curvature` (see above), its half angle then grown by `extra_spread` radians (a dull
-// reflection) and kept within kMaxBeamRate.
+// reflection: in quadrature where the beam diverges, spread_rate in the .cpp) and kept
+// within kMaxBeamRate.
 Beam reflect_beam(const Beam& in, const Vec3& normal, double curvature, double extra_spread = 0);
 
 // The beam `in` refracted from index `n_in` into `n_out` (see above; `extra_spread` for

@@ -114,6 +114,23 @@ TEST(ConeOptics, AFlatMirrorKeepsTheSpreadAndMirrorsTheApex) {
   EXPECT_NEAR(length(apex - mirrored), 0, 1e-9);
 }
 
+// A dull reflection's extra spread: a diverging beam's sight lines, each turned by up to
+// the extra half angle, fill the convolution of the two disks of directions, whose radius
+// by its second moment is the root sum of squares of theirs; a converging beam's half
+// angle grows by it (towards parallel, then diverging).
+TEST(ConeOptics, ExtraSpreadAddsInQuadratureToADivergingBeam) {
+  const Beam diverging{{0, 0, 0}, normalize(Vec3{1, 0, -1}), 0.01, std::tan(0.1)};
+  const Beam out = reflect_beam(diverging, {0, 0, 1}, 0, 0.2);
+  EXPECT_NEAR(std::atan(out.rate), std::hypot(0.1, 0.2), 1e-12);
+  EXPECT_EQ(out.width, diverging.width);
+  const Beam converging{{0, 0, 0}, normalize(Vec3{1, 0, -1}), 0.01, -std::tan(0.1)};
+  EXPECT_NEAR(std::atan(reflect_beam(converging, {0, 0, 1}, 0, 0.2).rate), 0.1, 1e-12);
+  // A parallel beam takes the extra spread as it is; past 80 degrees it is held there.
+  const Beam parallel{{0, 0, 0}, normalize(Vec3{1, 0, -1}), 0.01, 0};
+  EXPECT_NEAR(std::atan(reflect_beam(parallel, {0, 0, 1}, 0, 0.2).rate), 0.2, 1e-12);
+  EXPECT_EQ(reflect_beam(diverging, {0, 0, 1}, 0, 1.5).rate, kMaxBeamRate);
+}
+
 TEST(ConeOptics, ASphericalMirrorAtNormalIncidenceFollowsTheMirrorEquation) {
   // Convex, radius 5, source 10 away: 1/s' = 1/10 + 2/5, a virtual image 2 behind.
   const Beam in = incoming(5, 0, 10, 1e-3);
