@@ -7,7 +7,7 @@ error against time with the Pareto front, per scene, and the equal-error speedup
 It runs the sweeps scenes/sweeps/trade.yaml and trade_boards.yaml at --res (copies of them
 with the resolution, scenes and spps asked, in --work), resumably: a run again renders only
 what is missing, references included (cached by their content-hash key). Then it writes,
-into --out, for each error of --errors, trade_ERROR_RES.png and .svg (a panel per scene),
+into --out, for each error of --errors, trade_ERROR_RES.png (and .svg with --svg; a panel per scene),
 and trade_speedup_RES.md (also printed).
 
     .venv/bin/python tools/bench/trade_suite.py [--res 64] [--scenes six_spheres,figure2] [--out docs/trade]
@@ -91,6 +91,7 @@ def main():
     p.add_argument("--jobs", type=int, default=1, help="local sweep workers (default 1: each job has every core, "
                    "so that timings are not shared)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--svg", action="store_true", help="each plot as SVG too (about 300 KB each: not committed)")
     a = p.parse_args()
     if a.full:
         a.res = FULL_RES
@@ -135,7 +136,7 @@ def main():
         if error not in frame.columns or frame[error].isna().all():
             print(f"{error}: no values (flip needs .venv/bin/pip install flip-evaluator): no plot")
             continue
-        for ext in ("png", "svg"):
+        for ext in ("png", "svg") if a.svg else ("png",):
             out = a.out / f"trade_{error}_{a.res}.{ext}"
             plot_pareto(configurations(frame, error=error), out, y_label=error,
                         title=f"{error} against render time, {a.res}x{a.res}, against ray mode at {a.ref_spp} spp")
