@@ -14,6 +14,7 @@ scenes:
   - {generate: [../../tools/bench/diffuse_spd.py, balls], format: nff}
 options:
   res: 64x64
+  max_rays: 4611686018427387904  # past the guard against renders of hours asked by mistake (glass at 256x256)
 axes:
   - {coverage: [exact, approx]}
   - {hitlist: [4, 8, 16, 32, 64]}

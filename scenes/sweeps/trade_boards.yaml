@@ -11,6 +11,7 @@
 scenes: [../figure2.json, ../figure3.json, ../glass.json]
 options:
   res: 64x64
+  max_rays: 4611686018427387904  # past the guard against renders of hours asked by mistake (glass at 256x256)
   D.light_squares: [0.75, 0.75, 0.75]
   D.dark_squares: [0.75, 0.75, 0.75]
 axes:
