@@ -54,8 +54,12 @@ def configurations(frame, error="rel_rmse", time="render_s"):
     for label, g in done.groupby("scene", sort=False):
         scene = scene_name(label)
         by_name = {}
-        for _, row in g.iterrows():
-            params = _params_of(row, frame.columns)
+        rows = [(row, _params_of(row, frame.columns)) for _, row in g.iterrows()]
+        # A setting every row of the scene shares (an option of the spec's, such as
+        # max_rays) names no configuration.
+        shared = {k: v for k, v in rows[0][1].items() if all(p.get(k, object()) == v for _, p in rows)}
+        for row, params in rows:
+            params = {k: v for k, v in params.items() if k not in shared}
             e, t = row.get(error), row.get(time)
             if e is None or t is None or (isinstance(e, float) and math.isnan(e)):
                 continue
