@@ -1,8 +1,10 @@
 """The package against the CLI: the same pixels, counters and settings, every option a
 keyword with the CLI's default, scene errors at file:line:col, dict scenes, the GIL
-released while rendering, the stubs up to date."""
+released while rendering, Ctrl-C stopping a render, the stubs up to date."""
 import json
+import os
 import re
+import signal
 import subprocess
 import sys
 import threading
@@ -243,6 +245,21 @@ def test_rendering_releases_the_gil():
     finally:
         sys.setswitchinterval(old)
     assert state["seen"] > 0, state
+
+
+def test_ctrl_c_stops_a_render_with_keyboard_interrupt():
+    # Ray mode at 65,536 spp at 512x512 would take about twenty minutes here; SIGINT (what
+    # Ctrl-C sends) a quarter second in must stop it between tiles and raise. A render that
+    # did not see it would run to its end and only then raise: the bound tells them apart.
+    scene = conetrace.load(SCENES / "six_spheres.json")
+    timer = threading.Timer(0.25, lambda: os.kill(os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        scene.render(res="512x512", mode="ray", spp=65536, max_rays=2**62)
+    timer.join()
+    assert time.monotonic() - started < 120, "the render ran on after SIGINT"
+    assert scene.render(res="8x8").rgba.shape == (8, 8, 4)  # and the package renders again
 
 
 def test_stubs_are_up_to_date_and_name_the_module():

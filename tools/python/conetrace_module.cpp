@@ -10,9 +10,13 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "core/image_io/image_io.h"
 #include "core/scene.h"
@@ -154,22 +158,58 @@ std::shared_ptr<Rendered> rendered(const LoadedScene& loaded, const api::RenderS
   return std::make_shared<Rendered>(std::move(result), std::move(stats));
 }
 
-// Renders with the GIL released: other Python threads run meanwhile.
+// Runs `work` (which must not touch Python) on a thread of its own, the GIL released so
+// that other Python threads run meanwhile, while the calling thread wakes every 50 ms to
+// let Python see its signals: a KeyboardInterrupt (Ctrl-C) sets `cancel`, which the render
+// checks between tiles (RenderOptions::cancel), and is raised once the work has stopped.
+// Only Python's main thread sees signals; elsewhere this just waits.
+template <class Work>
+auto interruptible(std::atomic<bool>& cancel, Work work) -> decltype(work()) {
+  std::packaged_task<decltype(work())()> task(std::move(work));
+  auto done = task.get_future();
+  std::thread worker(std::move(task));
+  bool interrupted = false;
+  {
+    nb::gil_scoped_release release;
+    while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+      nb::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {  // the error (KeyboardInterrupt) stays set until raised below
+        interrupted = true;
+        cancel.store(true, std::memory_order_relaxed);
+        break;
+      }
+    }
+    done.wait();
+  }
+  worker.join();
+  if (interrupted) throw nb::python_error();
+  return done.get();
+}
+
 std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
-  const api::RenderSettings s = render_settings(options);
-  nb::gil_scoped_release release;
-  const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
-  const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, s.options);
-  RenderResult result = ct::render(setup, nullptr);
-  return rendered(loaded, s, *prepared.accel, prepared.build_s, std::move(result));
+  api::RenderSettings s = render_settings(options);
+  std::atomic<bool> cancel{false};
+  s.options.cancel = &cancel;
+  return interruptible(cancel, [&] {
+    const api::PreparedRender prepared = api::prepare_render(loaded.scene, s, loaded.max_memory, true, false);
+    const RenderSetup setup(loaded.scene, *prepared.accel, prepared.camera, s.options);
+    RenderResult result = ct::render(setup, nullptr);
+    return rendered(loaded, s, *prepared.accel, prepared.build_s, std::move(result));
+  });
 }
 
 // A batch's renderer (tools/render_api/frame_renderer.h): the scene it renders is kept
 // alive by the binding (keep_alive), its accelerator built once for every frame.
 struct Frames {
   Frames(LoadedScene& scene, api::RenderSettings s, std::vector<CameraSpec> path)
-      : loaded(scene), settings(std::move(s)), renderer(scene.scene, settings, scene.max_memory, std::move(path)) {}
+      : loaded(scene), settings(cancellable(std::move(s), &cancel)),
+        renderer(scene.scene, settings, scene.max_memory, std::move(path)) {}
+  static api::RenderSettings cancellable(api::RenderSettings s, const std::atomic<bool>* flag) {
+    s.options.cancel = flag;
+    return s;
+  }
   LoadedScene& loaded;
+  std::atomic<bool> cancel{false};  // Ctrl-C in a frame's render (interruptible); reset per frame
   api::RenderSettings settings;
   api::FrameRenderer renderer;
   bool build_reported = false;  // by the first frame rendered, whichever it is
@@ -186,13 +226,15 @@ std::unique_ptr<Frames> frames(LoadedScene& loaded, const nb::dict& options, con
 }
 
 std::shared_ptr<Rendered> render_frame(Frames& f, size_t i) {
-  nb::gil_scoped_release release;
-  RenderResult result = f.renderer.render(i);
-  // The first frame rendered carries the accelerator's build in its stats; every frame what
-  // re-aiming it cost.
-  const double build_s = (f.build_reported ? 0 : f.renderer.build_s()) + f.renderer.last_aim_s();
-  f.build_reported = true;
-  return rendered(f.loaded, f.settings, f.renderer.accel(), build_s, std::move(result));
+  f.cancel.store(false, std::memory_order_relaxed);
+  return interruptible(f.cancel, [&] {
+    RenderResult result = f.renderer.render(i);
+    // The first frame rendered carries the accelerator's build in its stats; every frame
+    // what re-aiming it cost.
+    const double build_s = (f.build_reported ? 0 : f.renderer.build_s()) + f.renderer.last_aim_s();
+    f.build_reported = true;
+    return rendered(f.loaded, f.settings, f.renderer.accel(), build_s, std::move(result));
+  });
 }
 
 // The film as a (height, width, channels) float32 array that keeps the render alive.

@@ -13,9 +13,9 @@ one option table (`OPTIONS`), so a new CLI option appears here with no new code.
 outputs, `--stats`, `--pixel`, `-q` and `--no-partial` stay CLI-only: an `Image` holds the
 pixels and the stats, and writes EXR and PNG itself.
 
-Rendering releases the GIL. Scene errors raise `SceneError` (its message names
-file:line:col and shows the line), bad options `UsageError` (both are ValueErrors) or
-TypeError for an unknown keyword.
+Rendering releases the GIL; Ctrl-C stops a render (KeyboardInterrupt). Scene errors
+raise `SceneError` (its message names file:line:col and shows the line), bad options
+`UsageError` (both are ValueErrors) or TypeError for an unknown keyword.
 """
 import difflib
 import inspect
