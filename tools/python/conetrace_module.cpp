@@ -10,13 +10,13 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
+#include <signal.h>
+
 #include <atomic>
-#include <chrono>
 #include <cmath>
-#include <future>
 #include <memory>
 #include <mutex>
-#include <thread>
+#include <optional>
 
 #include "core/image_io/image_io.h"
 #include "core/scene.h"
@@ -158,32 +158,62 @@ std::shared_ptr<Rendered> rendered(const LoadedScene& loaded, const api::RenderS
   return std::make_shared<Rendered>(std::move(result), std::move(stats));
 }
 
-// Runs `work` (which must not touch Python) on a thread of its own, the GIL released so
-// that other Python threads run meanwhile, while the calling thread wakes every 50 ms to
-// let Python see its signals: a KeyboardInterrupt (Ctrl-C) sets `cancel`, which the render
-// checks between tiles (RenderOptions::cancel), and is raised once the work has stopped.
-// Only Python's main thread sees signals; elsewhere this just waits.
+// Ctrl-C in a render on Python's main thread: while `work` (which must not touch Python)
+// runs without the GIL, SIGINT sets `cancel` (RenderOptions::cancel: the tile loop stops
+// between tiles) rather than reaching Python's handler, which gets it once the render has
+// stopped (PyErr_SetInterrupt): KeyboardInterrupt by default, or whatever the program set
+// (and KeyboardInterrupt anyway if that did not raise: the render is cut short). Signals
+// reach Python's main thread only, so elsewhere nothing changes; nor where SIGINT is
+// ignored or at its default. No thread and no polling: nothing added to a small render.
+std::atomic<std::atomic<bool>*> g_sigint_cancel{nullptr};
+std::atomic<bool> g_sigint_seen{false};
+static_assert(std::atomic<std::atomic<bool>*>::is_always_lock_free && std::atomic<bool>::is_always_lock_free,
+              "the SIGINT handler may only touch lock-free atomics");
+
+extern "C" void cancel_on_sigint(int) {
+  g_sigint_seen.store(true);
+  if (std::atomic<bool>* c = g_sigint_cancel.load()) c->store(true);
+}
+
+bool on_python_main_thread() {
+  const nb::module_ threading = nb::module_::import_("threading");
+  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+}
+
 template <class Work>
 auto interruptible(std::atomic<bool>& cancel, Work work) -> decltype(work()) {
-  std::packaged_task<decltype(work())()> task(std::move(work));
-  auto done = task.get_future();
-  std::thread worker(std::move(task));
-  bool interrupted = false;
-  {
-    nb::gil_scoped_release release;
-    while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
-      nb::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() != 0) {  // the error (KeyboardInterrupt) stays set until raised below
-        interrupted = true;
-        cancel.store(true, std::memory_order_relaxed);
-        break;
-      }
-    }
-    done.wait();
+  struct sigaction python_handler {};
+  bool installed = false;
+  if (on_python_main_thread() && sigaction(SIGINT, nullptr, &python_handler) == 0 &&
+      python_handler.sa_handler != SIG_IGN && python_handler.sa_handler != SIG_DFL) {
+    struct sigaction ours {};
+    ours.sa_handler = cancel_on_sigint;
+    sigemptyset(&ours.sa_mask);
+    g_sigint_seen.store(false);
+    g_sigint_cancel.store(&cancel);
+    installed = sigaction(SIGINT, &ours, nullptr) == 0;
   }
-  worker.join();
-  if (interrupted) throw nb::python_error();
-  return done.get();
+  struct Restore {  // Python's handler back, whatever `work` throws
+    bool installed;
+    const struct sigaction& handler;
+    ~Restore() {
+      if (!installed) return;
+      sigaction(SIGINT, &handler, nullptr);
+      g_sigint_cancel.store(nullptr);
+    }
+  };
+  std::optional<decltype(work())> result;
+  {
+    const Restore restore{installed, python_handler};
+    nb::gil_scoped_release release;
+    result.emplace(work());
+  }
+  if (installed && g_sigint_seen.load()) {
+    PyErr_SetInterrupt();
+    if (PyErr_CheckSignals() == 0) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw nb::python_error();
+  }
+  return std::move(*result);
 }
 
 std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
@@ -209,7 +239,7 @@ struct Frames {
     return s;
   }
   LoadedScene& loaded;
-  std::atomic<bool> cancel{false};  // Ctrl-C in a frame's render (interruptible); reset per frame
+  std::atomic<bool> cancel{false};  // set by Ctrl-C in a frame's render (interruptible); reset per frame
   api::RenderSettings settings;
   api::FrameRenderer renderer;
   bool build_reported = false;  // by the first frame rendered, whichever it is
