@@ -2,10 +2,10 @@
 // its own coordinates.
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include "accel/accel.h"
 #include "shading/integrator.h"
+#include "tests/unit/film_compare.h"
+#include "tests/unit/render_scene.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -21,14 +21,8 @@ TEST(RenderDeterminism, AnyThreadCountGivesTheSameBits) {
     RenderOptions o;
     o.mode = mode;
     o.spp = mode == RenderMode::ray ? 9 : 1;
-    o.threads = 1;
-    o.tile_size = 16;
-    const RenderResult one = render_pixels({s, *accel, o}, nullptr);
-    o.threads = 2;
-    o.tile_size = 7;
-    const RenderResult two = render_pixels({s, *accel, o}, nullptr);
-    ASSERT_EQ(one.film.data().size(), two.film.data().size());
-    EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(), one.film.data().size() * sizeof(float)));
+    const auto [one, two] = test::render_on_one_and_two_threads(s, *accel, o);
+    EXPECT_TRUE(test::same_bits(one.film, two.film));
     EXPECT_EQ(one.counters.total().inout_tests, two.counters.total().inout_tests);
     EXPECT_EQ(one.counters.shadow_rays, two.counters.shadow_rays);
   }

@@ -13,6 +13,7 @@
 #include "accel/accel.h"
 #include "shading/hybrid.h"
 #include "shading/integrator.h"
+#include "tests/unit/film_compare.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -177,8 +178,7 @@ TEST(HybridMode, AnyThreadCountGivesTheSameBits) {
   o.threads = 2;
   o.tile_size = 5;
   const RenderResult two = render({scene, *accel, o}, nullptr);
-  ASSERT_EQ(one.film.data().size(), two.film.data().size());
-  EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(), one.film.data().size() * sizeof(float)));
+  EXPECT_TRUE(test::same_bits(one.film, two.film));
   EXPECT_EQ(one.hybrid.rays, two.hybrid.rays);
 }
 

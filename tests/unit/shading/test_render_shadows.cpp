@@ -6,12 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "accel/accel.h"
 #include "shading/integrator.h"
 #include "tests/unit/film_compare.h"
+#include "tests/unit/render_scene.h"
 #include "tests/unit/scene_builders.h"
 
 namespace ct {
@@ -125,12 +125,19 @@ TEST(RenderShadows, ABallOnTheFloorShadowsItsContact) {
   EXPECT_LE(worst, 0.05);
 }
 
-TEST(RenderShadows, PenumbraOfASphereLightAgainstManyShadowRays) {
+// A spherical light of radius `radius` 1,000 units above the origin, of an irradiance of
+// about 1 where a surface faces it.
+Light overhead_sphere_light(double radius) {
   Light ball;
   ball.type = LightType::sphere;
   ball.position = {0, 0, 1e3};
-  ball.radius = 60;
-  ball.color = Vec3{1, 1, 1} / (M_PI * 0.06 * 0.06);  // facing it: an irradiance of ~1
+  ball.radius = radius;
+  ball.color = Vec3{1, 1, 1} / (M_PI * std::pow(radius / 1e3, 2));
+  return ball;
+}
+
+TEST(RenderShadows, PenumbraOfASphereLightAgainstManyShadowRays) {
+  const Light ball = overhead_sphere_light(60);
   const Scene s = edge_scene(ball);
   const double lit = 0.8 * 0.9 * (M_PI * ball.color.x * std::pow(ball.radius / 1e3, 2));
   const FloorError e = floor_error(s, RenderOptions{}, 256, 16, lit);
@@ -159,12 +166,7 @@ TEST(RenderShadows, RayModeErrorFallsWithSppInAPenumbra) {
   // The former pairing (stratum k m mod n) did at 64 spp x 1 shadow ray: 0.0199 against
   // 0.0169 at 32; a pairing drawn per pixel gives 0.0241, 0.0143, 0.0108, 0.0082 at 16 to
   // 128 spp, and 0.0099, 0.0066, 0.0046, 0.0036 with 4 shadow rays.
-  Light ball;
-  ball.type = LightType::sphere;
-  ball.position = {0, 0, 1e3};
-  ball.radius = 20;
-  ball.color = Vec3{1, 1, 1} / (M_PI * 0.02 * 0.02);  // facing it: an irradiance of ~1
-  const Scene s = edge_scene(ball, 32);
+  const Scene s = edge_scene(overhead_sphere_light(20), 32);
   const std::unique_ptr<Accel> accel = make_brute_force_accel(s);
   const double lit = 0.8 * 0.9;
   RenderOptions o;
@@ -188,14 +190,8 @@ TEST(RenderShadows, RayModeErrorFallsWithSppInAPenumbra) {
   // size give the same bits.
   o.spp = 64;
   o.shadow_rays = 1;
-  o.threads = 1;
-  o.tile_size = 16;
-  const RenderResult one = render_pixels({s, *accel, o}, nullptr);
-  o.threads = 2;
-  o.tile_size = 7;
-  const RenderResult two = render_pixels({s, *accel, o}, nullptr);
-  ASSERT_EQ(one.film.data().size(), two.film.data().size());
-  EXPECT_EQ(0, std::memcmp(one.film.data().data(), two.film.data().data(), one.film.data().size() * sizeof(float)));
+  const auto [one, two] = test::render_on_one_and_two_threads(s, *accel, o);
+  EXPECT_TRUE(test::same_bits(one.film, two.film));
 }
 
 TEST(RenderShadows, PixelValuesMatchClosedForms) {
