@@ -2,10 +2,12 @@
 // shaded at its exact hit point and averaged. The baseline for speed and, at high N, the
 // reference for what cones compute: sample directions are uniform in solid angle over the
 // same cap the coverage kernels measure. A hit on a mirror follows the mirror ray, or
-// --bounce-rays rays per hit (its share of the pixel's stratified set) spread over the half
-// angle a dull reflection adds: cone mode's reflected cone sampled; a hit on glass its
+// --bounce-rays rays per hit (its share of the pixel's stratified set; one ray each at
+// further bounces) spread over the half angle a dull reflection adds: cone mode's reflected
+// cone sampled; a hit on glass its
 // reflected and refracted rays likewise, split by the same rule (shading/secondary_paths.h).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -175,12 +177,19 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
   // The mean of what rays from the hit along `axis` bring back: the axis alone, or with a
   // `spread`, the hit's `share` of the samples over the cap of that half angle around it
   // (one ray per hit is one sample of the cap too, so that a pixel's rays together cover it).
+  // Only the first bounce splits into --bounce-rays: each of its rays goes on as one ray per
+  // further bounce, on a stratum of the same set that a shuffle drawn from the hit picks
+  // (the same stratum would tie the second deflection to the first, a bias). A split at
+  // every bounce cost bounce_rays to the power of the depth (16 rays at 4 bounces: 65,536
+  // per pixel sample) for a variance the first split already bounds.
   Vec3 follow(const RayHit& hit, const Vec3& axis, double spread, const BounceSamples& share, const PathState& next,
               RenderCounters& counters) const {
     const int count = spread > 0 ? share.count : 1;
     const double sin_a = std::sin(std::min(spread, std::atan(kMaxBeamRate)));
     const int per_hit = std::max(1, o_.shadow_rays);
-    const int per_bounce = std::max(1, o_.bounce_rays);
+    const int total = std::max(1, share.total);
+    const StrataShuffle onward(total,
+                               strata_seed(std::bit_cast<uint64_t>(share.rotation), next.depth, kBounceStrata));
     Vec3 sum;
     for (int i = 0; i < count; ++i) {
       const Vec3 d = spread > 0 ? cap_sample(axis, sin_a, share.first + i, share.total, share.rotation) : axis;
@@ -193,7 +202,7 @@ class RayRenderer final : public PixelRenderer, public RaySampler {
       }
       const double at = point_rotation(seen.point);
       sum += shade(seen, d, {0, per_hit, per_hit, at}, {0, o_.ambient_rays, o_.ambient_rays, at},
-                   {0, per_bounce, per_bounce, at}, next, counters);
+                   {onward(share.first + i), 1, total, at}, next, counters);
     }
     return sum / count;
   }

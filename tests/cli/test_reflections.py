@@ -40,15 +40,16 @@ def test_ray_mode_traces_bounce_rays(run, tmp_path):
 
 
 def test_bounce_rays_count_against_the_limit(run, tmp_path):
-    # 16 x 16 pixels x 4 rays; a dull mirror, 2 bounces of 3 rays: 1 + 3 + 9 rays a path.
+    # 16 x 16 pixels x 4 rays; a dull mirror, 2 bounces, 3 rays at the first, each going on
+    # as one: 1 + 3 + 3 rays a path.
     scene = json.dumps({"conetrace_scene": 1, "camera": {"from": [0, -5, 1], "at": [0, 0, 0], "resolution": [16, 16]},
                         "materials": {"m": {"kd": 0, "reflect": 0.9, "reflect_spread": 0.1}},
                         "lights": [{"type": "point", "position": [0, -5, 5]}],
                         "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})
     args = ["--mode", "ray", "--spp", "4", "--bounces", "2", "--bounce-rays", "3"]
-    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "13311")
-    assert_clean_failure(r, tmp_path, "13312 rays (1024 primary rays, each with up to 12 reflected and refracted rays)", "--max-rays")
-    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "13312")
+    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "7167")
+    assert_clean_failure(r, tmp_path, "7168 rays (1024 primary rays, each with up to 6 reflected and refracted rays)", "--max-rays")
+    r, _ = render_file(run, tmp_path, "ok.json", scene, *args, "--max-rays", "7168")
     assert r.code == 0, r
 
 

@@ -58,9 +58,10 @@ Camera checked_camera(const Scene& scene, const RenderOptions& o) {
 // Ray mode's rays: each primary ray's hit traces --shadow-rays rays toward each spherical
 // light that casts shadows (one toward the others, not counted: they cannot multiply) and,
 // with --ambient cones under a sky that is not black, --ambient-rays ambient rays; where
-// a material reflects and --bounces allows, every hit may be a mirror's, each level of
-// reflection tracing --bounce-rays rays (one where no material widens its reflection) that
-// hit as primary rays do.
+// a material reflects and --bounces allows, every hit may be a mirror's: the first
+// reflection traces --bounce-rays rays (one where no material widens its reflection) and
+// each of them one ray per further bounce (glass: a reflected and a refracted ray at every
+// level), each hitting as primary rays do.
 void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& camera, long long max_rays) {
   if (o.mode != RenderMode::ray) return;
   int spheres = 0;
@@ -77,9 +78,9 @@ void check_ray_budget(const RenderOptions& o, const Scene& scene, const Camera& 
   }
   double paths = 1;  // rays along reflections and refractions per primary ray, at most (itself included)
   if (reflects) {
-    const double branches = (transmits ? 2.0 : 1.0) * (widens ? o.bounce_rays : 1);
+    const double split = transmits ? 2.0 : 1.0;
     double level = 1;
-    for (int d = 0; d < o.bounces; ++d) paths += level *= branches;
+    for (int d = 0; d < o.bounces; ++d) paths += level *= split * (d == 0 && widens ? o.bounce_rays : 1);
   }
   const double rays = primary * paths * (1.0 + per_hit);
   if (rays > static_cast<double>(max_rays)) {
