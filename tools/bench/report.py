@@ -10,7 +10,7 @@ peer_equal_error.py: 38 minutes at 256x256 on this machine shared with builds, l
 14, most of it Mitsuba on the SPD balls; 512x512 not yet timed), which runs only where
 mitsuba is installed in .venv/ and is skipped with a message otherwise.
 
-    python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--from-runs]
+    python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--skip peer] [--from-runs]
 
 Each step's JSON and raw output go to RUNS/STEP.json and RUNS/STEP.log, and the run's own
 record (commit, machine, times, loads) to RUNS/run.json; --from-runs writes the report from
@@ -111,8 +111,8 @@ def now():
     return datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
 
 
-def measure(runs, steps):
-    """Runs each step into RUNS and returns the run's record."""
+def measure(runs, steps, skip=()):
+    """Runs each step into RUNS (but those in `skip`) and returns the run's record."""
     runs.mkdir(parents=True, exist_ok=True)
     changed = git("status", "--porcelain", "--untracked-files=no", "--", ".", ":!BENCHMARKS.md")
     # The code measured is named by the last commit outside tools/bench (the scripts' own
@@ -125,11 +125,12 @@ def measure(runs, steps):
               "steps": {}}
     start = time.monotonic()
     for name, (script, *args) in steps:
-        skip = OPTIONAL[name]() if name in OPTIONAL else None
-        if skip:
-            print(f"== {name}: skipped: {skip}", file=sys.stderr, flush=True)
+        why = f"left out of this run (`--skip {name}`)" if name in skip else None
+        why = why or (OPTIONAL[name]() if name in OPTIONAL else None)
+        if why:
+            print(f"== {name}: skipped: {why}", file=sys.stderr, flush=True)
             (runs / f"{name}.json").unlink(missing_ok=True)  # no table of an earlier run
-            record["steps"][name] = {"start": now(), "skipped": skip, "exit": 0, "seconds": 0,
+            record["steps"][name] = {"start": now(), "skipped": why, "exit": 0, "seconds": 0,
                                      "load_start": load_average(), "load_end": load_average()}
             continue
         print(f"== {name}: {script} {' '.join(args)}", file=sys.stderr, flush=True)
@@ -165,6 +166,8 @@ def main():
     p.add_argument("--out", type=Path, help="default BENCHMARKS.md, or RUNS/BENCHMARKS.md with --only")
     p.add_argument("--runs", type=Path, default=ROOT / "out" / "bench", help="where each step's JSON and log go")
     p.add_argument("--only", help="comma-separated steps to run (the report then holds only those)")
+    p.add_argument("--skip", default="",
+                   help="comma-separated steps to leave out, each reported as skipped (the report stays whole)")
     p.add_argument("--from-runs", action="store_true", help="write the report from RUNS without measuring")
     a = p.parse_args()
     steps = [s for s in STEPS if not a.only or s[0] in a.only.split(",")]
@@ -175,7 +178,10 @@ def main():
                    if not (BUILD_BIN / b).is_file()]
         if missing:
             sys.exit(f"missing in {BUILD_BIN}: {', '.join(missing)} (build Release with tests and benchmarks first)")
-        record = measure(a.runs, steps)
+        unknown = set(filter(None, a.skip.split(","))) - {name for name, _ in STEPS}
+        if unknown:
+            sys.exit(f"--skip: no step {', '.join(sorted(unknown))}")
+        record = measure(a.runs, steps, set(filter(None, a.skip.split(","))))
     whole = set(record["steps"]) == {name for name, _ in STEPS}
     out = a.out or (ROOT / "BENCHMARKS.md" if whole else a.runs / "BENCHMARKS.md")
     out.write_text(report_text.report(record, load_results(a.runs, record)))

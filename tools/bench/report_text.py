@@ -718,7 +718,8 @@ def peer(results, record):
     if step.get("skipped"):
         return f"""## Against a peer: Mitsuba 3 (issue 18)
 
-*Skipped in this run: {step['skipped']}.*
+*Skipped in this run: {step['skipped']}.* Its last measurement is in the README's table
+and `docs/peer/`, each with its command and the commit it measured.
 """
     after = ""
     target = peer_target(results)
