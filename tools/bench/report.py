@@ -10,7 +10,8 @@ peer_equal_error.py: 38 minutes at 256x256 on this machine shared with builds, l
 14, most of it Mitsuba on the SPD balls; 512x512 not yet timed), which runs only where
 mitsuba is installed in .venv/ and is skipped with a message otherwise.
 
-    python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--skip peer] [--from-runs]
+    python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--skip peer]
+                                  [--rerun secondary,threads] [--from-runs]
 
 Each step's JSON and raw output go to RUNS/STEP.json and RUNS/STEP.log, and the run's own
 record (commit, machine, times, loads) to RUNS/run.json; --from-runs writes the report from
@@ -148,6 +149,22 @@ def measure(runs, steps, skip=()):
     return record
 
 
+def rerun(runs, names):
+    """Measures `names` again into RUNS (see measure) and merges them into RUNS/run.json, each
+    rerun step keeping its own commit and time (the report says which steps were rerun)."""
+    record = json.loads((runs / "run.json").read_text())
+    unknown = [n for n in names if n not in dict(STEPS)]
+    if unknown:
+        sys.exit(f"--rerun: no step {', '.join(unknown)}")
+    again = measure(runs, [s for s in STEPS if s[0] in names])
+    for name in names:
+        record["steps"][name] = {**again["steps"][name], "rerun": {"commit": again["commit"], "head": again["head"],
+                                                                    "subject": again["subject"],
+                                                                    "uncommitted": again["uncommitted"]}}
+    (runs / "run.json").write_text(json.dumps(record, indent=1) + "\n")
+    return record
+
+
 def load_results(runs, record):
     """Each step's document (command, settings, tables by key), for the steps that ran."""
     results = {}
@@ -169,10 +186,14 @@ def main():
     p.add_argument("--skip", default="",
                    help="comma-separated steps to leave out, each reported as skipped (the report stays whole)")
     p.add_argument("--from-runs", action="store_true", help="write the report from RUNS without measuring")
+    p.add_argument("--rerun", help="comma-separated steps to measure again into the last whole run in RUNS "
+                   "(a failed step, one measured under load); the report names each rerun and its code")
     a = p.parse_args()
     steps = [s for s in STEPS if not a.only or s[0] in a.only.split(",")]
     if a.from_runs:
         record = json.loads((a.runs / "run.json").read_text())
+    elif a.rerun:
+        record = rerun(a.runs, a.rerun.split(","))
     else:
         missing = [b for b in ("conetrace", "test_coverage", "test_extremes", "bench_coverage", "bench_culling")
                    if not (BUILD_BIN / b).is_file()]

@@ -44,13 +44,18 @@ def header(record):
     version = lambda name: pk.get(name, "?").split("+")[0].split("-")[0]
     uncommitted = (f" **with uncommitted changes to {', '.join(line[3:] for line in record['uncommitted'])}**"
                    if record["uncommitted"] else "")
+    reruns = [(name, st) for name, st in record["steps"].items() if st.get("rerun")]
+    rerun_line = "".join(
+        f"\n- **Rerun:** step `{name}` at {st['start']} ({minutes(st['seconds'])}), code {st['rerun']['commit']}"
+        f"{'' if st['rerun']['commit'] == record['commit'] else ' (not the run' + chr(39) + 's)'} "
+        f"(`report.py --rerun {name}`)." for name, st in reruns)
     return f"""# Benchmarks
 
 Written by `tools/bench/run_all.sh` (it runs `tools/bench/report.py`); rerun it rather than
-edit this file. Every figure below comes from one run:
+edit this file. Every figure below comes from one run{", but the steps named under Rerun" if reruns else ""}:
 
 - **Code:** {record['commit']} ({record['commit_date']}, "{short(record['subject'])}"), the last commit outside `tools/bench/`{uncommitted}.
-- **Run:** {record['start']} to {record['end']} ({minutes(record['seconds'])}).
+- **Run:** {record['start']} to {record['end']} ({minutes(record['seconds'])}).{rerun_line}
 - **Machine:** {m['cpu']}{f" ({m['mhz']} MHz)" if m.get('mhz') else ''}, {m['cores']} cores, {m['memory_gib']:.0f} GiB, {m['kernel']}.
 - **Load average** (1, 5, 15 minutes): {fmt_load(record['load_start'])} at the start, {fmt_load(record['load_end'])} at the end; each section gives its own.
 - **Build:** {b['build_type']} (CMake's `-O3`, no `-march`; the coverage-mask builders pick AVX2 at run time where the CPU has it), {b['compiler']}; Embree {version('libembree-dev')}, OpenImageIO {version('libopenimageio-dev')}, OpenColorIO {version('libopencolorio-dev')}, TBB {version('libtbb-dev')}, CGAL {version('libcgal-dev')}.

@@ -42,7 +42,8 @@ def scene_tables(a, name, d):
     ref_mean = rgb_mean(ref)
     configs = {"cone": common, "cone_flat": [*BOARD, "--res", res, "--bounces", 0]}
     for spp in a.spps:
-        configs[f"ray_{spp}"] = [*common, "--mode", "ray", "--spp", spp]
+        # Past --max-rays' default: glass at --bounces 6 splits into 127 rays a path.
+        configs[f"ray_{spp}"] = [*common, "--mode", "ray", "--spp", spp, "--max-rays", 2**62]
     best = timed_renders(a.repeat, scene, d, configs)
     t = Table(f"{name}_error", f"{name} at {a.res}x{a.res}, both board colours {PLAIN}, --bounces {a.bounces}, "
               f"against ray mode at {a.ref_spp} spp x {a.ref_bounce_rays} rays per dull reflection x "
