@@ -182,6 +182,21 @@ def targets(results):
         out.append(("#4", "Warnock ≥ 10x fewer tests than brute force per pixel on six_spheres, growing with "
                     "resolution", ", ".join(f"{r['brute / warnock']:.1f}x ({r['res']}²)" for r in six),
                     met(min(ratios) >= 10 and growing), None))
+    figure2 = table(results, "shadows", "figure2")
+    if figure2:
+        e = shadow_bench.equal_error(figure2)
+        ok = "ray64_err" in e and e["cone_err"] <= e["ray64_err"] and e["cone_s"] <= 0.1 * e["ray64_s"]
+        out.append(("#15", "figure2 at 512²: cone mode reaches ray mode's 64-spp error in ≤ 1/10 of its time",
+                    shadow_bench.equal_error_line(e), met(ok), "shadows"))
+    teapot = table(results, "shadows", "teapot")
+    if teapot:
+        ok, line = shadow_bench.teapot_target(teapot)
+        out.append(("#15", "diffuse teapot at 512²: relative RMSE ≤ 0.012 at ≤ 1.5x `--shadow ray --hitlist 8`",
+                    line, met(ok), "shadows"))
+    for key, e in (results.get("secondary") or {}).get("equal_error", {}).items():
+        ok, line = secondary_bench.target_line(key.removesuffix("_error"), e)
+        out.append(("#16", f"{key.removesuffix('_error')} at 512²: cone mode reaches ray mode's 64-spp error in "
+                    "≤ 1/10 of its time", line, met(ok), "secondary"))
     py = python_overhead_target(results)
     if py:
         out.append(("#17", "the package's small jobs ≥ 20x the CLI's rate, overhead < 5 ms per job", py[1], met(py[0]),
