@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/source_loc.h"
@@ -144,6 +145,16 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
+// A render option the scene asks for (JSON "render": {"bounces": 4}): its default for this
+// scene, which an option given explicitly (CLI flag, Python keyword) overrides. Checked and
+// applied by tools/render_api (apply_scene_defaults), which knows the options.
+struct SceneRenderDefault {
+  std::string name;  // as written, '-' read as '_': "bounces", "min_contribution"
+  std::variant<bool, double, std::string> value;
+  SourceLoc loc;    // the value's
+  SourceLine line;  // its line, for the caret of a message
+};
+
 struct Scene {
   std::string path;
   CameraSpec camera;
@@ -161,9 +172,10 @@ struct Scene {
   std::vector<Vec3> normals;  // parallel to `vertices` (zero where a polygon has none)
   // Where each primitive was defined (same order as the arrays above).
   std::vector<SourceLoc> sphere_locs, polygon_locs, plane_locs;
-  std::vector<TessellatedSurface> surfaces;  // indexed by Polygon::surface (append_tessellated_cone)
-  std::vector<std::string> warnings;         // printed by the CLI after loading
-  std::vector<std::string> mesh_files;       // every mesh file read (the CLI's outputs must not overwrite one)
+  std::vector<TessellatedSurface> surfaces;         // indexed by Polygon::surface (append_tessellated_cone)
+  std::vector<SceneRenderDefault> render_defaults;  // JSON "render", in file order
+  std::vector<std::string> warnings;                // printed by the CLI after loading
+  std::vector<std::string> mesh_files;              // every mesh file read (the CLI's outputs must not overwrite one)
 
   // Cylinders and cones (NFF "c", JSON) turned into polygons: one TessellatedSurface each.
   int tessellated_cylinders() const { return static_cast<int>(surfaces.size()); }

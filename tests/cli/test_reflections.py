@@ -1,4 +1,4 @@
-"""Mirror reflections end to end: off by default (nothing traced), reflected cones under
+"""Mirror reflections end to end: off at --bounces 0 (nothing traced), reflected cones under
 by_kind.reflection and bounce rays under counters.rays, the settings in the stats JSON,
 bounce rays counted against --max-rays, and a material's reflect_spread checked where it
 is written."""
@@ -17,8 +17,10 @@ def stats_of(run, tmp_path, *args):
     return json.loads(stats.read_text())
 
 
-def test_reflections_are_off_by_default(run, tmp_path):
-    j = stats_of(run, tmp_path)
+def test_no_reflection_is_traced_at_no_bounces(run, tmp_path):
+    # figure3.json asks for --bounces 4 ("render"); without a scene's word the default is 0
+    # (test_scene_render_defaults.py).
+    j = stats_of(run, tmp_path, "--bounces", "0")
     assert j["settings"]["bounces"] == 0
     assert "reflection" not in j["counters"]["by_kind"]
     assert j["counters"]["rays"]["bounce"] == 0

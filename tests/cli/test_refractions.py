@@ -27,8 +27,9 @@ def test_refracted_cones_are_counted(run, tmp_path):
     assert c["secondary_over_budget"] == 0
 
 
-def test_nothing_refracts_without_bounces(run, tmp_path):
-    c = stats_of(run, tmp_path, GLASS)["counters"]
+def test_nothing_refracts_at_no_bounces(run, tmp_path):
+    # glass.json asks for 4 ("render"); --bounces 0 given wins.
+    c = stats_of(run, tmp_path, GLASS, "--bounces", "0")["counters"]
     assert "refraction" not in c["by_kind"] and "reflection" not in c["by_kind"]
 
 

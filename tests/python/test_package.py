@@ -1,5 +1,6 @@
 """The package against the CLI: the same pixels, counters and settings, every option a
-keyword with the CLI's default, scene errors at file:line:col, dict scenes, the GIL
+keyword with the CLI's default (under a scene's own "render" defaults), scene errors at
+file:line:col, dict scenes, the GIL
 released while rendering, Ctrl-C stopping a render, the stubs up to date."""
 import json
 import os
@@ -177,6 +178,22 @@ def test_dict_scenes_render_as_their_file_and_name_their_errors():
     data["shapes"][0]["radius"] = -1
     with pytest.raises(conetrace.SceneError, match=r"my_scene\.json:\d+:\d+: error: the sphere radius"):
         conetrace.load(data, name="my_scene.json")
+
+
+def test_a_scene_s_render_block_sets_the_defaults_under_the_keywords_given(cli, tmp_path):
+    # figure3.json asks for --bounces 4; a keyword wins, as a flag does; a bad value raises
+    # SceneError at its place when the scene renders.
+    scene = conetrace.load(SCENES / "figure3.json")
+    assert scene.render(res="16x16").stats["settings"]["bounces"] == 4
+    assert scene.render(res="16x16", bounces=1).stats["settings"]["bounces"] == 1
+    exr, stats = tmp_path / "f3.exr", tmp_path / "f3.json"
+    assert cli("render", SCENES / "figure3.json", "--res", "16x16", "-o", exr, "--stats", stats, "-q").returncode == 0
+    assert_same_channels(conetrace.read_image(exr), scene.render(res="16x16"))
+    data = scene.to_dict()
+    assert data["render"] == {"bounces": 4}
+    data["render"] = {"bounces": 99}
+    with pytest.raises(conetrace.SceneError, match=r"f3\.json:\d+:\d+: error: render option 'bounces': --bounces"):
+        conetrace.load(data, name="f3.json").render(res="16x16")
 
 
 def test_defines_are_the_cli_s_d(cli, tmp_path):

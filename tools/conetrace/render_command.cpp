@@ -264,6 +264,13 @@ int run_render(const RenderArgs& args, const char* argv0) {
   report.accel_requested = a.accel;
   report.ray_precision = a.ray_precision;
   const Scene scene = load_checked_scene(args.scene, lo, plan, report);
+  // The scene's own defaults ("render" in its JSON) under the flags given.
+  if (!scene.render_defaults.empty()) {
+    api::apply_scene_defaults(scene, a);
+    api::resolve(a);
+    api::check_mode_options(a);
+    report.options = o;
+  }
   const api::PreparedRender prepared = api::prepare_render(scene, a, max_memory, a.pixel.empty(),
                                                            any_png(plan.images));
   report.build_s = prepared.build_s;

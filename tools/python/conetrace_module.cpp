@@ -130,10 +130,12 @@ std::unique_ptr<LoadedScene> load_text(const std::string& text, const std::strin
   return loaded;
 }
 
-// The render keywords as resolved settings, checked as the CLI checks them.
-api::RenderSettings render_settings(const nb::dict& options) {
+// The render keywords, over the scene's own defaults ("render" in its JSON), as resolved
+// settings, checked as the CLI checks them.
+api::RenderSettings render_settings(const Scene& scene, const nb::dict& options) {
   api::RenderSettings s;
   apply_options(s, options, api::OptionScope::render);
+  api::apply_scene_defaults(scene, s);
   api::resolve(s);
   RenderOptions& o = s.options;
   if (!s.res.empty()) api::parse_resolution(s.res, &o.width, &o.height);
@@ -217,7 +219,7 @@ auto interruptible(std::atomic<bool>& cancel, Work work) -> decltype(work()) {
 }
 
 std::shared_ptr<Rendered> render(const LoadedScene& loaded, const nb::dict& options) {
-  api::RenderSettings s = render_settings(options);
+  api::RenderSettings s = render_settings(loaded.scene, options);
   std::atomic<bool> cancel{false};
   s.options.cancel = &cancel;
   return interruptible(cancel, [&] {
@@ -248,7 +250,7 @@ struct Frames {
 CameraSpec camera_spec(const CameraSpec& base, const nb::dict& d);
 
 std::unique_ptr<Frames> frames(LoadedScene& loaded, const nb::dict& options, const nb::list& cameras) {
-  api::RenderSettings s = render_settings(options);
+  api::RenderSettings s = render_settings(loaded.scene, options);
   std::vector<CameraSpec> path;
   for (nb::handle c : cameras) path.push_back(camera_spec(loaded.scene.camera, nb::cast<nb::dict>(c)));
   nb::gil_scoped_release release;
@@ -508,6 +510,23 @@ nb::dict scene_dict(const LoadedScene& loaded) {
   cam["resolution"] = res;
   cam["hither"] = c.hither;
   d["camera"] = cam;
+  if (!s.render_defaults.empty()) {
+    nb::dict r;
+    for (const SceneRenderDefault& v : s.render_defaults)
+      std::visit(
+          [&](const auto& x) {
+        // 4, not 4.0, for an integral number: what the scene's author wrote, most likely.
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, double>) {
+          if (std::floor(x) == x && std::fabs(x) < 9e15) {
+            r[v.name.c_str()] = static_cast<long long>(x);
+            return;
+          }
+        }
+        r[v.name.c_str()] = x;
+          },
+          v.value);
+    d["render"] = r;
+  }
   d["background"] = list3(s.background);
   if (s.ambient.x != 0 || s.ambient.y != 0 || s.ambient.z != 0) {
     nb::dict a;

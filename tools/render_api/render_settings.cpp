@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/scene.h"
+#include "core/scene_io/scene_io_text.h"
 #include "core/util/resource_limits.h"
 
 namespace ct::api {
@@ -275,7 +277,8 @@ const OptionSpec* find_option(std::string_view name) {
   return nullptr;
 }
 
-void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& value, const std::string& shown) {
+void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& value, const std::string& shown,
+                bool given) {
   const auto fail = [&](const std::string& why) { throw UsageError(shown + ": " + why); };
   switch (spec.type) {
     case OptionType::flag:
@@ -315,7 +318,47 @@ void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& va
       break;
   }
   spec.set(s, value);
-  s.given.insert(spec.name);
+  if (given) s.given.insert(spec.name);
+}
+
+void apply_scene_defaults(const Scene& scene, RenderSettings& s) {
+  for (const SceneRenderDefault& d : scene.render_defaults) {
+    const auto fail = [&](const std::string& why) {
+      throw SceneError({{d.loc, "render option " + io::quote(d.name) + ": " + why, d.line}});
+    };
+    const OptionSpec* spec = find_option(d.name);
+    // The resolution is the camera's ("resolution"); what the CLI writes and prints, and
+    // how the scene is loaded, are not the scene's to say.
+    if (!spec || spec->scope != OptionScope::render || d.name == "res") {
+      std::vector<std::string> names;
+      for (const OptionSpec& o : render_option_table())
+        if (o.scope == OptionScope::render && o.name != "res") names.push_back(o.name);
+      const std::string guess = io::closest_name(d.name, names);
+      fail(std::string(spec ? "not an option a scene sets" : "no such option") +
+           (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+           " (the options of `conetrace render --help`, "
+           "'-' written '_'; the resolution is the camera's)");
+    }
+    if (s.given.count(spec->name)) continue;  // given explicitly: that wins
+    OptionValue value;
+    if (const double* n = std::get_if<double>(&d.value)) {
+      if (spec->type == OptionType::integer) {
+        if (!(std::floor(*n) == *n && std::fabs(*n) < 9e15)) fail("expected an integer, got " + spec->value_text(*n));
+        value = static_cast<long long>(*n);
+      } else {
+        value = *n;
+      }
+    } else if (const bool* b = std::get_if<bool>(&d.value)) {
+      value = *b;
+    } else {
+      value = std::get<std::string>(d.value);
+    }
+    try {
+      set_option(s, *spec, value, spec->long_flag(), false);
+    } catch (const UsageError& e) {
+      fail(e.what());
+    }
+  }
 }
 
 bool is_deep_path(const std::string& path) {

@@ -17,6 +17,10 @@
 #include "core/limits.h"
 #include "shading/render_options.h"
 
+namespace ct {
+struct Scene;
+}
+
 namespace ct::api {
 
 // Bad input that is not the scene's: an option's value or a combination of them (the CLI's
@@ -85,8 +89,16 @@ const std::vector<OptionSpec>& render_option_table();
 const OptionSpec* find_option(std::string_view name);
 
 // Checks `value` against the spec (type, range, choices) and sets it; records the name as
-// given. Throws UsageError naming the option in the caller's spelling (`shown`).
-void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& value, const std::string& shown);
+// given (unless `given` is false: a scene's default). Throws UsageError naming the option in
+// the caller's spelling (`shown`).
+void set_option(RenderSettings& s, const OptionSpec& spec, const OptionValue& value, const std::string& shown,
+                bool given = true);
+
+// Sets the render options the scene asks for (its JSON "render" block) that were not given
+// explicitly. Throws SceneError at the value (file:line:col) for a name that is no render
+// option (or is "res": the camera's) and for a value the option does not take. Then
+// resolve() again.
+void apply_scene_defaults(const Scene& scene, RenderSettings& s);
 
 // An output named NAME.deep.exr is a deep EXR.
 bool is_deep_path(const std::string& path);

@@ -1,6 +1,7 @@
 // JSON scene reader, part 1: the document, params and -D overrides, camera, background,
 // materials and lights, and the typed accessors every part uses. Shapes are in
 // scene_json_shapes.cpp. The format: scenes/FORMAT.md, scenes/scene.schema.json.
+#include <algorithm>
 #include <cmath>
 
 #include "core/limits.h"
@@ -353,6 +354,29 @@ static void require_nonnegative(Reader& r, const Value& obj, const char* key, do
   if (x < 0) r.fail_value(*obj.find(key), "the " + what + " " + key + " must be >= 0");
 }
 
+// "render": {"bounces": 4, ...}: option names and literal values, kept as written; which
+// names exist and what each accepts is the render settings' to check (apply_scene_defaults),
+// where the message still points here.
+void Reader::read_render_defaults(const Value& v) {
+  require_object(v, "render");
+  for (const json::Member& m : v.members) {
+    SceneRenderDefault d;
+    d.name = m.key;
+    std::replace(d.name.begin(), d.name.end(), '-', '_');
+    if (m.value.is(Kind::boolean)) d.value = m.value.boolean;
+    else if (m.value.is(Kind::number))
+      d.value = m.value.number;
+    else if (m.value.is(Kind::string))
+      d.value = m.value.string;
+    else
+      fail(m.value.loc, "expected a number, true/false or a name for render option " + io::quote(m.key) + ", got " +
+                            describe(m.value));
+    d.loc = m.value.loc;
+    d.line = line_text(m.value.loc.line, m.value.loc.col);
+    scene_.render_defaults.push_back(std::move(d));
+  }
+}
+
 void Reader::read_materials(const Value& v) {
   require_object(v, "materials");
   for (const json::Member& m : v.members) {
@@ -526,8 +550,8 @@ Scene Reader::read() {
     }
   };
   check_keys(root,
-             {"$schema", "conetrace_scene", "params", "camera", "background", "ambient", "materials", "lights",
-              "shapes"},
+             {"$schema", "conetrace_scene", "params", "camera", "render", "background", "ambient", "materials",
+              "lights", "shapes"},
              "the scene");
   section([&] {
     const Value& version = require_key(root, "conetrace_scene", "the scene (format version 1)");
@@ -543,6 +567,9 @@ Scene Reader::read() {
   section([&] { read_params(root); });
   section([&] { apply_defines(root); });
   section([&] { read_camera(require_key(root, "camera", "the scene")); });
+  section([&] {
+    if (const Value* r = root.find("render")) read_render_defaults(*r);
+  });
   section([&] {
     const Vec3 b = root.find("background") ? color_key(root, "background", "scene") : Vec3{0, 0, 0};
     scene_.background = b;

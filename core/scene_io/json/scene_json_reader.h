@@ -83,6 +83,7 @@ class Reader {
   void read_params(const json::Value& root);
   void apply_defines(const json::Value& root);
   void read_camera(const json::Value& v);
+  void read_render_defaults(const json::Value& v);
   void read_materials(const json::Value& v);
   std::optional<CheckerTexture> read_texture(const json::Value& material, const std::string& what);
   void read_lights(const json::Value& v);
