@@ -4,11 +4,12 @@ records the commit, the machine and its load average before and after every step
 assembles the tables, the command that made each, and the targets of issues 2 to 4 as
 computed from this run's numbers. Build Release first (tools/test, or a build/ configured
 with -DCONETRACE_TESTS=ON -DCONETRACE_BENCHMARKS=ON: it needs conetrace, test_coverage,
-test_extremes, bench_coverage and bench_culling). About 17 minutes on an idle 2-core
-machine, without the optional step `peer` (issue 18's Mitsuba 3 comparison,
-peer_equal_error.py: 38 minutes at 256x256 on this machine shared with builds, load 8.7 to
-14, most of it Mitsuba on the SPD balls; 512x512 not yet timed), which runs only where
-mitsuba is installed in .venv/ and is skipped with a message otherwise.
+test_extremes, bench_coverage and bench_culling). About 65 minutes on this 2-core machine
+(2026-12-22, shared with builds; most of it shadows, warnock_513, scaling and driver; the
+secondary and shadows references once per binary), without the optional step `peer`
+(issue 18's Mitsuba 3 comparison, peer_equal_error.py: about 20 minutes for four scenes at
+512x512), which runs only where mitsuba is installed in .venv/ and is skipped with a
+message otherwise (or with --skip peer).
 
     python3 tools/bench/report.py [--out BENCHMARKS.md] [--runs out/bench] [--only spd,threads] [--skip peer]
                                   [--rerun secondary,threads] [--from-runs]
