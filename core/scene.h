@@ -150,9 +150,9 @@ Overloaded(F...) -> Overloaded<F...>;
 // applied by tools/render_api (apply_scene_defaults), which knows the options.
 struct SceneRenderDefault {
   std::string name;  // as written, '-' read as '_': "bounces", "min_contribution"
-  std::variant<bool, double, std::string> value;
-  SourceLoc loc;    // the value's
-  SourceLine line;  // its line, for the caret of a message
+  std::variant<bool, long long, double, std::string> value;  // a number integral and below 2^53: long long
+  SourceLoc loc;                                             // the value's
+  SourceLine line;                                           // its line, for the caret of a message
 };
 
 struct Scene {

@@ -513,18 +513,7 @@ nb::dict scene_dict(const LoadedScene& loaded) {
   if (!s.render_defaults.empty()) {
     nb::dict r;
     for (const SceneRenderDefault& v : s.render_defaults)
-      std::visit(
-          [&](const auto& x) {
-        // 4, not 4.0, for an integral number: what the scene's author wrote, most likely.
-        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, double>) {
-          if (std::floor(x) == x && std::fabs(x) < 9e15) {
-            r[v.name.c_str()] = static_cast<long long>(x);
-            return;
-          }
-        }
-        r[v.name.c_str()] = x;
-          },
-          v.value);
+      std::visit([&](const auto& x) { r[v.name.c_str()] = x; }, v.value);
     d["render"] = r;
   }
   d["background"] = list3(s.background);

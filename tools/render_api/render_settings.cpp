@@ -340,19 +340,11 @@ void apply_scene_defaults(const Scene& scene, RenderSettings& s) {
            "'-' written '_'; the resolution is the camera's)");
     }
     if (s.given.count(spec->name)) continue;  // given explicitly: that wins
-    OptionValue value;
-    if (const double* n = std::get_if<double>(&d.value)) {
-      if (spec->type == OptionType::integer) {
-        if (!(std::floor(*n) == *n && std::fabs(*n) < 9e15)) fail("expected an integer, got " + spec->value_text(*n));
-        value = static_cast<long long>(*n);
-      } else {
-        value = *n;
-      }
-    } else if (const bool* b = std::get_if<bool>(&d.value)) {
-      value = *b;
-    } else {
-      value = std::get<std::string>(d.value);
-    }
+    OptionValue value = std::visit([](const auto& x) { return OptionValue(x); }, d.value);
+    if (const long long* n = std::get_if<long long>(&d.value); n && spec->type == OptionType::real)
+      value = static_cast<double>(*n);
+    if (const double* x = std::get_if<double>(&d.value); x && spec->type == OptionType::integer)
+      fail("expected an integer, got " + spec->value_text(*x));
     try {
       set_option(s, *spec, value, spec->long_flag(), false);
     } catch (const UsageError& e) {

@@ -364,6 +364,9 @@ void Reader::read_render_defaults(const Value& v) {
     d.name = m.key;
     std::replace(d.name.begin(), d.name.end(), '-', '_');
     if (m.value.is(Kind::boolean)) d.value = m.value.boolean;
+    else if (m.value.is(Kind::number) && std::floor(m.value.number) == m.value.number &&
+             std::fabs(m.value.number) < 9e15)
+      d.value = static_cast<long long>(m.value.number);  // 4 and 4.0 alike, as for "resolution"
     else if (m.value.is(Kind::number))
       d.value = m.value.number;
     else if (m.value.is(Kind::string))
